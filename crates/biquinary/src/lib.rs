@@ -1,0 +1,14 @@
+//! # biquinary — the IBM 650's arithmetic core
+//!
+//! Digits are held in the 650's bi-quinary code ([`Digit`]), words are ten digits and a sign with
+//! minus zero kept ([`Word`]), and the 20-digit accumulator arithmetic and the 653 floating-point
+//! operations work digit by digit on that representation. Every digit that enters arithmetic is
+//! validity-checked; an invalid code is returned as an [`InvalidDigit`] error value.
+//!
+//! This crate knows nothing of the machine: no drum, no timing, no I/O.
+
+pub mod digit;
+pub mod word;
+
+pub use digit::Digit;
+pub use word::{InvalidDigit, ParseWordError, Word, WORD_MODULUS};
