@@ -1,0 +1,68 @@
+//! # kit — where the historical decks are
+//!
+//! Tests that need the historical kit (SOAP II, its sources, the SIMH reference outputs, the
+//! instruction vectors) find it here. The kit is never copied into the repository.
+//!
+//! Search order: `$IBM650_KIT` (the `decks` folder itself), then `../shared/decks` relative to the
+//! workspace root. When the kit is absent a test prints a notice and skips — unless
+//! `IBM650_REQUIRE_KIT=1` is set (as `.ci/run` does), in which case it fails, so CI can never skip
+//! these tests silently.
+
+use std::path::{Path, PathBuf};
+
+/// The workspace root (the folder holding the top-level `Cargo.toml`).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .and_then(Path::parent)
+        .expect("kit crate lives in crates/kit")
+        .to_path_buf()
+}
+
+/// The kit's `decks` folder if it is present.
+pub fn decks_dir() -> Option<PathBuf> {
+    if let Ok(dir) = std::env::var("IBM650_KIT") {
+        let p = PathBuf::from(dir);
+        if p.is_dir() {
+            return Some(p);
+        }
+    }
+    let p = workspace_root().join("../shared/decks");
+    p.is_dir().then(|| p.canonicalize().unwrap_or(p))
+}
+
+/// True when `IBM650_REQUIRE_KIT=1`.
+pub fn required() -> bool {
+    std::env::var("IBM650_REQUIRE_KIT").is_ok_and(|v| v == "1")
+}
+
+/// The path of `rel` inside the kit, or `None` after printing a skip notice. Panics (fails the
+/// test) when the kit or the file is missing and [`required`] is set.
+pub fn file(rel: &str) -> Option<PathBuf> {
+    match decks_dir().map(|d| d.join(rel)) {
+        Some(p) if p.exists() => Some(p),
+        _ => {
+            if required() {
+                panic!("IBM650_REQUIRE_KIT=1 but the kit file {rel} was not found (set IBM650_KIT or provide ../shared/decks)");
+            }
+            eprintln!("NOTICE: kit file {rel} not found (../shared/decks or $IBM650_KIT); test skipped");
+            None
+        }
+    }
+}
+
+/// `file()` for a folder.
+pub fn folder(rel: &str) -> Option<PathBuf> {
+    file(rel).filter(|p| p.is_dir())
+}
+
+/// Skip the current test (return) when the kit file is absent.
+#[macro_export]
+macro_rules! require {
+    ($rel:expr) => {
+        match $crate::file($rel) {
+            Some(p) => p,
+            None => return,
+        }
+    };
+}
