@@ -119,7 +119,9 @@ mod tests {
 
     #[test]
     fn only_ten_codes_are_valid() {
-        let valid = (0..128u8).filter(|&c| Digit::from_code(c).is_valid()).count();
+        let valid = (0..128u8)
+            .filter(|&c| Digit::from_code(c).is_valid())
+            .count();
         assert_eq!(valid, 10);
         assert_eq!(Digit::from_code(0).value(), None);
         assert_eq!(Digit::from_code(0b0000111).value(), None); // two bi bits

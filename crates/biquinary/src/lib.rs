@@ -12,3 +12,7 @@ pub mod word;
 
 pub use digit::Digit;
 pub use word::{InvalidDigit, ParseWordError, Word, WORD_MODULUS};
+pub mod accumulator;
+pub mod float;
+
+pub use accumulator::{Accumulator, AddOutcome, CountOutcome, DivOutcome, DivideError, MulOutcome};

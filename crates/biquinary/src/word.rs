@@ -65,7 +65,10 @@ impl Word {
     /// A word from its digits, units first (`lo[0]` is position 1).
     #[inline]
     pub const fn from_digits(lo: [Digit; 10], negative: bool) -> Word {
-        Word { digits: lo, negative }
+        Word {
+            digits: lo,
+            negative,
+        }
     }
 
     /// The digits, units first (`[0]` is position 1).
@@ -287,8 +290,14 @@ mod tests {
         let w: Word = "0000000005+".parse().unwrap();
         assert_eq!(w.to_i64().unwrap(), 5);
         assert_eq!("-0".parse::<Word>().unwrap(), Word::MINUS_ZERO);
-        assert_eq!("-0000000042".parse::<Word>().unwrap().to_string(), "0000000042-");
-        assert_eq!("0000000042-".parse::<Word>().unwrap().to_i64().unwrap(), -42);
+        assert_eq!(
+            "-0000000042".parse::<Word>().unwrap().to_string(),
+            "0000000042-"
+        );
+        assert_eq!(
+            "0000000042-".parse::<Word>().unwrap().to_i64().unwrap(),
+            -42
+        );
         assert!("12345678901".parse::<Word>().is_err());
         assert!("12a".parse::<Word>().is_err());
         assert!("".parse::<Word>().is_err());
@@ -306,7 +315,9 @@ mod tests {
 
     #[test]
     fn bad_code_is_an_error_value() {
-        let w = Word::from_i64(123).unwrap().with_digit(2, Digit::from_code(0b0101010));
+        let w = Word::from_i64(123)
+            .unwrap()
+            .with_digit(2, Digit::from_code(0b0101010));
         let e = w.magnitude().unwrap_err();
         assert_eq!(e.position, 2);
         assert!(w.check().is_err());
