@@ -93,6 +93,12 @@ impl Digit {
     }
 }
 
+impl Default for Digit {
+    fn default() -> Self {
+        Digit::ZERO
+    }
+}
+
 impl fmt::Debug for Digit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.value() {
