@@ -1,1 +1,30 @@
-//! placeholder
+//! # reference — the native reference model of the 1961 trajectory study
+//!
+//! Jayne & Wilkinson (MIT, 1961) computed first-stage rocket trajectories on an IBM 650. This
+//! crate is the trajectory program written natively in Rust, generic over the arithmetic
+//! ([`Arith`]: host `f64`, or the 650's 8-digit decimal floating point), in two variants
+//! ([`Model::Reconstructed`], the rules that reproduce Table V, and [`Model::AsPrinted`], the
+//! thesis text alone). It also loads the golden Table V (`tests/golden/table_v.csv`) and
+//! compares a trajectory with it.
+//!
+//! ```
+//! use reference::{run, Case, Model, F64};
+//! let traj = run::<F64>(&Case::A.params(), Model::Reconstructed);
+//! assert_eq!(traj.tilt_end_t(), Some(17.0));
+//! ```
+
+pub mod aerodynamics;
+pub mod arith;
+pub mod atmosphere;
+pub mod compare;
+pub mod decimal;
+pub mod gill;
+pub mod golden;
+pub mod params;
+pub mod trajectory;
+
+pub use arith::{Arith, F64};
+pub use compare::{compare_case, CaseComparison, Point, QuantityComparison};
+pub use golden::{load_table_v, parse_table_v, Flag, GoldenError, GoldenValue, Quantity};
+pub use params::{Case, Model, Params};
+pub use trajectory::{run, run_with, Integrator, Phase, Row, Trajectory};

@@ -1,0 +1,262 @@
+//! Inputs of a trajectory: the run parameters (n_i, Tv, Um), the constants of the thesis's
+//! Table III (all overridable), the step schedule of Chapter 5, and the model variant.
+//!
+//! Defaults are the values printed in the thesis. The four trajectories of Table V are
+//! [`Case::A`] … [`Case::D`].
+
+use std::fmt;
+use std::str::FromStr;
+
+/// Which set of rules the model follows where the thesis text and its Table V disagree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Model {
+    /// The rules measured on Table V (`../shared/spec/MODEL.md`): C_D0 from the fitted
+    /// piecewise-linear curve (0.26 below M = 0.75) and the drag constant K = 1.27e-5 (half of
+    /// ρ0·g0/(W_i/A) rounded to three digits). Reproduces Table V to about 1e-4.
+    #[default]
+    Reconstructed,
+    /// The text alone: Table I's zero-lift drag curve and equation (8) as written,
+    /// D/m = ½ρV²C_D·A·g0·Tu / (W_i·(Tu − T)). Misses Table V by percents.
+    AsPrinted,
+}
+
+impl Model {
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::Reconstructed => "reconstructed",
+            Model::AsPrinted => "as-printed",
+        }
+    }
+}
+
+impl fmt::Display for Model {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Model {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "reconstructed" => Ok(Model::Reconstructed),
+            "as-printed" => Ok(Model::AsPrinted),
+            _ => Err(format!(
+                "unknown model {s:?} (expected \"reconstructed\" or \"as-printed\")"
+            )),
+        }
+    }
+}
+
+/// The four representative trajectories of Table V.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Case {
+    /// n_i = 3.0, Tv = 1 s, Um = 20°.
+    A,
+    /// n_i = 2.5, Tv = 1 s, Um = 26°.
+    B,
+    /// n_i = 1.5, Tv = 16 s, Um = 18°.
+    C,
+    /// n_i = 2.0, Tv = 1 s, Um = 12° (Um found by fitting; the OCR lost it).
+    D,
+}
+
+impl Case {
+    /// All four cases in table order.
+    pub const ALL: [Case; 4] = [Case::A, Case::B, Case::C, Case::D];
+
+    /// (n_i, Tv in s, Um in degrees) of the case.
+    pub fn inputs(self) -> (f64, f64, f64) {
+        match self {
+            Case::A => (3.0, 1.0, 20.0),
+            Case::B => (2.5, 1.0, 26.0),
+            Case::C => (1.5, 16.0, 18.0),
+            Case::D => (2.0, 1.0, 12.0),
+        }
+    }
+
+    /// The parameters of the case, every other constant at its Table III default.
+    pub fn params(self) -> Params {
+        let (n_i, tv, um_deg) = self.inputs();
+        Params::new(n_i, tv, um_deg)
+    }
+
+    /// The letter of the case.
+    pub fn letter(self) -> char {
+        match self {
+            Case::A => 'A',
+            Case::B => 'B',
+            Case::C => 'C',
+            Case::D => 'D',
+        }
+    }
+}
+
+impl fmt::Display for Case {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.letter())
+    }
+}
+
+impl FromStr for Case {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "A" | "a" => Ok(Case::A),
+            "B" | "b" => Ok(Case::B),
+            "C" | "c" => Ok(Case::C),
+            "D" | "d" => Ok(Case::D),
+            _ => Err(format!("unknown case {s:?} (expected A, B, C or D)")),
+        }
+    }
+}
+
+/// Everything a trajectory depends on. Build with [`Params::new`] or [`Case::params`] and
+/// override fields as needed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    /// Initial thrust-to-weight ratio n_i.
+    pub n_i: f64,
+    /// Vertical flight time Tv, s.
+    pub tv: f64,
+    /// Maximum programmed tilt angle Um, degrees.
+    pub um_deg: f64,
+    /// Sea-level density ρ0, slug/ft³ (Table III: .0023769).
+    pub rho0: f64,
+    /// Gravitational conversion factor g0, ft/s² (Table III: 32.17405).
+    pub g0: f64,
+    /// Gravity acting on the vehicle g_ave, ft/s² (Table III: 32.0).
+    pub g_ave: f64,
+    /// Planform to cross-section area ratio S/A (Table III: 11.0).
+    pub s_over_a: f64,
+    /// Initial weight per cross-section area W_i/A, lb/ft² (Table III: 3010).
+    pub wi_over_a: f64,
+    /// Tilt rate DU/DT, degrees per second (Table III: 2).
+    pub tilt_rate_deg: f64,
+    /// Specific impulse I_s, s (Table III: 300).
+    pub is: f64,
+    /// Burnout at this fraction of Tu (Chapter 3: 0.9, mass ratio 10).
+    pub burnout_fraction: f64,
+    /// Drag constant K of D/m = K·V²·R·C_D·Tu/(Tu − T). `None`: derived from ρ0, g0 and W_i/A
+    /// according to the model (see [`Params::drag_constant`]).
+    pub k: Option<f64>,
+    /// Vertical-flight step when Tv ≥ `vertical_long_from`, s (Chapter 5: 4).
+    pub h_vertical_long: f64,
+    /// Vertical-flight step otherwise, s (Chapter 5: 1).
+    pub h_vertical_short: f64,
+    /// Threshold on Tv for the long vertical step, s (Chapter 5: 4).
+    pub vertical_long_from: f64,
+    /// Tilt-phase step, s (Chapter 5: 1).
+    pub h_tilt: f64,
+    /// Gravity-turn step, s (Chapter 5: 4).
+    pub h_gravity: f64,
+    /// Degrees per radian as the program printed γ (57.295779: this is what makes vertical
+    /// flight print as 89.999999 in 8 digits).
+    pub deg_per_rad: f64,
+}
+
+impl Params {
+    /// The given run inputs with every constant at its Table III / Chapter 5 value.
+    pub fn new(n_i: f64, tv: f64, um_deg: f64) -> Params {
+        Params {
+            n_i,
+            tv,
+            um_deg,
+            rho0: 0.0023769,
+            g0: 32.17405,
+            g_ave: 32.0,
+            s_over_a: 11.0,
+            wi_over_a: 3010.0,
+            tilt_rate_deg: 2.0,
+            is: 300.0,
+            burnout_fraction: 0.9,
+            k: None,
+            h_vertical_long: 4.0,
+            h_vertical_short: 1.0,
+            vertical_long_from: 4.0,
+            h_tilt: 1.0,
+            h_gravity: 4.0,
+            deg_per_rad: 57.295779,
+        }
+    }
+
+    /// Fictitious burn-up time Tu = I_s / n_i, s.
+    pub fn tu(&self) -> f64 {
+        self.is / self.n_i
+    }
+
+    /// Burnout time Tb = 0.9·Tu, s.
+    pub fn tb(&self) -> f64 {
+        self.burnout_fraction * self.tu()
+    }
+
+    /// Exhaust velocity c = I_s·g0, ft/s.
+    pub fn c(&self) -> f64 {
+        self.is * self.g0
+    }
+
+    /// The drag constant K (1/ft): the override if set, else
+    /// - reconstructed: ½ × (ρ0·g0/(W_i/A) rounded to 3 significant digits) = 1.27e-5;
+    /// - as-printed: ½·ρ0·g0/(W_i/A) = 1.27034e-5 (equation (8) as written).
+    pub fn drag_constant(&self, model: Model) -> f64 {
+        if let Some(k) = self.k {
+            return k;
+        }
+        let full = self.rho0 * self.g0 / self.wi_over_a;
+        match model {
+            Model::Reconstructed => 0.5 * round_significant(full, 3),
+            Model::AsPrinted => 0.5 * full,
+        }
+    }
+
+    /// Step of the vertical-flight phase.
+    pub fn h_vertical(&self) -> f64 {
+        if self.tv >= self.vertical_long_from {
+            self.h_vertical_long
+        } else {
+            self.h_vertical_short
+        }
+    }
+}
+
+/// `x` rounded to `digits` significant decimal digits.
+pub fn round_significant(x: f64, digits: i32) -> f64 {
+    if x == 0.0 {
+        return 0.0;
+    }
+    let e = x.abs().log10().floor() as i32 + 1 - digits;
+    let scale = 10f64.powi(e);
+    (x / scale).round() * scale
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn drag_constant_per_model() {
+        let p = Case::A.params();
+        assert!((p.drag_constant(Model::Reconstructed) - 1.27e-5).abs() < 1e-15);
+        assert!((p.drag_constant(Model::AsPrinted) - 1.270342e-5).abs() < 1e-10);
+    }
+
+    #[test]
+    fn burnout_times_of_table_iii() {
+        let tb: Vec<f64> = Case::ALL.iter().map(|c| c.params().tb()).collect();
+        assert_eq!(tb, vec![90.0, 108.0, 180.0, 135.0]);
+        assert_eq!(Case::C.params().h_vertical(), 4.0);
+        assert_eq!(Case::A.params().h_vertical(), 1.0);
+    }
+
+    #[test]
+    fn names_round_trip() {
+        for m in [Model::Reconstructed, Model::AsPrinted] {
+            assert_eq!(m.name().parse::<Model>().unwrap(), m);
+        }
+        for c in Case::ALL {
+            assert_eq!(c.to_string().parse::<Case>().unwrap(), c);
+        }
+        assert!("E".parse::<Case>().is_err());
+    }
+}
