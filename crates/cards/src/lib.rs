@@ -1,1 +1,43 @@
-//! placeholder
+//! # cards — punched cards for the IBM 650 emulator
+//!
+//! Cards as 80 columns of 12-row punches ([`Card`]), SIMH deck files ([`Deck`]), the IBM 026
+//! keypunch code ([`code026`]) and the 650 two-digit character code ([`code650`]), what the 533
+//! read-punch delivers and punches under each control-panel wiring ([`wiring`]), the 407 print
+//! lines, SOAP-style 1-word load cards and the SIMH `CARDDECK` deck operations ([`ops`]).
+//!
+//! Specification: MACHINE.md §5 and SOAP.md §§2, 3, 12. No machine and no file I/O here: the
+//! caller reads and writes files, this crate takes bytes and returns values.
+
+pub mod card;
+pub mod code026;
+pub mod code650;
+pub mod deck;
+pub mod describe;
+pub mod ops;
+pub mod wiring;
+
+pub use card::Card;
+pub use code650::{char_to_code, code_to_char};
+pub use deck::{Deck, DeckError};
+pub use describe::describe_card;
+pub use ops::{join, load_card_for_word, split_5cd, split_count, split_pat};
+pub use wiring::{punch_card, read_card, ParseWiringError, PunchOut, ReadOut, Wiring};
+
+/// The value of digit `pos` (1..=10) of a word; an invalid bi-quinary code counts as 0 (cards
+/// and print lines only show digits).
+pub(crate) fn digit(w: &biquinary::Word, pos: u8) -> u8 {
+    w.digit(pos).value().unwrap_or(0)
+}
+
+/// Digits `hi..=lo` of a word as a number (invalid digits count as 0).
+pub(crate) fn field(w: &biquinary::Word, hi: u8, lo: u8) -> u64 {
+    (lo..=hi)
+        .rev()
+        .fold(0u64, |a, p| a * 10 + digit(w, p) as u64)
+}
+
+/// A word from a sign and a magnitude below 10^10 (larger values are reduced mod 10^10).
+pub(crate) fn word(negative: bool, m: u64) -> biquinary::Word {
+    biquinary::Word::from_magnitude(negative, m % biquinary::WORD_MODULUS)
+        .unwrap_or(biquinary::Word::ZERO)
+}

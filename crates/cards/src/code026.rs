@@ -1,0 +1,172 @@
+//! The IBM 026 keypunch "FORTRAN" character set as SIMH uses it for text deck files
+//! (MACHINE.md §5.1): ASCII byte ↔ 12-row column punch.
+//!
+//! Rows: 12 = 0x800, 11 = 0x400, 0 = 0x200, 1..9 = 0x100 >> (n-1). Lowercase letters get
+//! multi-zone punches (a = 12-0-1, j = 12-11-1, s = 11-0-2) that the 650 numeric decoders treat as
+//! blank. The codes for `" # : ; < > [ \ ] ^ _ \` { | } ~` are not used by any kit deck and
+//! cannot be checked against a reference; they are chosen so that each round-trips through a text
+//! file and none of them is a 650 character.
+
+/// Row bit of the 12 (Y, "high") punch.
+pub const ROW_12: u16 = 0x800;
+/// Row bit of the 11 (X, minus) punch.
+pub const ROW_11: u16 = 0x400;
+/// Row bit of the 0 punch.
+pub const ROW_0: u16 = 0x200;
+/// All the zone rows (12, 11, 0).
+pub const ZONES: u16 = ROW_12 | ROW_11 | ROW_0;
+
+/// The row bit of digit row `n` (0..=9); row 0 is a zone row too.
+pub const fn digit_row(n: u8) -> u16 {
+    if n == 0 {
+        ROW_0
+    } else {
+        0x100 >> (n - 1)
+    }
+}
+
+/// The punch of one special (non-alphanumeric) ASCII character, if it has one.
+fn special_punch(b: u8) -> Option<u16> {
+    let h = match b {
+        b' ' => 0x000,
+        b'!' => ROW_11 | ROW_0,
+        b'"' => 0x006,
+        b'#' => 0x282,
+        b'$' => 0x442,
+        b'%' => 0x222,
+        b'&' => ROW_12 | ROW_0,
+        b'\'' => 0x022,
+        b'(' => 0x222,
+        b')' => 0x822,
+        b'*' => 0x422,
+        b'+' => ROW_12,
+        b',' => 0x242,
+        b'-' => ROW_11,
+        b'.' => 0x842,
+        b'/' => 0x300,
+        b':' => 0x012,
+        b';' => 0x40A,
+        b'<' => 0x80A,
+        b'=' => 0x042,
+        b'>' => 0x00A,
+        b'?' => 0x882,
+        b'@' => 0x022,
+        b'[' => 0x812,
+        b'\\' => 0x20A,
+        b']' => 0x412,
+        b'^' => 0x406,
+        b'_' => 0x212,
+        b'`' => 0x806,
+        b'{' => 0x00C,
+        b'|' => 0x805,
+        b'}' => 0x405,
+        b'~' => 0x205,
+        _ => return None,
+    };
+    Some(h)
+}
+
+/// The 026 punch of an ASCII byte; `None` for control characters and bytes above 0x7E.
+pub fn ascii_to_hol(b: u8) -> Option<u16> {
+    match b {
+        b'0'..=b'9' => Some(digit_row(b - b'0')),
+        b'A'..=b'I' => Some(ROW_12 | digit_row(b - b'A' + 1)),
+        b'J'..=b'R' => Some(ROW_11 | digit_row(b - b'J' + 1)),
+        b'S'..=b'Z' => Some(ROW_0 | digit_row(b - b'S' + 2)),
+        b'a'..=b'i' => Some(ROW_12 | ROW_0 | digit_row(b - b'a' + 1)),
+        b'j'..=b'r' => Some(ROW_12 | ROW_11 | digit_row(b - b'j' + 1)),
+        b's'..=b'z' => Some(ROW_11 | ROW_0 | digit_row(b - b's' + 2)),
+        _ => special_punch(b),
+    }
+}
+
+/// Characters tried first when a punch has two characters (`(` before `%`, `'` before `@`).
+const PREFERRED: &[u8] = b"('";
+
+/// The character SIMH writes for a punched column; `None` when the punch has no character (the
+/// card is then written in `~raw` form).
+pub fn hol_to_ascii(hol: u16) -> Option<char> {
+    reverse_table()[(hol & 0xFFF) as usize].map(char::from)
+}
+
+fn reverse_table() -> &'static [Option<u8>; 4096] {
+    static TABLE: std::sync::OnceLock<[Option<u8>; 4096]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t = [None; 4096];
+        for b in PREFERRED.iter().copied().chain(b' '..=b'~') {
+            if let Some(h) = ascii_to_hol(b) {
+                t[h as usize].get_or_insert(b);
+            }
+        }
+        t
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn digits_and_letters() {
+        assert_eq!(ascii_to_hol(b'0'), Some(0x200));
+        assert_eq!(ascii_to_hol(b'1'), Some(0x100));
+        assert_eq!(ascii_to_hol(b'9'), Some(0x001));
+        assert_eq!(ascii_to_hol(b'A'), Some(0x900));
+        assert_eq!(ascii_to_hol(b'I'), Some(0x801));
+        assert_eq!(ascii_to_hol(b'J'), Some(0x500));
+        assert_eq!(ascii_to_hol(b'R'), Some(0x401));
+        assert_eq!(ascii_to_hol(b'S'), Some(0x280));
+        assert_eq!(ascii_to_hol(b'Z'), Some(0x201));
+        assert_eq!(ascii_to_hol(b'a'), Some(0xB00));
+        assert_eq!(ascii_to_hol(b'j'), Some(0xD00));
+        assert_eq!(ascii_to_hol(b's'), Some(0x680));
+    }
+
+    #[test]
+    fn specials_of_the_spec() {
+        let cases: &[(u8, u16)] = &[
+            (b'&', 0xA00),
+            (b'!', 0x600),
+            (b'+', 0x800),
+            (b'-', 0x400),
+            (b'?', 0x882),
+            (b'.', 0x842),
+            (b')', 0x822),
+            (b'$', 0x442),
+            (b'*', 0x422),
+            (b'/', 0x300),
+            (b',', 0x242),
+            (b'(', 0x222),
+            (b'%', 0x222),
+            (b'=', 0x042),
+            (b'\'', 0x022),
+            (b'@', 0x022),
+            (b' ', 0x000),
+        ];
+        for &(c, h) in cases {
+            assert_eq!(ascii_to_hol(c), Some(h), "{}", c as char);
+        }
+        assert_eq!(ascii_to_hol(b'\t'), None);
+        assert_eq!(ascii_to_hol(0x7F), None);
+    }
+
+    #[test]
+    fn every_printable_round_trips_except_aliases() {
+        for b in b' '..=b'~' {
+            let h = ascii_to_hol(b).unwrap();
+            let back = hol_to_ascii(h).unwrap() as u8;
+            match b {
+                b'%' => assert_eq!(back, b'('),
+                b'@' => assert_eq!(back, b'\''),
+                _ => assert_eq!(back, b, "{}", b as char),
+            }
+        }
+    }
+
+    #[test]
+    fn unpunchable_patterns_have_no_character() {
+        assert_eq!(hol_to_ascii(0xFFF), None);
+        assert_eq!(hol_to_ascii(0x003), None);
+        assert_eq!(hol_to_ascii(0x000), Some(' '));
+    }
+}
