@@ -1,8 +1,9 @@
 //! The atmosphere as the 1961 program used it: the approximation formulas of Table VI
 //! (Appendix A), density ratio R = ρ/ρ0 and speed of sound, as functions of altitude Y (ft).
 //!
-//! The density ratio jumps by about 12 % at 36,800 ft (the first two formulas do not meet);
-//! this is what the program computed, and moving the break point fits Table V much worse.
+//! The density ratio drops by about 11 % at 36,800 ft (the first two formulas do not meet);
+//! this is what the program computed, and moving the break point fits Table V much worse. It
+//! also drops 15 % at 120,000 ft and 1.7 % at 263,000 ft.
 //! The last density coefficient is 77 (the OCR shows no decimal point, and 77 makes the curve
 //! continuous near 262,000 ft).
 
@@ -86,14 +87,15 @@ mod tests {
         let below = r(36_799.999);
         let above = r(36_800.0);
         let jump = above / below - 1.0;
-        assert!((0.10..0.14).contains(&jump), "jump {jump}");
+        assert!((-0.12..-0.11).contains(&jump), "jump {jump}");
     }
 
     #[test]
-    fn density_nearly_continuous_elsewhere() {
-        for (y, tol) in [(120_000.0, 0.02), (263_000.0, 0.05)] {
+    fn density_steps_at_the_other_break_points() {
+        // as printed: 15 % down at 120,000 ft, 1.7 % down at 263,000 ft (77, not .77)
+        for (y, lo, hi) in [(120_000.0, -0.16, -0.15), (263_000.0, -0.02, -0.01)] {
             let rel = r(y) / r(y - 1e-3) - 1.0;
-            assert!(rel.abs() < tol, "at {y}: {rel}");
+            assert!((lo..hi).contains(&rel), "at {y}: {rel}");
         }
     }
 

@@ -346,11 +346,11 @@ mod tests {
 
         let bad = format!("{HEADER}\nA,3.0,1,20,17,,*,V,12x7,,,\n");
         let e = parse_table_v(&bad, "t").unwrap_err().to_string();
-        assert_eq!(e, "t:2:22: not a number: \"12x7\"");
+        assert_eq!(e, "t:2:20: not a number: \"12x7\"");
 
         let bad_flag = format!("{HEADER}\nA,3.0,1,20,17,,,V,1,guessed,,\n");
         let e = parse_table_v(&bad_flag, "t").unwrap_err().to_string();
-        assert!(e.starts_with("t:2:28: unknown flag"), "{e}");
+        assert!(e.starts_with("t:2:21: unknown flag"), "{e}");
 
         assert!(parse_table_v("A,1\n", "t").is_err());
         let short = format!("{HEADER}\nA,3.0\n");

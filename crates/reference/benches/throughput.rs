@@ -1,0 +1,37 @@
+//! Throughput of the native reference: trajectories per second, f64, reconstructed model,
+//! cycling through cases A–D. Prints the figure; `cargo bench -p reference`.
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use reference::{run, Case, Model, F64};
+
+fn main() {
+    let params: Vec<_> = Case::ALL.iter().map(|c| c.params()).collect();
+    // warm-up
+    for p in &params {
+        black_box(run::<F64>(p, Model::Reconstructed));
+    }
+    let budget = Duration::from_secs(2);
+    let start = Instant::now();
+    let mut n = 0u64;
+    let mut rows = 0usize;
+    while start.elapsed() < budget {
+        for p in &params {
+            let t = run::<F64>(black_box(p), Model::Reconstructed);
+            rows += black_box(t).rows.len();
+            n += 1;
+        }
+    }
+    let secs = start.elapsed().as_secs_f64();
+    let per_sec = n as f64 / secs;
+    println!(
+        "native f64 (reconstructed): {n} trajectories in {secs:.2} s = {per_sec:.0} trajectories/s \
+         ({:.1} µs each, {} rows per trajectory on average)",
+        1e6 / per_sec,
+        rows / n as usize
+    );
+    if per_sec < 10_000.0 {
+        println!("WARNING: below the 10,000 trajectories/s target");
+    }
+}

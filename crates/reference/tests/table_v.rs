@@ -1,0 +1,109 @@
+//! Acceptance of the native reference (f64, reconstructed) against the golden Table V: per case
+//! and quantity, the median relative error over the unflagged values is at most 2e-4 and the
+//! maximum at most 1e-3; the tilt-end star falls on the same T; the summary table is
+//! snapshotted.
+
+use reference::compare::summary_table;
+use reference::{compare_case, load_table_v, run, Case, CaseComparison, Model, Quantity, F64};
+
+const MEDIAN_LIMIT: f64 = 2e-4;
+const MAX_LIMIT: f64 = 1e-3;
+
+fn comparisons(model: Model) -> Vec<CaseComparison> {
+    let golden = load_table_v().expect("golden Table V loads");
+    Case::ALL
+        .iter()
+        .map(|&c| compare_case(c, &golden, &run::<F64>(&c.params(), model)))
+        .collect()
+}
+
+#[test]
+fn every_golden_t_has_a_model_row() {
+    for c in comparisons(Model::Reconstructed) {
+        for q in &c.quantities {
+            for p in q.points.iter().chain(&q.flagged) {
+                assert!(
+                    !p.model.is_nan(),
+                    "case {} T={} has no model row",
+                    c.case,
+                    p.t
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn reconstructed_f64_meets_the_thresholds() {
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for c in comparisons(Model::Reconstructed) {
+        for q in &c.quantities {
+            let (Some(med), Some(max)) = (q.median, q.max) else {
+                continue; // B's V is reconstructed everywhere: no unflagged value
+            };
+            checked += 1;
+            if med > MEDIAN_LIMIT || max > MAX_LIMIT {
+                failures.push(format!(
+                    "case {} {}: median {med:.2e}, max {max:.2e}",
+                    c.case, q.quantity
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+    // A, C, D have all five quantities with data; B has Y, gamma, E.
+    assert_eq!(checked, 3 * 5 + 3);
+}
+
+#[test]
+fn every_quantity_with_data_is_compared() {
+    for c in comparisons(Model::Reconstructed) {
+        let with_data: Vec<Quantity> = c
+            .quantities
+            .iter()
+            .filter(|q| !q.points.is_empty())
+            .map(|q| q.quantity)
+            .collect();
+        let expected: &[Quantity] = match c.case {
+            Case::B => &[Quantity::Y, Quantity::Gamma, Quantity::E],
+            _ => &Quantity::ALL,
+        };
+        assert_eq!(with_data, expected, "case {}", c.case);
+    }
+}
+
+#[test]
+fn tilt_ends_at_the_starred_row() {
+    let expected = [
+        (Case::A, 17.0),
+        (Case::B, 18.0),
+        (Case::C, 31.0),
+        (Case::D, 8.0),
+    ];
+    for (c, (case, t)) in comparisons(Model::Reconstructed).iter().zip(expected) {
+        assert_eq!(c.case, case);
+        assert_eq!(c.star_golden, Some(t), "golden star of {case}");
+        assert_eq!(c.star_model, Some(t), "model star of {case}");
+    }
+}
+
+#[test]
+fn as_printed_misses_by_percents() {
+    // The text alone (Table I, equation (8)) cannot reproduce Table V: V_D is off by tens of
+    // percent and V by several percent in every case.
+    for c in comparisons(Model::AsPrinted) {
+        let vd = c.quantity(Quantity::VD).and_then(|q| q.median);
+        if let Some(vd) = vd {
+            assert!(vd > 0.2, "case {} V_D median {vd}", c.case);
+        }
+        let y = c.quantity(Quantity::Y).and_then(|q| q.median).unwrap();
+        assert!(y > 0.01, "case {} Y median {y}", c.case);
+    }
+}
+
+#[test]
+fn summary_snapshot() {
+    let table = summary_table(&comparisons(Model::Reconstructed));
+    insta::assert_snapshot!("reconstructed_f64_vs_table_v", table);
+}
