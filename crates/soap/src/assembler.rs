@@ -1,0 +1,523 @@
+//! The SOAP II card loop and the assembly of one instruction (SOAP.md §7, §15): location, data
+//! address and instruction address, with SOAP's registers OPREG, ORBAL, ORXEQ and ORCEQ.
+
+use crate::avail::Tables;
+use crate::chars::{eight_words, is_load_card, split_cards, CardImage};
+use crate::fields::{class_of, classify, col, tag_value, x800_equivalent, AddrField, Class, SourceCard};
+use crate::optable::{decode_op, OpField, Timing, ILLEGAL_TIMING};
+use crate::output::{self, Assembled, Echo, Flags};
+use crate::symbols::{Origin, Regions, SymbolTable};
+use crate::{Assembly, CardKind, Diagnostic, Halt, HaltKind, ListingEntry, Options, Severity};
+
+/// SOAP's junk relocation deltas before any REL card (§1).
+pub const JUNK_DDIFF: i64 = 100000975;
+/// SOAP's junk relocation deltas before any REL card (§1).
+pub const JUNK_CDIFF: i64 = 100001264;
+
+/// A field after symbol and region lookup.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Resolved {
+    /// Blank field.
+    Blank,
+    /// A value (absolute, regional or defined symbol).
+    Value(i64),
+    /// A symbol met for the first time.
+    New(u64),
+    /// Undefined region or negative regional address.
+    Error,
+}
+
+/// The whole state of SOAP II between cards.
+pub(crate) struct Soap<'o> {
+    pub opts: &'o Options,
+    pub opreg: i64,
+    pub orbal: i64,
+    pub orxeq: i64,
+    pub orceq: i64,
+    pub w: u64,
+    pub ddiff: i64,
+    pub cdiff: i64,
+    pub rel_seen: bool,
+    pub tables: Tables,
+    pub symbols: SymbolTable,
+    pub regions: Regions,
+    pub heading: Option<u8>,
+    pub card_no: u32,
+    pub line: usize,
+    pub out: Assembly,
+}
+
+/// Which address field.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Which {
+    D,
+    I,
+}
+
+/// How address fields are read: type 0 (symbolic/regional/absolute) or type 2 (relocatable).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Mode {
+    Type0,
+    Type2,
+}
+
+/// Result of one address step.
+pub(crate) struct Step {
+    /// The value stored in the word (None = BLANK error).
+    value: Option<i64>,
+    /// The equivalent used as the next base.
+    equiv: i64,
+}
+
+impl<'o> Soap<'o> {
+    pub fn new(opts: &'o Options) -> Self {
+        Soap {
+            opts,
+            opreg: 0,
+            orbal: 0,
+            orxeq: 0,
+            orceq: 0,
+            w: 0,
+            ddiff: JUNK_DDIFF,
+            cdiff: JUNK_CDIFF,
+            rel_seen: false,
+            tables: Tables::default(),
+            symbols: SymbolTable::default(),
+            regions: Regions::default(),
+            heading: None,
+            card_no: 0,
+            line: 0,
+            out: Assembly::default(),
+        }
+    }
+
+    /// Re-initialisation at entry and by BOP (§7.1).
+    pub fn initialise(&mut self) {
+        self.card_no = 0;
+        self.heading = None;
+        self.symbols.clear();
+        self.tables.free_all();
+        self.regions.clear();
+    }
+
+    /// Runs SOAP over a whole source deck.
+    pub fn run(mut self, source: &str) -> Assembly {
+        self.initialise();
+        for image in split_cards(source) {
+            self.line = image.line;
+            if let Err(h) = self.card(&image) {
+                self.diag(Severity::Error, h.column, h.kind.message());
+                self.out.halt = Some(h);
+                break;
+            }
+        }
+        self.finish()
+    }
+
+    fn finish(mut self) -> Assembly {
+        for s in self.symbols.symbols() {
+            if !s.located && matches!(s.origin, Origin::Optimum) {
+                self.out.diagnostics.push(Diagnostic {
+                    severity: Severity::Note,
+                    file: self.opts.file_name.clone(),
+                    line: s.line,
+                    card: s.card,
+                    column: 0,
+                    message: format!(
+                        "symbol {} is never located: word {:04} is reserved but nothing is loaded there",
+                        s.name.trim_end(),
+                        s.value
+                    ),
+                });
+            }
+        }
+        self.out.symbols = self.symbols.symbols().cloned().collect();
+        self.out.regions = self.regions.defined();
+        self.out
+    }
+
+    /// Records a diagnostic for the current card.
+    pub fn diag(&mut self, severity: Severity, column: usize, message: String) {
+        self.out.diagnostics.push(Diagnostic {
+            severity,
+            file: self.opts.file_name.clone(),
+            line: self.line,
+            card: self.card_no,
+            column,
+            message,
+        });
+    }
+
+    /// A halt of SOAP at the current card.
+    pub fn halt(&self, kind: HaltKind, column: usize) -> Halt {
+        Halt {
+            kind,
+            card: self.card_no,
+            line: self.line,
+            column,
+        }
+    }
+
+    /// Processes one card.
+    fn card(&mut self, image: &CardImage) -> Result<(), Halt> {
+        if is_load_card(image) {
+            self.load_availability(image);
+            return Ok(());
+        }
+        self.card_no = (self.card_no + 1) % 10000;
+        let card = SourceCard::parse(image);
+        match card.card_type {
+            0 => self.type0(&card),
+            1 => {
+                let echo = Echo::of(&card, false);
+                self.emit_non_generating(&card, echo.print_comment(), CardKind::Comment);
+                Ok(())
+            }
+            2 => self.type2(&card),
+            t => Err(self.halt(HaltKind::BadCardType(t), col::TYPE)),
+        }
+    }
+
+    /// An availability (load) card read back (§11).
+    fn load_availability(&mut self, image: &CardImage) {
+        let words = eight_words(image);
+        let p = ((words[0].0 / 10_000) % 10_000) as usize;
+        let upper: Vec<char> = image
+            .raw
+            .iter()
+            .filter(|b| matches!(b, b'A'..=b'I' | b'?' | b'&'))
+            .map(|&b| b as char)
+            .take(1)
+            .collect();
+        let is_pat = image.raw.iter().skip(9).step_by(10).all(|b| matches!(b, b'?' | b'A'..=b'I'));
+        if !is_pat {
+            self.diag(
+                Severity::Warning,
+                1,
+                format!(
+                    "line {} contains a 12-punch ({}) and is read as an availability card: SOAP II neither assembles nor lists it (use lower case)",
+                    image.line,
+                    upper.first().copied().unwrap_or('+')
+                ),
+            );
+        }
+        if p > 49 || words.iter().skip(1).step_by(2).any(|w| w.1) {
+            self.diag(
+                Severity::Warning,
+                3,
+                "availability card with position > 49 or a negative word: SOAP II misbehaves (unsupported)".into(),
+            );
+        }
+        for g in 0..4 {
+            self.tables.set_word(4 * p + g, words[2 * g + 1].0);
+        }
+    }
+
+    /// A type-0 card: pseudo-op or instruction.
+    fn type0(&mut self, card: &SourceCard) -> Result<(), Halt> {
+        match decode_op(&card.op) {
+            OpField::Pseudo(p) => self.pseudo(card, p),
+            OpField::Machine(code) => {
+                self.w = u64::from(code) * 100_000_000;
+                let t = self.timing_of(code)?;
+                self.instruction(card, t, Flags::default())
+            }
+            OpField::Illegal => {
+                let t = Timing::decode(ILLEGAL_TIMING).expect("valid timing word");
+                self.diag_bad_op(card);
+                let flags = Flags {
+                    blank_op: true,
+                    ..Flags::default()
+                };
+                self.instruction(card, t, flags)
+            }
+            OpField::Garbage => Err(self.halt(HaltKind::GarbageOp, col::OP)),
+        }
+    }
+
+    fn diag_bad_op(&mut self, card: &SourceCard) {
+        let op = String::from_utf8_lossy(&card.op).into_owned();
+        let msg = if card.op == *b"   " {
+            "blank operation code (BLANK OP)".to_string()
+        } else {
+            format!("unknown operation code '{}' (BLANK OP)", op.trim())
+        };
+        self.diag(Severity::Error, col::OP, msg);
+    }
+
+    /// The decoded timing word of an op (SOAP's table may have been damaged, §8.4).
+    pub fn timing_of(&self, code: u8) -> Result<Timing, Halt> {
+        Timing::decode(self.tables.timing(code))
+            .ok_or_else(|| self.halt(HaltKind::TimingDamaged(code), col::OP))
+    }
+
+    /// Resolves an L, D or I field of a type-0 card.
+    pub fn resolve(&mut self, field: &[u8; 5], column: usize) -> Result<Resolved, Halt> {
+        match classify(field, self.heading) {
+            AddrField::Blank => Ok(Resolved::Blank),
+            AddrField::Absolute(v) => Ok(Resolved::Value(v)),
+            AddrField::Regional { letter, n } => Ok(self.regional(letter, n, column)),
+            AddrField::Symbol(w) => match self.symbols.get(w) {
+                Some(v) => Ok(Resolved::Value(v)),
+                None if self.symbols.is_full() => {
+                    Err(self.halt(HaltKind::SymbolTableFull, column))
+                }
+                None => Ok(Resolved::New(w)),
+            },
+        }
+    }
+
+    /// A regional address: origin + n − 1 (error if undefined or negative).
+    pub fn regional(&mut self, letter: u8, n: i64, column: usize) -> Resolved {
+        match self.regions.origin(letter) {
+            None => {
+                self.diag(
+                    Severity::Error,
+                    column,
+                    format!("region {} is not defined by REG", letter as char),
+                );
+                Resolved::Error
+            }
+            Some(o) if o + n - 1 < 0 => {
+                self.diag(
+                    Severity::Error,
+                    column,
+                    format!("regional address {}{n:04} is negative", letter as char),
+                );
+                Resolved::Error
+            }
+            Some(o) => Resolved::Value((o + n - 1).rem_euclid(10000)),
+        }
+    }
+
+    /// The search from position `p`, halting SOAP when the drum is packed.
+    pub fn search(&mut self, p: i64, column: usize) -> Result<i64, Halt> {
+        self.tables
+            .find_and_reserve(p)
+            .ok_or_else(|| self.halt(HaltKind::DrumPacked, column))
+    }
+
+    fn define(&mut self, w: u64, v: i64, origin: Origin) {
+        self.symbols.define(w, v, origin, self.card_no, self.line);
+    }
+
+    /// The location step (§7.3); returns (location, BLANK L, 800X).
+    pub(crate) fn location_of(&mut self, card: &SourceCard) -> Result<(i64, bool, bool), Halt> {
+        let r = self.resolve(&card.l, col::L)?;
+        let v = match r {
+            Resolved::Blank => return Ok((self.opreg, false, false)),
+            Resolved::Error => return Ok((0, true, false)),
+            Resolved::New(w) => {
+                let a = self.search(0, col::L)?;
+                self.define(w, a, Origin::Location);
+                self.opreg = a;
+                return Ok((a, false, false));
+            }
+            Resolved::Value(v) => v,
+        };
+        if let AddrField::Symbol(w) = classify(&card.l, self.heading) {
+            self.symbols.mark_located(w);
+        }
+        match class_of(v) {
+            Class::Drum => {
+                self.opreg = v;
+                Ok((v, false, false))
+            }
+            Class::X800 => {
+                self.opreg = self.orxeq;
+                Ok((v, false, true))
+            }
+            Class::Core => {
+                self.opreg = self.orceq;
+                Ok((v, false, false))
+            }
+            Class::Other => {
+                self.diag(
+                    Severity::Error,
+                    col::L,
+                    format!("location {v:04} is not a drum, 800X or core address (BLANK L)"),
+                );
+                Ok((0, true, false))
+            }
+        }
+    }
+
+    /// The data-address step (§7.4) for a resolved D.
+    pub(crate) fn data_step(
+        &mut self,
+        r: Resolved,
+        tag: i64,
+        p_d: i64,
+    ) -> Result<Step, Halt> {
+        Ok(match r {
+            Resolved::Blank => {
+                let a = self.search(p_d, col::D)?;
+                self.orbal = a;
+                Step { value: Some(a), equiv: a }
+            }
+            Resolved::New(w) => {
+                let a = self.search(p_d, col::D)?;
+                self.define(w, a, Origin::Optimum);
+                Step { value: Some(a), equiv: a }
+            }
+            Resolved::Error => Step { value: None, equiv: 0 },
+            Resolved::Value(v) => match class_of(v) {
+                Class::Drum => {
+                    let d = (v + 2000 * tag).rem_euclid(10000);
+                    self.orbal = d;
+                    Step { value: Some(d), equiv: d }
+                }
+                Class::X800 => {
+                    self.orxeq = x800_equivalent(v, p_d);
+                    Step { value: Some(v), equiv: self.orxeq }
+                }
+                Class::Core => {
+                    self.orceq = p_d;
+                    Step {
+                        value: Some((v + 200 * tag).rem_euclid(10000)),
+                        equiv: p_d,
+                    }
+                }
+                Class::Other => Step { value: Some(v), equiv: v },
+            },
+        })
+    }
+
+    /// The instruction-address step (§7.5) for a resolved I; `d_blank`: the D field was blank.
+    pub(crate) fn instr_step(
+        &mut self,
+        r: Resolved,
+        tag: i64,
+        p_i: i64,
+        d_blank: bool,
+    ) -> Result<Option<i64>, Halt> {
+        Ok(match r {
+            Resolved::Blank if d_blank => Some(self.orbal),
+            Resolved::Blank => {
+                let a = self.search(p_i, col::I)?;
+                self.orbal = a;
+                Some(a)
+            }
+            Resolved::New(w) => {
+                let a = self.search(p_i, col::I)?;
+                self.define(w, a, Origin::Optimum);
+                Some(a)
+            }
+            Resolved::Error => None,
+            Resolved::Value(v) => Some(match class_of(v) {
+                Class::Drum => (v + 2000 * tag).rem_euclid(10000),
+                Class::X800 => {
+                    self.orxeq = x800_equivalent(v, p_i);
+                    v
+                }
+                Class::Core => {
+                    self.orceq = p_i;
+                    (v + 200 * tag).rem_euclid(10000)
+                }
+                Class::Other => v,
+            }),
+        })
+    }
+
+    /// Resolves the D or I field of a card, with its tag value (tags apply to values only).
+    fn field(&mut self, card: &SourceCard, which: Which, mode: Mode) -> Result<(Resolved, i64), Halt> {
+        let (f, tag, column) = match which {
+            Which::D => (&card.d, card.d_tag, col::D),
+            Which::I => (&card.i, card.i_tag, col::I),
+        };
+        let r = match mode {
+            Mode::Type0 => self.resolve(f, column)?,
+            Mode::Type2 => self.resolve_relocatable(f, column)?,
+        };
+        let t = if matches!(r, Resolved::Value(_)) { tag_value(tag) } else { 0 };
+        Ok((r, t))
+    }
+
+    /// D and I steps shared by type-0 and type-2 cards; returns (P_D, P_I).
+    pub(crate) fn address_steps(
+        &mut self,
+        card: &SourceCard,
+        t: &Timing,
+        mode: Mode,
+        flags: &mut Flags,
+    ) -> Result<(i64, i64), Halt> {
+        let base_l = self.opreg;
+        let p_d = (base_l + t.d_delta(base_l)).rem_euclid(50);
+        let (d, d_tag) = self.field(card, Which::D, mode)?;
+        let step = self.data_step(d, d_tag, p_d)?;
+        match step.value {
+            Some(v) => {
+                self.w = self.w / 100_000_000 * 100_000_000 + (v as u64) * 10_000 + self.w % 10_000;
+                if t.d_based {
+                    self.opreg = step.equiv;
+                }
+            }
+            None => flags.blank_d = true,
+        }
+        // The I field is resolved after the D step: a new D symbol may also be the I symbol.
+        let (i, i_tag) = self.field(card, Which::I, mode)?;
+        let base = self.opreg;
+        let stored_d = ((self.w / 10_000) % 10_000) as i64;
+        let p_i = (base + t.i_delta(base, stored_d)).rem_euclid(50);
+        match self.instr_step(i, i_tag, p_i, d == Resolved::Blank)? {
+            Some(v) => {
+                self.w = self.w / 10_000 * 10_000 + v as u64;
+                self.opreg = self.orbal;
+            }
+            None => flags.blank_i = true,
+        }
+        Ok((p_d, p_i))
+    }
+
+    /// Assembles a type-0 instruction (or constant) card.
+    fn instruction(&mut self, card: &SourceCard, t: Timing, mut flags: Flags) -> Result<(), Halt> {
+        let (loc, blank_l, x800) = self.location_of(card)?;
+        flags.blank_l = blank_l;
+        let optimum = self.address_steps(card, &t, Mode::Type0, &mut flags)?;
+        self.report_blank_fields(&flags);
+        let echo = Echo::of(card, false);
+        self.emit_generating(card, &echo, loc, x800, flags, Some(optimum), CardKind::Instruction);
+        Ok(())
+    }
+
+    pub(crate) fn report_blank_fields(&mut self, flags: &Flags) {
+        if flags.blank_l {
+            self.diag(Severity::Error, col::L, "location could not be assigned (BLANK L); the word is punched for 0000".into());
+        }
+        if flags.blank_d {
+            self.diag(Severity::Error, col::D, "data address could not be assigned (BLANK D)".into());
+        }
+        if flags.blank_i {
+            self.diag(Severity::Error, col::I, "instruction address could not be assigned (BLANK I)".into());
+        }
+    }
+
+    /// Punches and prints a generating card and records it in the listing.
+    #[allow(clippy::too_many_arguments)]
+    pub fn emit_generating(
+        &mut self,
+        card: &SourceCard,
+        echo: &Echo,
+        loc: i64,
+        x800: bool,
+        flags: Flags,
+        optimum: Option<(i64, i64)>,
+        kind: CardKind,
+    ) {
+        let loc = if flags.blank_l { 0 } else { loc };
+        let word = self.w;
+        self.out.deck.push(output::punch_generating(self.card_no, loc, word, x800, echo));
+        self.out.print.push(output::print_generating(echo, &Assembled { loc, word, flags }));
+        let entry = ListingEntry::generating(self, card, loc, word, flags, optimum, kind);
+        self.out.listing.push(entry);
+    }
+
+    /// Punches and prints a non-generating card.
+    pub fn emit_non_generating(&mut self, card: &SourceCard, print: String, kind: CardKind) {
+        let echo = Echo::of(card, false);
+        self.out.deck.push(output::punch_non_generating(self.card_no, &echo));
+        self.out.print.push(print);
+        let entry = ListingEntry::non_generating(self, card, kind);
+        self.out.listing.push(entry);
+    }
+}

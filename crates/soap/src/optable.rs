@@ -1,0 +1,403 @@
+//! SOAP II's symbolic-operation table and its "optimizing table" of timing words (SOAP.md §6, §8.1).
+//!
+//! A timing word is `D10 D9 | I8 I7 I6 I5 | 0 X S B`: D delta for an even/odd base, I delta for an
+//! even/odd base, X = 8 marks an index-register op (with S = 9) or SRD (with S = 8), S = 8 marks a
+//! shift, B = 9 means D-based (the base becomes the D equivalent) and 8 means L-based.
+
+/// A pseudo-operation of SOAP II (§9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Pseudo {
+    /// ALF: alphabetic constant.
+    Alf,
+    /// BLA: block availability.
+    Bla,
+    /// BLR: block reservation.
+    Blr,
+    /// BOP: begin program (re-initialise).
+    Bop,
+    /// EQU: equivalence.
+    Equ,
+    /// HED: heading.
+    Hed,
+    /// PAT: punch availability table.
+    Pat,
+    /// RBR: relocatable block reservation.
+    Rbr,
+    /// REG: region.
+    Reg,
+    /// REL: relocation deltas.
+    Rel,
+    /// REQ: relocatable equivalence.
+    Req,
+    /// SYN: synonym.
+    Syn,
+}
+
+/// Mnemonics of the machine operations, in table order (several mnemonics may share a code; the
+/// first one listed for a code is the one used when disassembling).
+pub const MNEMONICS: &[(&str, u8)] = &[
+    ("NOP", 0),
+    ("HLT", 1),
+    ("UFA", 2),
+    ("RTC", 3),
+    ("RTN", 4),
+    ("RTA", 5),
+    ("WTN", 6),
+    ("WTA", 7),
+    ("LIB", 8),
+    ("LDI", 9),
+    ("AUP", 10),
+    ("SUP", 11),
+    ("DIV", 14),
+    ("ALO", 15),
+    ("SLO", 16),
+    ("AML", 17),
+    ("SML", 18),
+    ("MPY", 19),
+    ("STL", 20),
+    ("STU", 21),
+    ("SDA", 22),
+    ("SIA", 23),
+    ("STD", 24),
+    ("NTS", 25),
+    ("BIN", 26),
+    ("SET", 27),
+    ("SIB", 28),
+    ("STI", 29),
+    ("SRT", 30),
+    ("SRD", 31),
+    ("FAD", 32),
+    ("FSB", 33),
+    ("FDV", 34),
+    ("SLT", 35),
+    ("SCT", 36),
+    ("FAM", 37),
+    ("FSM", 38),
+    ("FMP", 39),
+    ("NZA", 40),
+    ("BMA", 41),
+    ("NZB", 42),
+    ("BMB", 43),
+    ("NZU", 44),
+    ("NZE", 45),
+    ("BMI", 46),
+    ("BOV", 47),
+    ("NZC", 48),
+    ("BMC", 49),
+    ("AXA", 50),
+    ("SXA", 51),
+    ("AXB", 52),
+    ("SXB", 53),
+    ("NEF", 54),
+    ("RWD", 55),
+    ("WTM", 56),
+    ("BST", 57),
+    ("AXC", 58),
+    ("SXC", 59),
+    ("RAU", 60),
+    ("RSU", 61),
+    ("DVR", 64),
+    ("RAL", 65),
+    ("RSL", 66),
+    ("RAM", 67),
+    ("RSM", 68),
+    ("LDD", 69),
+    ("RCD", 70),
+    ("RD1", 70),
+    ("PCH", 71),
+    ("WR1", 71),
+    ("RC1", 72),
+    ("RD2", 73),
+    ("WR2", 74),
+    ("RC2", 75),
+    ("RD3", 76),
+    ("WR3", 77),
+    ("RC3", 78),
+    ("RPY", 79),
+    ("RAA", 80),
+    ("RSA", 81),
+    ("RAB", 82),
+    ("RSB", 83),
+    ("TLU", 84),
+    ("SDS", 85),
+    ("RDS", 86),
+    ("WDS", 87),
+    ("RAC", 88),
+    ("RSC", 89),
+    ("BDO", 90),
+    ("BD1", 91),
+    ("BD2", 92),
+    ("BD3", 93),
+    ("BD4", 94),
+    ("BD5", 95),
+    ("BD6", 96),
+    ("BD7", 97),
+    ("BD8", 98),
+    ("BD9", 99),
+];
+
+/// Pseudo-op mnemonics.
+const PSEUDOS: &[(&str, Pseudo)] = &[
+    ("ALF", Pseudo::Alf),
+    ("BLA", Pseudo::Bla),
+    ("BLR", Pseudo::Blr),
+    ("BOP", Pseudo::Bop),
+    ("EQU", Pseudo::Equ),
+    ("HED", Pseudo::Hed),
+    ("PAT", Pseudo::Pat),
+    ("RBR", Pseudo::Rbr),
+    ("REG", Pseudo::Reg),
+    ("REL", Pseudo::Rel),
+    ("REQ", Pseudo::Req),
+    ("SYN", Pseudo::Syn),
+];
+
+/// What a 3-character op field means.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OpField {
+    /// A machine operation code.
+    Machine(u8),
+    /// A pseudo-operation.
+    Pseudo(Pseudo),
+    /// Blank or unknown: the BLANK OP error.
+    Illegal,
+    /// A numeric op with non-digits: SOAP computes a garbage code (unsupported).
+    Garbage,
+}
+
+/// Decodes the (normalised, upper-case) op field of columns 48–50 (§6.1).
+pub fn decode_op(op: &[u8; 3]) -> OpField {
+    if op == b"   " {
+        return OpField::Illegal;
+    }
+    if op[0] == b' ' {
+        return match (op[1], op[2]) {
+            (a @ b'0'..=b'9', b @ b'0'..=b'9') => OpField::Machine((a - b'0') * 10 + (b - b'0')),
+            (a @ b'0'..=b'9', b' ') => OpField::Machine((a - b'0') * 10),
+            _ => OpField::Garbage,
+        };
+    }
+    if let Some(&(_, code)) = MNEMONICS.iter().find(|(m, _)| m.as_bytes() == op) {
+        return OpField::Machine(code);
+    }
+    if let Some(&(_, p)) = PSEUDOS.iter().find(|(m, _)| m.as_bytes() == op) {
+        return OpField::Pseudo(p);
+    }
+    OpField::Illegal
+}
+
+/// The mnemonic SOAP's table gives for an op code, if any.
+pub fn mnemonic(code: u8) -> Option<&'static str> {
+    MNEMONICS.iter().find(|(_, c)| *c == code).map(|(m, _)| *m)
+}
+
+/// The timing word used for an illegal (BLANK OP) operation.
+pub const ILLEGAL_TIMING: u64 = 5505050999;
+
+/// The timing word of each op code 00–99 (drum 0800–0899 of SOAP II), §8.1.
+pub fn timing_word(code: u8) -> u64 {
+    match code {
+        0 | 1 => 404_0998,
+        2 => 33_2322_0999,
+        3..=7 | 55..=57 => 505_0998,
+        8 | 28 => 33_1212_0999,
+        9 | 29 => 33_0202_0999,
+        10 | 11 | 15..=18 | 60 | 61 | 65..=68 => 33_0504_0999,
+        12 | 13 | 62 | 63 => 99_9999_9999,
+        14 | 64 => 33_1110_0999,
+        19 => 33_2120_0999,
+        20 => 54_0303_0999,
+        21 => 45_0303_0999,
+        22 | 23 => 34_0303_0999,
+        24 | 69 => 33_0303_0999,
+        25 | 54 | 90 | 99 => 44_0505_0998,
+        26 | 27 => 505_0998,
+        30 | 35 | 36 => 988,
+        31 => 888,
+        32 | 33 | 37 | 38 => 33_2726_0999,
+        34 | 39 => 33_0000_0999,
+        40..=43 | 46 | 48 | 49 => 33_0404_0998,
+        44 => 34_0405_0998,
+        45 => 43_0504_0998,
+        47 | 91..=98 => 33_0505_0998,
+        50..=53 | 58 | 59 | 80..=83 | 88 | 89 => 898,
+        70..=78 => 999,
+        79 => 505_0999,
+        84 => 33_0506_0999,
+        85..=87 => 606_0998,
+        _ => 99_9999_9999,
+    }
+}
+
+/// Digit `n` (10 = leftmost … 1 = units) of a 10-digit word.
+pub fn digit(w: u64, n: u32) -> u64 {
+    (w / 10u64.pow(n - 1)) % 10
+}
+
+/// The kind of I-delta rule a timing word selects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IRule {
+    /// I delta from digits 8–7 / 6–5.
+    Table,
+    /// Shift table, SRT/SLT/SCT column.
+    Shift,
+    /// Shift table, SRD column.
+    ShiftSrd,
+    /// Index-register table.
+    Index,
+}
+
+/// A decoded timing word.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Timing {
+    /// The raw word.
+    pub word: u64,
+    /// True for D-based ops (B = 9), false for L-based (B = 8).
+    pub d_based: bool,
+    /// Which I-delta rule applies.
+    pub rule: IRule,
+}
+
+impl Timing {
+    /// Decodes a timing word; `None` if its control digits are neither 8 nor 9 (SOAP II would
+    /// then branch into unrelated code: "Opcode Execution Error" on SIMH).
+    pub fn decode(word: u64) -> Option<Timing> {
+        let (x, s, b) = (digit(word, 3), digit(word, 2), digit(word, 1));
+        let d_based = match b {
+            9 => true,
+            8 => false,
+            _ => return None,
+        };
+        let rule = match (s, x) {
+            (9, 9) => IRule::Table,
+            (9, 8) => IRule::Index,
+            (8, 9) => IRule::Shift,
+            (8, 8) => IRule::ShiftSrd,
+            _ => return None,
+        };
+        Some(Timing {
+            word,
+            d_based,
+            rule,
+        })
+    }
+
+    /// The D delta for a base of the given parity.
+    pub fn d_delta(&self, base: i64) -> i64 {
+        let n = if base.rem_euclid(2) == 0 { 10 } else { 9 };
+        digit(self.word, n) as i64
+    }
+
+    /// The I delta for a base of the given parity and the D address stored in the word.
+    pub fn i_delta(&self, base: i64, stored_d: i64) -> i64 {
+        let odd = base.rem_euclid(2) == 1;
+        match self.rule {
+            IRule::Table => {
+                let (hi, lo) = if odd { (6, 5) } else { (8, 7) };
+                (digit(self.word, hi) * 10 + digit(self.word, lo)) as i64
+            }
+            IRule::Shift | IRule::ShiftSrd => shift_delta(stored_d, odd, self.rule == IRule::ShiftSrd),
+            IRule::Index => index_delta(stored_d, odd),
+        }
+    }
+}
+
+/// Shift table (§8.1.1), by the units digit of the D address.
+fn shift_delta(d: i64, odd: bool, srd: bool) -> i64 {
+    let u = d.rem_euclid(10);
+    let even = if srd {
+        if u == 0 {
+            25
+        } else {
+            5 + 2 * u
+        }
+    } else {
+        match u {
+            0 => 23,
+            1 => 7,
+            _ => 3 + 2 * u,
+        }
+    };
+    if odd {
+        even - 1
+    } else {
+        even
+    }
+}
+
+/// Index-register table (§8.1.2), by the value of the D address.
+fn index_delta(d: i64, odd: bool) -> i64 {
+    match d {
+        0..=1999 => 6,
+        2000..=7999 => 7,
+        8000 => 8,
+        8001 => 6,
+        8002 => {
+            if odd {
+                8
+            } else {
+                9
+            }
+        }
+        8003 => {
+            if odd {
+                9
+            } else {
+                8
+            }
+        }
+        8004..=9059 => 8,
+        _ => 9,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_has_110_entries() {
+        assert_eq!(MNEMONICS.len() + PSEUDOS.len(), 110);
+    }
+
+    #[test]
+    fn decode_numeric_and_symbolic() {
+        assert_eq!(decode_op(b" 69"), OpField::Machine(69));
+        assert_eq!(decode_op(b" 1 "), OpField::Machine(10));
+        assert_eq!(decode_op(b" 5 "), OpField::Machine(50));
+        assert_eq!(decode_op(b"RAU"), OpField::Machine(60));
+        assert_eq!(decode_op(b"BDO"), OpField::Machine(90));
+        assert_eq!(decode_op(b"WR1"), OpField::Machine(71));
+        assert_eq!(decode_op(b"XYZ"), OpField::Illegal);
+        assert_eq!(decode_op(b"   "), OpField::Illegal);
+        assert_eq!(decode_op(b" RA"), OpField::Garbage);
+        assert_eq!(decode_op(b"EQU"), OpField::Pseudo(Pseudo::Equ));
+    }
+
+    #[test]
+    fn deltas() {
+        let rau = Timing::decode(timing_word(60)).unwrap();
+        assert!(rau.d_based);
+        assert_eq!(rau.d_delta(4), 3);
+        assert_eq!(rau.i_delta(7, 0), 4);
+        assert_eq!(rau.i_delta(6, 0), 5);
+        let stl = Timing::decode(timing_word(20)).unwrap();
+        assert_eq!(stl.d_delta(1), 4);
+        assert_eq!(stl.d_delta(2), 5);
+        let srt = Timing::decode(timing_word(30)).unwrap();
+        assert_eq!(srt.rule, IRule::Shift);
+        assert_eq!(srt.i_delta(21, 0), 22);
+        assert_eq!(srt.i_delta(49, 4), 10);
+        let srd = Timing::decode(timing_word(31)).unwrap();
+        assert_eq!(srd.rule, IRule::ShiftSrd);
+        assert_eq!(srd.i_delta(29, 0), 24);
+        assert_eq!(srd.i_delta(0, 9), 23);
+        let raa = Timing::decode(timing_word(80)).unwrap();
+        assert_eq!(raa.rule, IRule::Index);
+        assert!(!raa.d_based);
+        assert_eq!(raa.i_delta(0, 8002), 9);
+        assert_eq!(raa.i_delta(1, 8003), 9);
+        assert_eq!(raa.i_delta(1, 9999), 9);
+        assert!(Timing::decode(33_0504_0990).is_none());
+    }
+}
