@@ -11,6 +11,10 @@
 //!   `Err(InvalidDigit)` before changing anything.
 //! * Results that are zero get the + sign, except the documented −0 cases (MACHINE.md §2.1–2.4).
 
+use crate::adder::{
+    add10, all_valid10, first_invalid10, increment10, is_zero10, nines10, sub10, tens10, Digits,
+    ZEROS,
+};
 use crate::{Digit, InvalidDigit, Word};
 
 /// The 20-digit accumulator.
@@ -42,6 +46,9 @@ pub struct MulOutcome {
     /// Number of additions of the multiplicand (the sum of the multiplier's digits, or fewer if
     /// the loop stopped at an overflow).
     pub additions: u32,
+    /// SIMH's special case "upper 0, lower +1, operand −0": the result is −0 and no time is
+    /// charged (S = 0, as for the add −0 shortcut). Added by the core; not in the first contract.
+    pub minus_zero_shortcut: bool,
 }
 
 /// What a divide did.
@@ -89,13 +96,15 @@ impl Accumulator {
     }
 
     /// The upper half with the common sign (a zero half of a non-zero accumulator reads +0).
+    #[inline]
     pub fn upper(&self) -> Word {
-        todo!("core helper")
+        self.half_word(&self.upper, &self.lower)
     }
 
     /// The lower half with the common sign (a zero half of a non-zero accumulator reads +0).
+    #[inline]
     pub fn lower(&self) -> Word {
-        todo!("core helper")
+        self.half_word(&self.lower, &self.upper)
     }
 
     /// True for a minus sign (including −0).
@@ -104,69 +113,202 @@ impl Accumulator {
     }
 
     /// True when all 20 digits are zero (either sign).
+    #[inline]
     pub fn is_zero(&self) -> bool {
-        todo!("core helper")
+        is_zero10(&self.upper) && is_zero10(&self.lower)
     }
 
     /// True when the upper half is zero.
+    #[inline]
     pub fn upper_is_zero(&self) -> bool {
-        todo!("core helper")
+        is_zero10(&self.upper)
     }
 
     /// Validity-check all 20 digits (positions 1..=20; 11..=20 are the upper half).
+    #[inline]
     pub fn check(&self) -> Result<(), InvalidDigit> {
-        todo!("core helper")
+        if all_valid10(&self.upper) && all_valid10(&self.lower) {
+            return Ok(());
+        }
+        Err(self.invalid_position())
     }
 
     /// Reset-add: accumulator := operand in the upper (RAU/RSU) or lower (RAL/RSL/RAM/RSM) half,
     /// the other half 0. A zero result is +0.
-    pub fn reset_add(&mut self, _operand: Word, _into_upper: bool) -> Result<(), InvalidDigit> {
-        todo!("core helper")
+    #[inline]
+    pub fn reset_add(&mut self, operand: Word, into_upper: bool) -> Result<(), InvalidDigit> {
+        check_operand(&operand)?;
+        self.check()?;
+        let d = *operand.digits();
+        (self.upper, self.lower) = if into_upper { (d, ZEROS) } else { (ZEROS, d) };
+        self.negative = operand.is_negative() && !is_zero10(&d);
+        Ok(())
     }
 
     /// Add `operand` × 10^10 (`into_upper`) or `operand` to the 20-digit accumulator (AU/SU/AL/SL/
     /// AML/SML after the machine has negated/abs'd the operand).
-    pub fn add(&mut self, _operand: Word, _into_upper: bool) -> Result<AddOutcome, InvalidDigit> {
-        todo!("core helper")
+    ///
+    /// Operand positions are checked first (an error names position 1..=10 of the operand),
+    /// then the accumulator (1..=20). The −0 shortcut applies whenever the operand is −0 and the
+    /// accumulator is −0 (so an SU/SL of +0, once negated by the machine, also takes it).
+    #[inline]
+    pub fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, InvalidDigit> {
+        check_operand(&operand)?;
+        self.check()?;
+        let m = operand.digits();
+        if operand.is_negative() && self.negative && is_zero10(m) && self.is_zero() {
+            return Ok(AddOutcome {
+                minus_zero_shortcut: true,
+                ..AddOutcome::default()
+            });
+        }
+        let same_sign = operand.is_negative() == self.negative;
+        let outcome = match (same_sign, into_upper) {
+            (true, true) => self.add_upper(m),
+            (true, false) => self.add_lower(m),
+            (false, true) => self.subtract_upper(m),
+            (false, false) => self.subtract_lower(m),
+        };
+        self.plus_if_zero();
+        Ok(outcome)
     }
 
     /// MPY: upper × operand → 20-digit product (plus the original lower × 10^10, MACHINE.md §2.2).
-    pub fn multiply(&mut self, _operand: Word) -> Result<MulOutcome, InvalidDigit> {
-        todo!("core helper")
+    pub fn multiply(&mut self, operand: Word) -> Result<MulOutcome, InvalidDigit> {
+        self.mpy(operand)
     }
 
     /// DIV (`clear_upper` false) / DVR (true): 20-digit accumulator ÷ divisor, quotient → lower,
     /// remainder → upper (DVR then clears the upper).
-    pub fn divide(
-        &mut self,
-        _divisor: Word,
-        _clear_upper: bool,
-    ) -> Result<DivOutcome, DivideError> {
-        todo!("core helper")
+    pub fn divide(&mut self, divisor: Word, clear_upper: bool) -> Result<DivOutcome, DivideError> {
+        self.div(divisor, clear_upper)
     }
 
     /// SRT: shift right `n` places (0..=9), dropping digits.
-    pub fn shift_right(&mut self, _n: u32) -> Result<(), InvalidDigit> {
-        todo!("core helper")
+    pub fn shift_right(&mut self, n: u32) -> Result<(), InvalidDigit> {
+        self.srt(n)
     }
 
     /// SRD: shift right `n` places (0 means 10) and round on the last digit shifted out.
-    pub fn shift_right_round(&mut self, _n: u32) -> Result<(), InvalidDigit> {
-        todo!("core helper")
+    pub fn shift_right_round(&mut self, n: u32) -> Result<(), InvalidDigit> {
+        self.srd(n)
     }
 
     /// SLT: shift left `n` places (0..=9); no overflow.
-    pub fn shift_left(&mut self, _n: u32) -> Result<(), InvalidDigit> {
-        todo!("core helper")
+    pub fn shift_left(&mut self, n: u32) -> Result<(), InvalidDigit> {
+        self.slt(n)
     }
 
     /// SCT with the DA units digit `u` (MACHINE.md §2.4).
-    pub fn shift_left_and_count(&mut self, _u: u32) -> Result<CountOutcome, InvalidDigit> {
-        todo!("core helper")
+    pub fn shift_left_and_count(&mut self, u: u32) -> Result<CountOutcome, InvalidDigit> {
+        self.sct(u)
     }
 
     /// Replace digits 8–5 of the lower half by `value`'s (TLU result).
-    pub fn set_lower_address(&mut self, _value: u16) {
-        todo!("core helper")
+    pub fn set_lower_address(&mut self, value: u16) {
+        self.tlu_address(value)
+    }
+}
+
+/// Validity-check an operand word (positions 1..=10).
+#[inline]
+pub(crate) fn check_operand(w: &Word) -> Result<(), InvalidDigit> {
+    if all_valid10(w.digits()) {
+        Ok(())
+    } else {
+        w.check()
+    }
+}
+
+impl Accumulator {
+    /// One half as a word with the common sign, or +0 if the half is zero and the other is not.
+    #[inline]
+    fn half_word(&self, half: &Digits, other: &Digits) -> Word {
+        let negative = self.negative && (!is_zero10(half) || is_zero10(other));
+        Word::from_digits(*half, negative)
+    }
+
+    /// The highest-order invalid accumulator position (20..=1). Only called after a failed check.
+    pub(crate) fn invalid_position(&self) -> InvalidDigit {
+        let (position, code) = match first_invalid10(&self.upper) {
+            Some((p, c)) => (p + 10, c),
+            None => first_invalid10(&self.lower).unwrap_or((0, 0)),
+        };
+        InvalidDigit { position, code }
+    }
+
+    /// Computed zeros are +0.
+    #[inline]
+    pub(crate) fn plus_if_zero(&mut self) {
+        if self.negative && self.is_zero() {
+            self.negative = false;
+        }
+    }
+
+    /// |acc| += m × 10^10.
+    #[inline]
+    fn add_upper(&mut self, m: &Digits) -> AddOutcome {
+        let (u, carry) = add10(&self.upper, m, false);
+        self.upper = u;
+        AddOutcome {
+            overflow: carry,
+            ..AddOutcome::default()
+        }
+    }
+
+    /// |acc| += m, carrying into the upper half.
+    #[inline]
+    fn add_lower(&mut self, m: &Digits) -> AddOutcome {
+        let (l, carry) = add10(&self.lower, m, false);
+        self.lower = l;
+        let (u, overflow) = increment10(&self.upper, carry);
+        self.upper = u;
+        AddOutcome {
+            overflow,
+            ..AddOutcome::default()
+        }
+    }
+
+    /// |acc| −= m × 10^10; the sign changes if m × 10^10 > |acc|.
+    #[inline]
+    fn subtract_upper(&mut self, m: &Digits) -> AddOutcome {
+        let (r, no_borrow) = sub10(&self.upper, m, false);
+        if no_borrow {
+            self.upper = r;
+            return AddOutcome::default();
+        }
+        self.negative = !self.negative;
+        if is_zero10(&self.lower) {
+            self.upper = tens10(&r);
+            return AddOutcome::default();
+        }
+        // Halves of opposite signs: borrow one unit of the upper into the lower.
+        self.upper = nines10(&r);
+        self.lower = tens10(&self.lower);
+        AddOutcome {
+            complemented: true,
+            ..AddOutcome::default()
+        }
+    }
+
+    /// |acc| −= m, borrowing from the upper half; the sign changes if m > |acc|.
+    #[inline]
+    fn subtract_lower(&mut self, m: &Digits) -> AddOutcome {
+        let (r, no_borrow) = sub10(&self.lower, m, false);
+        if no_borrow {
+            self.lower = r;
+            return AddOutcome::default();
+        }
+        if is_zero10(&self.upper) {
+            self.lower = tens10(&r);
+            self.negative = !self.negative;
+            return AddOutcome::default();
+        }
+        self.lower = r;
+        self.upper = sub10(&self.upper, &ZEROS, true).0;
+        AddOutcome {
+            complemented: true,
+            ..AddOutcome::default()
+        }
     }
 }

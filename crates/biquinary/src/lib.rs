@@ -7,7 +7,10 @@
 //!
 //! This crate knows nothing of the machine: no drum, no timing, no I/O.
 
+mod adder;
 pub mod digit;
+mod muldiv;
+mod shift;
 pub mod word;
 
 pub use digit::Digit;
