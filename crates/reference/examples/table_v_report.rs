@@ -1,18 +1,42 @@
-//! Compare the native reference model with the golden Table V and print the summary table.
+//! Compare the native reference model (f64) with the golden Table V and print Markdown: the
+//! summary table of the reconstructed model, the flagged values, and the as-printed summary.
 //!
-//! `cargo run -p reference --example table_v_report [-- as-printed] [-- --rows]`
+//! `cargo run -p reference --example table_v_report [-- --rows]`
 
 use reference::compare::summary_table;
-use reference::{compare_case, load_table_v, run, Case, Model, F64};
+use reference::{compare_case, load_table_v, run, Case, CaseComparison, GoldenValue, Model, F64};
+
+fn compare_all(golden: &[GoldenValue], model: Model) -> Vec<CaseComparison> {
+    Case::ALL
+        .iter()
+        .map(|&c| compare_case(c, golden, &run::<F64>(&c.params(), model)))
+        .collect()
+}
+
+fn print_values(cmps: &[CaseComparison], flagged: bool) {
+    println!("| case | quantity | T | golden | model | model/golden − 1 | flag |");
+    println!("|---|---|---|---|---|---|---|");
+    for c in cmps {
+        for q in &c.quantities {
+            let list = if flagged { &q.flagged } else { &q.points };
+            for p in list {
+                println!(
+                    "| {} | {} | {} | {} | {:.8} | {:+.2e} | {} |",
+                    c.case,
+                    q.quantity,
+                    p.t,
+                    p.golden,
+                    p.model,
+                    (p.model - p.golden) / p.golden,
+                    p.flag.map_or("", |f| f.name())
+                );
+            }
+        }
+    }
+}
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let model = if args.iter().any(|a| a == "as-printed") {
-        Model::AsPrinted
-    } else {
-        Model::Reconstructed
-    };
-    let show_rows = args.iter().any(|a| a == "--rows");
+    let show_rows = std::env::args().any(|a| a == "--rows");
     let golden = match load_table_v() {
         Ok(g) => g,
         Err(e) => {
@@ -20,32 +44,24 @@ fn main() {
             std::process::exit(1);
         }
     };
-    let mut cmps = Vec::new();
-    for case in Case::ALL {
-        let traj = run::<F64>(&case.params(), model);
-        let c = compare_case(case, &golden, &traj);
-        if show_rows {
-            for q in &c.quantities {
-                for p in q.points.iter().chain(&q.flagged) {
-                    println!(
-                        "{} {:>5} T={:>5} golden={:>14} model={:>16.8} rel={:+.2e} {}",
-                        case,
-                        q.quantity.name(),
-                        p.t,
-                        p.golden,
-                        p.model,
-                        (p.model - p.golden) / p.golden,
-                        p.flag.map_or("", |f| f.name())
-                    );
-                }
-            }
-        }
+    let rec = compare_all(&golden, Model::Reconstructed);
+    println!("### Reconstructed model, f64, unflagged values\n");
+    print!("{}", summary_table(&rec));
+    println!("\nTilt-end (star) rows, golden vs model:");
+    for c in &rec {
         println!(
-            "case {case}: star golden {:?}, model {:?}",
-            c.star_golden, c.star_model
+            "- {}: T = {:?} / {:?}",
+            c.case,
+            c.star_golden.unwrap_or(f64::NAN),
+            c.star_model.unwrap_or(f64::NAN)
         );
-        cmps.push(c);
     }
-    println!("\nmodel: {model}, arithmetic: f64\n");
-    print!("{}", summary_table(&cmps));
+    println!("\n### Flagged values (not in the statistics)\n");
+    print_values(&rec, true);
+    if show_rows {
+        println!("\n### Every unflagged value\n");
+        print_values(&rec, false);
+    }
+    println!("\n### As-printed model, f64, unflagged values\n");
+    print!("{}", summary_table(&compare_all(&golden, Model::AsPrinted)));
 }
