@@ -210,12 +210,93 @@ impl Params {
         }
     }
 
+    /// Check that the parameters describe a computable trajectory (positive, finite times and
+    /// steps, a burnout fraction in (0, 1), at most a million intervals).
+    pub fn validate(&self) -> Result<(), ParamsError> {
+        let positive = [
+            ("n_i", self.n_i),
+            ("is", self.is),
+            ("wi_over_a", self.wi_over_a),
+            ("h_vertical_long", self.h_vertical_long),
+            ("h_vertical_short", self.h_vertical_short),
+            ("h_tilt", self.h_tilt),
+            ("h_gravity", self.h_gravity),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ParamsError::new(name, v, "must be finite and > 0"));
+            }
+        }
+        let finite = [
+            ("tv", self.tv),
+            ("um_deg", self.um_deg),
+            ("rho0", self.rho0),
+            ("g0", self.g0),
+            ("g_ave", self.g_ave),
+            ("s_over_a", self.s_over_a),
+            ("tilt_rate_deg", self.tilt_rate_deg),
+            ("vertical_long_from", self.vertical_long_from),
+            ("deg_per_rad", self.deg_per_rad),
+            ("k", self.k.unwrap_or(0.0)),
+        ];
+        for (name, v) in finite {
+            if !v.is_finite() {
+                return Err(ParamsError::new(name, v, "must be finite"));
+            }
+        }
+        if self.tv < 0.0 {
+            return Err(ParamsError::new("tv", self.tv, "must be >= 0"));
+        }
+        let f = self.burnout_fraction;
+        if !(f > 0.0 && f < 1.0) {
+            return Err(ParamsError::new("burnout_fraction", f, "must be in (0, 1)"));
+        }
+        let h_min = [
+            self.h_vertical_long,
+            self.h_vertical_short,
+            self.h_tilt,
+            self.h_gravity,
+        ]
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+        if self.tb() / h_min > 1e6 {
+            return Err(ParamsError::new(
+                "h_*",
+                h_min,
+                "gives more than a million intervals before burnout",
+            ));
+        }
+        Ok(())
+    }
+
     /// Step of the vertical-flight phase.
     pub fn h_vertical(&self) -> f64 {
         if self.tv >= self.vertical_long_from {
             self.h_vertical_long
         } else {
             self.h_vertical_short
+        }
+    }
+}
+
+/// A parameter that makes the trajectory uncomputable.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("parameter {name} = {value}: {reason}")]
+pub struct ParamsError {
+    /// Field name in [`Params`].
+    pub name: &'static str,
+    /// The offending value.
+    pub value: f64,
+    /// What is required.
+    pub reason: &'static str,
+}
+
+impl ParamsError {
+    fn new(name: &'static str, value: f64, reason: &'static str) -> Self {
+        ParamsError {
+            name,
+            value,
+            reason,
         }
     }
 }
@@ -247,6 +328,28 @@ mod tests {
         assert_eq!(tb, vec![90.0, 108.0, 180.0, 135.0]);
         assert_eq!(Case::C.params().h_vertical(), 4.0);
         assert_eq!(Case::A.params().h_vertical(), 1.0);
+    }
+
+    #[test]
+    fn validation() {
+        for c in Case::ALL {
+            assert_eq!(c.params().validate(), Ok(()));
+        }
+        let mut p = Case::A.params();
+        p.n_i = 0.0;
+        assert_eq!(
+            p.validate().unwrap_err().to_string(),
+            "parameter n_i = 0: must be finite and > 0"
+        );
+        let mut p = Case::A.params();
+        p.burnout_fraction = 1.0;
+        assert!(p.validate().is_err());
+        let mut p = Case::A.params();
+        p.h_gravity = 1e-9;
+        assert!(p.validate().is_err());
+        let mut p = Case::A.params();
+        p.tv = f64::NAN;
+        assert!(p.validate().is_err());
     }
 
     #[test]

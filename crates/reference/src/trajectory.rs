@@ -15,7 +15,7 @@ use crate::aerodynamics::{cd0_reconstructed, cd0_table_i, cdc_table_ii, lift_dra
 use crate::arith::Arith;
 use crate::atmosphere::{density_ratio, speed_of_sound};
 use crate::gill::{gill_step, rk4_step, GillCoefficients};
-use crate::params::{Model, Params};
+use crate::params::{Model, Params, ParamsError};
 
 /// Flight phase of an integration interval.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -91,13 +91,37 @@ pub enum Integrator {
 
 /// Compute the trajectory of `p` with `model` rules in arithmetic `A`, integrated with Gill's
 /// method.
+///
+/// # Panics
+/// If `p` fails [`Params::validate`]; use [`try_run`] for untrusted input.
 pub fn run<A: Arith>(p: &Params, model: Model) -> Trajectory {
     run_with::<A>(p, model, Integrator::Gill)
 }
 
 /// As [`run`], choosing the integrator.
+///
+/// # Panics
+/// If `p` fails [`Params::validate`].
 pub fn run_with<A: Arith>(p: &Params, model: Model, integrator: Integrator) -> Trajectory {
-    Program::<A>::new(p, model, integrator).run()
+    match try_run_with::<A>(p, model, integrator) {
+        Ok(t) => t,
+        Err(e) => panic!("reference::run: {e}"),
+    }
+}
+
+/// As [`run`], returning an error for parameters that fail [`Params::validate`].
+pub fn try_run<A: Arith>(p: &Params, model: Model) -> Result<Trajectory, ParamsError> {
+    try_run_with::<A>(p, model, Integrator::Gill)
+}
+
+/// As [`try_run`], choosing the integrator.
+pub fn try_run_with<A: Arith>(
+    p: &Params,
+    model: Model,
+    integrator: Integrator,
+) -> Result<Trajectory, ParamsError> {
+    p.validate()?;
+    Ok(Program::<A>::new(p, model, integrator).run())
 }
 
 /// Constants of a run, converted once into the arithmetic.

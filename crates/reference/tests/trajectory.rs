@@ -112,3 +112,15 @@ fn custom_inputs_run() {
     assert_eq!(t.rows[2].phase, Phase::Tilt);
     assert_eq!(t.burnout().unwrap().t, 135.0);
 }
+
+#[test]
+fn bad_parameters_are_errors_not_hangs() {
+    let mut p = Case::A.params();
+    p.n_i = 0.0; // Tu infinite
+    let e = reference::try_run::<F64>(&p, Model::Reconstructed).unwrap_err();
+    assert_eq!(e.name, "n_i");
+    let mut p = Case::A.params();
+    p.n_i = 0.5; // thrust below weight: the vehicle sinks, but the program still runs
+    let t = reference::try_run::<F64>(&p, Model::Reconstructed).unwrap();
+    assert!(t.burnout().is_some());
+}
