@@ -1,1 +1,33 @@
-fn main() {}
+//! Benchmark: milliseconds per assembly of SOAP II's own source (`soap_src.txt`, 1399 cards).
+//! Run with `cargo bench -p soap`; skipped with a notice when the kit is absent.
+
+use std::time::Instant;
+
+fn main() {
+    let Some(dir) = kit::decks_dir() else {
+        eprintln!("NOTICE: kit not found (../shared/decks or $IBM650_KIT); benchmark skipped");
+        return;
+    };
+    let path = dir.join("soap2_build_from_source/input/soap/soap_src.txt");
+    let Ok(src) = std::fs::read_to_string(&path) else {
+        eprintln!("NOTICE: {} not found; benchmark skipped", path.display());
+        return;
+    };
+    let opts = soap::Options::default();
+    let warm = soap::assemble(&src, &opts);
+    assert!(warm.halt.is_none());
+    let runs = 50;
+    let mut best = f64::MAX;
+    let start = Instant::now();
+    for _ in 0..runs {
+        let t = Instant::now();
+        let a = soap::assemble(&src, &opts);
+        std::hint::black_box(&a);
+        best = best.min(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let mean = start.elapsed().as_secs_f64() * 1e3 / f64::from(runs);
+    println!(
+        "soap_src.txt ({} cards punched): mean {mean:.3} ms, best {best:.3} ms per assembly ({runs} runs)",
+        warm.deck.len()
+    );
+}

@@ -3,7 +3,9 @@
 
 use crate::avail::Tables;
 use crate::chars::{eight_words, is_load_card, split_cards, CardImage};
-use crate::fields::{class_of, classify, col, tag_value, x800_equivalent, AddrField, Class, SourceCard};
+use crate::fields::{
+    class_of, classify, col, tag_value, x800_equivalent, AddrField, Class, SourceCard,
+};
 use crate::optable::{decode_op, OpField, Timing, ILLEGAL_TIMING};
 use crate::output::{self, Assembled, Echo, Flags};
 use crate::symbols::{Origin, Regions, SymbolTable};
@@ -189,7 +191,12 @@ impl<'o> Soap<'o> {
             .map(|&b| b as char)
             .take(1)
             .collect();
-        let is_pat = image.raw.iter().skip(9).step_by(10).all(|b| matches!(b, b'?' | b'A'..=b'I'));
+        let is_pat = image
+            .raw
+            .iter()
+            .skip(9)
+            .step_by(10)
+            .all(|b| matches!(b, b'?' | b'A'..=b'I'));
         if !is_pat {
             self.diag(
                 Severity::Warning,
@@ -259,9 +266,7 @@ impl<'o> Soap<'o> {
             AddrField::Regional { letter, n } => Ok(self.regional(letter, n, column)),
             AddrField::Symbol(w) => match self.symbols.get(w) {
                 Some(v) => Ok(Resolved::Value(v)),
-                None if self.symbols.is_full() => {
-                    Err(self.halt(HaltKind::SymbolTableFull, column))
-                }
+                None if self.symbols.is_full() => Err(self.halt(HaltKind::SymbolTableFull, column)),
                 None => Ok(Resolved::New(w)),
             },
         }
@@ -343,33 +348,43 @@ impl<'o> Soap<'o> {
     }
 
     /// The data-address step (§7.4) for a resolved D.
-    pub(crate) fn data_step(
-        &mut self,
-        r: Resolved,
-        tag: i64,
-        p_d: i64,
-    ) -> Result<Step, Halt> {
+    pub(crate) fn data_step(&mut self, r: Resolved, tag: i64, p_d: i64) -> Result<Step, Halt> {
         Ok(match r {
             Resolved::Blank => {
                 let a = self.search(p_d, col::D)?;
                 self.orbal = a;
-                Step { value: Some(a), equiv: a }
+                Step {
+                    value: Some(a),
+                    equiv: a,
+                }
             }
             Resolved::New(w) => {
                 let a = self.search(p_d, col::D)?;
                 self.define(w, a, Origin::Optimum);
-                Step { value: Some(a), equiv: a }
+                Step {
+                    value: Some(a),
+                    equiv: a,
+                }
             }
-            Resolved::Error => Step { value: None, equiv: 0 },
+            Resolved::Error => Step {
+                value: None,
+                equiv: 0,
+            },
             Resolved::Value(v) => match class_of(v) {
                 Class::Drum => {
                     let d = (v + 2000 * tag).rem_euclid(10000);
                     self.orbal = d;
-                    Step { value: Some(d), equiv: d }
+                    Step {
+                        value: Some(d),
+                        equiv: d,
+                    }
                 }
                 Class::X800 => {
                     self.orxeq = x800_equivalent(v, p_d);
-                    Step { value: Some(v), equiv: self.orxeq }
+                    Step {
+                        value: Some(v),
+                        equiv: self.orxeq,
+                    }
                 }
                 Class::Core => {
                     self.orceq = p_d;
@@ -378,7 +393,10 @@ impl<'o> Soap<'o> {
                         equiv: p_d,
                     }
                 }
-                Class::Other => Step { value: Some(v), equiv: v },
+                Class::Other => Step {
+                    value: Some(v),
+                    equiv: v,
+                },
             },
         })
     }
@@ -420,7 +438,12 @@ impl<'o> Soap<'o> {
     }
 
     /// Resolves the D or I field of a card, with its tag value (tags apply to values only).
-    fn field(&mut self, card: &SourceCard, which: Which, mode: Mode) -> Result<(Resolved, i64), Halt> {
+    fn field(
+        &mut self,
+        card: &SourceCard,
+        which: Which,
+        mode: Mode,
+    ) -> Result<(Resolved, i64), Halt> {
         let (f, tag, column) = match which {
             Which::D => (&card.d, card.d_tag, col::D),
             Which::I => (&card.i, card.i_tag, col::I),
@@ -429,7 +452,11 @@ impl<'o> Soap<'o> {
             Mode::Type0 => self.resolve(f, column)?,
             Mode::Type2 => self.resolve_relocatable(f, column)?,
         };
-        let t = if matches!(r, Resolved::Value(_)) { tag_value(tag) } else { 0 };
+        let t = if matches!(r, Resolved::Value(_)) {
+            tag_value(tag)
+        } else {
+            0
+        };
         Ok((r, t))
     }
 
@@ -476,19 +503,39 @@ impl<'o> Soap<'o> {
         let optimum = self.address_steps(card, &t, Mode::Type0, &mut flags)?;
         self.report_blank_fields(&flags);
         let echo = Echo::of(card, false);
-        self.emit_generating(card, &echo, loc, x800, flags, Some(optimum), CardKind::Instruction);
+        self.emit_generating(
+            card,
+            &echo,
+            loc,
+            x800,
+            flags,
+            Some(optimum),
+            CardKind::Instruction,
+        );
         Ok(())
     }
 
     pub(crate) fn report_blank_fields(&mut self, flags: &Flags) {
         if flags.blank_l {
-            self.diag(Severity::Error, col::L, "location could not be assigned (BLANK L); the word is punched for 0000".into());
+            self.diag(
+                Severity::Error,
+                col::L,
+                "location could not be assigned (BLANK L); the word is punched for 0000".into(),
+            );
         }
         if flags.blank_d {
-            self.diag(Severity::Error, col::D, "data address could not be assigned (BLANK D)".into());
+            self.diag(
+                Severity::Error,
+                col::D,
+                "data address could not be assigned (BLANK D)".into(),
+            );
         }
         if flags.blank_i {
-            self.diag(Severity::Error, col::I, "instruction address could not be assigned (BLANK I)".into());
+            self.diag(
+                Severity::Error,
+                col::I,
+                "instruction address could not be assigned (BLANK I)".into(),
+            );
         }
     }
 
@@ -506,8 +553,17 @@ impl<'o> Soap<'o> {
     ) {
         let loc = if flags.blank_l { 0 } else { loc };
         let word = self.w;
-        self.out.deck.push(output::punch_generating(self.card_no, loc, word, x800, echo));
-        self.out.print.push(output::print_generating(echo, &Assembled { loc, word, flags }));
+        self.out.deck.push(output::punch_generating(
+            self.card_no,
+            loc,
+            word,
+            x800,
+            echo,
+        ));
+        self.out.print.push(output::print_generating(
+            echo,
+            &Assembled { loc, word, flags },
+        ));
         let entry = ListingEntry::generating(self, card, loc, word, flags, optimum, kind);
         self.out.listing.push(entry);
     }
@@ -515,7 +571,9 @@ impl<'o> Soap<'o> {
     /// Punches and prints a non-generating card.
     pub fn emit_non_generating(&mut self, card: &SourceCard, print: String, kind: CardKind) {
         let echo = Echo::of(card, false);
-        self.out.deck.push(output::punch_non_generating(self.card_no, &echo));
+        self.out
+            .deck
+            .push(output::punch_non_generating(self.card_no, &echo));
         self.out.print.push(print);
         let entry = ListingEntry::non_generating(self, card, kind);
         self.out.listing.push(entry);

@@ -53,6 +53,7 @@ impl Tables {
     }
 
     /// True if drum word `a` (0–1999) is free.
+    #[cfg(test)]
     pub fn is_free(&self, a: i64) -> bool {
         let (k, b) = slot_of(a);
         k < AVAIL_WORDS && self.avail[k][b] != 0
@@ -60,7 +61,9 @@ impl Tables {
 
     /// Availability word `k` as ten digits.
     pub fn word(&self, k: usize) -> u64 {
-        self.avail[k].iter().fold(0u64, |w, &d| w * 10 + u64::from(d))
+        self.avail[k]
+            .iter()
+            .fold(0u64, |w, &d| w * 10 + u64::from(d))
     }
 
     /// Replaces availability word `k` (a load card, §11).
@@ -126,6 +129,7 @@ impl Tables {
     }
 
     /// Number of free drum words.
+    #[cfg(test)]
     pub fn free_count(&self) -> usize {
         self.avail.iter().flatten().filter(|&&d| d != 0).count()
     }

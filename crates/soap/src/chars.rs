@@ -24,11 +24,6 @@ pub struct CardImage {
 }
 
 impl CardImage {
-    /// The raw character of a 1-based column.
-    pub fn raw_col(&self, col: usize) -> u8 {
-        self.raw[col - 1]
-    }
-
     /// The normalised character (upper case, §2.1) of a 1-based column.
     pub fn col(&self, col: usize) -> u8 {
         normalise(self.raw[col - 1])
@@ -173,9 +168,10 @@ pub fn word_chars(w: u64) -> [u8; 5] {
 /// True when the raw card has a 12-punch over a digit in some column: upper-case A–I, `?`, `&`,
 /// or `+` in column 1 (SOAP.md §2.2).
 pub fn is_load_card(card: &CardImage) -> bool {
-    card.raw.iter().enumerate().any(|(i, &b)| {
-        matches!(b, b'A'..=b'I' | b'?' | b'&') || (i == 0 && b == b'+')
-    })
+    card.raw
+        .iter()
+        .enumerate()
+        .any(|(i, &b)| matches!(b, b'A'..=b'I' | b'?' | b'&') || (i == 0 && b == b'+'))
 }
 
 /// The digit and 11-punch of a raw column under the 8WORD rule (MACHINE.md §5.2).

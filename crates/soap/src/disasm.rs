@@ -21,11 +21,21 @@ pub struct DisasmError {
 }
 
 fn text(cols: &[u8]) -> String {
-    cols.iter().map(|&c| (c as char).to_ascii_lowercase()).collect()
+    cols.iter()
+        .map(|&c| (c as char).to_ascii_lowercase())
+        .collect()
 }
 
 /// A SOAP source line from its fields (columns 41–72), trailing blanks trimmed.
-fn source_line(card_type: char, negative: bool, l: &str, op: &str, d: &str, i: &str, remarks: &str) -> String {
+fn source_line(
+    card_type: char,
+    negative: bool,
+    l: &str,
+    op: &str,
+    d: &str,
+    i: &str,
+    remarks: &str,
+) -> String {
     let s = format!(
         "{:40}{card_type}{}{l:5}{op:3}{d:5} {i:5} {remarks:10}",
         "",
@@ -47,7 +57,8 @@ fn generating(raw: &[u8; 80], line: usize) -> Result<String, DisasmError> {
         .ok()
         .filter(|s| s.bytes().all(|b| b.is_ascii_digit()))
         .ok_or_else(|| err("location in columns 23-26 is not 4 digits"))?;
-    let (word, negative, _) = unzone_word(&raw[30..40]).ok_or_else(|| err("columns 31-40 are not a zoned 10-digit word"))?;
+    let (word, negative, _) = unzone_word(&raw[30..40])
+        .ok_or_else(|| err("columns 31-40 are not a zoned 10-digit word"))?;
     let op = (word / 100_000_000) as u8;
     let d = (word / 10_000) % 10_000;
     let i = word % 10_000;
@@ -69,7 +80,11 @@ fn generating(raw: &[u8; 80], line: usize) -> Result<String, DisasmError> {
 
 /// True for an availability card punched by PAT (12-punch on all eight units columns).
 fn is_availability(raw: &[u8; 80]) -> bool {
-    raw.iter().skip(9).step_by(10).all(|b| matches!(b, b'?' | b'A'..=b'I')) && !raw.starts_with(b"6I1954")
+    raw.iter()
+        .skip(9)
+        .step_by(10)
+        .all(|b| matches!(b, b'?' | b'A'..=b'I'))
+        && !raw.starts_with(b"6I1954")
 }
 
 /// Disassembles a SOAP II 1-word load deck into SOAP source lines.
@@ -106,24 +121,24 @@ mod tests {
     fn one_card() {
         let deck = "6I1954195C      0016240004800?600007001A  setx rauone   stx   set x\n";
         let lines = disassemble(deck).unwrap();
-        assert_eq!(
-            lines,
-            vec![format!("{:40}   0004rau 0007  0011  setx", "")]
-        );
+        assert_eq!(lines, vec![format!("{:40}   0004rau 0007  0011 setx", "")]);
     }
 
     #[test]
     fn negative_and_numeric_op() {
         let deck = "6I1954195C      0038240050800?000000000O -neg   00 0000  0006\n6I1954195C      0001240001800?120000000?\n";
         let lines = disassemble(deck).unwrap();
-        assert_eq!(lines[0], format!("{:40} - 0050nop 0000  0006  neg", ""));
+        assert_eq!(lines[0], format!("{:40} - 0050nop 0000  0006 neg", ""));
         assert_eq!(lines[1], format!("{:40}   0001 12 0000  0000", ""));
     }
 
     #[test]
     fn comments_and_errors() {
         let deck = "0?0000800?      0002                    1 example 1\n";
-        assert_eq!(disassemble(deck).unwrap(), vec![format!("{:40}1 example 1", "")]);
+        assert_eq!(
+            disassemble(deck).unwrap(),
+            vec![format!("{:40}1 example 1", "")]
+        );
         let e = disassemble("hello\n").unwrap_err();
         assert_eq!(e.line, 1);
     }

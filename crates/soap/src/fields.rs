@@ -15,12 +15,8 @@ pub mod col {
     pub const OP: usize = 48;
     /// Data address field.
     pub const D: usize = 51;
-    /// D tag.
-    pub const D_TAG: usize = 56;
     /// Instruction address field.
     pub const I: usize = 57;
-    /// I tag.
-    pub const I_TAG: usize = 62;
 }
 
 /// A source card split into SOAP's fields (characters normalised, upper case).
@@ -44,8 +40,6 @@ pub struct SourceCard {
     pub i: [u8; 5],
     /// I tag, column 62.
     pub i_tag: u8,
-    /// Remarks, columns 63–72.
-    pub remarks: [u8; 10],
 }
 
 fn arr<const N: usize>(v: Vec<u8>) -> [u8; N] {
@@ -67,7 +61,6 @@ impl SourceCard {
             d_tag: image.col(56),
             i: arr(image.cols(57, 61)),
             i_tag: image.col(62),
-            remarks: arr(image.cols(63, 72)),
             image: image.clone(),
         }
     }
@@ -204,15 +197,15 @@ mod tests {
         assert_eq!(classify(&f(" 100 "), None), AddrField::Absolute(9999));
         assert_eq!(
             classify(&f("P0001"), None),
-            AddrField::Regional {
-                letter: b'P',
-                n: 1
-            }
+            AddrField::Regional { letter: b'P', n: 1 }
         );
         assert_eq!(classify(&f("8002 "), None), AddrField::Symbol(9890909200));
         assert_eq!(classify(&f("01000"), None), AddrField::Symbol(9091909090));
         assert_eq!(classify(&f("A.B  "), None), AddrField::Symbol(6118620000));
-        assert_eq!(classify(&f("P0001"), Some(b'X')), classify(&f("P0001"), None));
+        assert_eq!(
+            classify(&f("P0001"), Some(b'X')),
+            classify(&f("P0001"), None)
+        );
     }
 
     #[test]
@@ -257,6 +250,6 @@ mod tests {
         assert_eq!(&c.l, b"NEG  ");
         assert_eq!(&c.op, b" 00");
         assert_eq!(&c.i, b" 0006");
-        assert_eq!(&c.remarks, b"REMARK    ");
+        assert_eq!(&c.echo()[20..], b"REMARK    ");
     }
 }

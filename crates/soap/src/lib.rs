@@ -78,7 +78,11 @@ impl std::fmt::Display for Diagnostic {
             Severity::Warning => "warning",
             Severity::Note => "note",
         };
-        let file = if self.file.is_empty() { "<source>" } else { &self.file };
+        let file = if self.file.is_empty() {
+            "<source>"
+        } else {
+            &self.file
+        };
         write!(
             f,
             "{file}:{}:{}: {sev}: card {:04}: {}",
@@ -121,8 +125,12 @@ impl HaltKind {
     /// The stop as SIMH reports it, when SOAP II stops in a defined way.
     pub fn simh_stop(&self) -> Option<&'static str> {
         match self {
-            HaltKind::SymbolTableFull => Some("Programmed Stop, IC: 01664 ( 0101111218+   STOP  0111  1218 )"),
-            HaltKind::DrumPacked => Some("Programmed Stop, IC: 01914 ( 0102221318+   STOP  0222  1318 )"),
+            HaltKind::SymbolTableFull => {
+                Some("Programmed Stop, IC: 01664 ( 0101111218+   STOP  0111  1218 )")
+            }
+            HaltKind::DrumPacked => {
+                Some("Programmed Stop, IC: 01914 ( 0102221318+   STOP  0222  1318 )")
+            }
             _ => None,
         }
     }
@@ -263,7 +271,11 @@ impl Assembly {
 
     /// True if any diagnostic is an error or SOAP halted.
     pub fn has_errors(&self) -> bool {
-        self.halt.is_some() || self.diagnostics.iter().any(|d| d.severity == Severity::Error)
+        self.halt.is_some()
+            || self
+                .diagnostics
+                .iter()
+                .any(|d| d.severity == Severity::Error)
     }
 
     /// The whole assembly as pretty-printed JSON.

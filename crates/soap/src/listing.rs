@@ -54,7 +54,11 @@ impl ListingEntry {
     }
 
     /// Entry for a non-generating card.
-    pub(crate) fn non_generating(soap: &Soap<'_>, card: &SourceCard, kind: CardKind) -> ListingEntry {
+    pub(crate) fn non_generating(
+        soap: &Soap<'_>,
+        card: &SourceCard,
+        kind: CardKind,
+    ) -> ListingEntry {
         ListingEntry {
             card: Some(soap.card_no),
             line: soap.line,
@@ -74,14 +78,17 @@ impl ListingEntry {
 
     /// Entry for an availability card of position `p`.
     pub(crate) fn availability(soap: &Soap<'_>, p: usize) -> ListingEntry {
-        let free = (0..4).map(|g| soap.tables.word(4 * p + g)).map(|w| {
-            format!("{w:010}").bytes().filter(|&b| b != b'0').count()
-        });
+        let free = (0..4)
+            .map(|g| soap.tables.word(4 * p + g))
+            .map(|w| format!("{w:010}").bytes().filter(|&b| b != b'0').count());
         ListingEntry {
             card: None,
             line: 0,
             kind: CardKind::Availability,
-            source: format!("availability of position {p:02}: {} free", free.sum::<usize>()),
+            source: format!(
+                "availability of position {p:02}: {} free",
+                free.sum::<usize>()
+            ),
             location: None,
             word: None,
             negative: false,
@@ -103,7 +110,10 @@ fn opt(v: Option<i64>, width: usize) -> String {
 }
 
 fn entry_line(out: &mut String, e: &ListingEntry) {
-    let card = e.card.map(|c| format!("{c:04}")).unwrap_or_else(|| "    ".into());
+    let card = e
+        .card
+        .map(|c| format!("{c:04}"))
+        .unwrap_or_else(|| "    ".into());
     let (loc, word) = match (e.location, e.word) {
         (Some(l), Some(w)) if !e.flags.blank_l => (
             format!("{l:04}"),
@@ -117,7 +127,13 @@ fn entry_line(out: &mut String, e: &ListingEntry) {
         ),
         (Some(_), Some(w)) => (
             "----".into(),
-            format!("{}{:02} {:04} {:04}", if e.negative { '-' } else { ' ' }, w / 100_000_000, (w / 10_000) % 10_000, w % 10_000),
+            format!(
+                "{}{:02} {:04} {:04}",
+                if e.negative { '-' } else { ' ' },
+                w / 100_000_000,
+                (w / 10_000) % 10_000,
+                w % 10_000
+            ),
         ),
         _ => ("    ".into(), format!("{:13}", "")),
     };
@@ -125,7 +141,11 @@ fn entry_line(out: &mut String, e: &ListingEntry) {
     let _ = writeln!(
         out,
         "{card} {:>5}  {loc} {word}  {} {} {} {}  {:<32} {msg}",
-        if e.line > 0 { e.line.to_string() } else { String::new() },
+        if e.line > 0 {
+            e.line.to_string()
+        } else {
+            String::new()
+        },
         opt(e.d_optimum, 2),
         opt(e.d_latency, 2),
         opt(e.i_optimum, 2),
@@ -138,7 +158,9 @@ fn entry_line(out: &mut String, e: &ListingEntry) {
 pub fn render(a: &Assembly) -> String {
     let mut out = String::new();
     out.push_str("SOAP II assembly listing (host)\n");
-    out.push_str("DOPT/IOPT: optimum positions (0-49) SOAP aimed at; DLAT/ILAT: word times lost\n\n");
+    out.push_str(
+        "DOPT/IOPT: optimum positions (0-49) SOAP aimed at; DLAT/ILAT: word times lost\n\n",
+    );
     out.push_str("CARD  LINE  LOC   WORD          DOPT DLAT IOPT ILAT  SOURCE (cols 41-72)\n");
     for e in &a.listing {
         entry_line(&mut out, e);
@@ -154,7 +176,11 @@ pub fn render(a: &Assembly) -> String {
             s.value,
             format!("{:?}", s.origin).to_lowercase(),
             s.card,
-            if s.located || !matches!(s.origin, crate::Origin::Optimum) { "" } else { "  (not located)" }
+            if s.located || !matches!(s.origin, crate::Origin::Optimum) {
+                ""
+            } else {
+                "  (not located)"
+            }
         );
     }
     if !a.regions.is_empty() {
@@ -180,7 +206,13 @@ fn summary(out: &mut String, a: &Assembly) {
         a.deck.len()
     );
     if let Some(h) = &a.halt {
-        let _ = writeln!(out, "HALT at card {:04} (line {}): {}", h.card, h.line, h.kind.message());
+        let _ = writeln!(
+            out,
+            "HALT at card {:04} (line {}): {}",
+            h.card,
+            h.line,
+            h.kind.message()
+        );
     }
     for d in &a.diagnostics {
         let _ = writeln!(out, "{d}");

@@ -296,7 +296,9 @@ impl Timing {
                 let (hi, lo) = if odd { (6, 5) } else { (8, 7) };
                 (digit(self.word, hi) * 10 + digit(self.word, lo)) as i64
             }
-            IRule::Shift | IRule::ShiftSrd => shift_delta(stored_d, odd, self.rule == IRule::ShiftSrd),
+            IRule::Shift | IRule::ShiftSrd => {
+                shift_delta(stored_d, odd, self.rule == IRule::ShiftSrd)
+            }
             IRule::Index => index_delta(stored_d, odd),
         }
     }
@@ -332,20 +334,10 @@ fn index_delta(d: i64, odd: bool) -> i64 {
         2000..=7999 => 7,
         8000 => 8,
         8001 => 6,
-        8002 => {
-            if odd {
-                8
-            } else {
-                9
-            }
-        }
-        8003 => {
-            if odd {
-                9
-            } else {
-                8
-            }
-        }
+        8002 if odd => 8,
+        8002 => 9,
+        8003 if odd => 9,
+        8003 => 8,
         8004..=9059 => 8,
         _ => 9,
     }

@@ -168,10 +168,7 @@ pub fn print_generating(echo: &Echo, a: &Assembled) -> String {
         format!("{:04}", a.word % 10_000)
     };
     let sign = echo.sign_char();
-    let mut s = format!(
-        "{}    {loc}  {sign} {op}  {d}  {i} ",
-        echo.print_source()
-    );
+    let mut s = format!("{}    {loc}  {sign} {op}  {d}  {i} ", echo.print_source());
     if let Some(m) = f.message() {
         s.push_str(m);
     }

@@ -27,8 +27,16 @@ impl Soap<'_> {
                 self.block(card, 0, 0, p)?;
             }
             Pseudo::Rel => {
-                self.ddiff = if card.d == [b' '; 5] { 0 } else { numeric(&card.d) };
-                self.cdiff = if card.i == [b' '; 5] { 0 } else { numeric(&card.i) };
+                self.ddiff = if card.d == [b' '; 5] {
+                    0
+                } else {
+                    numeric(&card.d)
+                };
+                self.cdiff = if card.i == [b' '; 5] {
+                    0
+                } else {
+                    numeric(&card.i)
+                };
                 self.rel_seen = true;
             }
             Pseudo::Hed => {
@@ -100,7 +108,8 @@ impl Soap<'_> {
             Pseudo::Syn => Origin::Syn,
             _ => Origin::Req,
         };
-        self.symbols.define(w, value, origin, self.card_no, self.line);
+        self.symbols
+            .define(w, value, origin, self.card_no, self.line);
         if p == Pseudo::Syn {
             if value >= 2000 {
                 self.diag(
@@ -123,7 +132,11 @@ impl Soap<'_> {
             AddrField::Regional { letter, n } => match self.regional(letter, n, col::I) {
                 Resolved::Value(v) => Some(v),
                 _ => {
-                    self.diag(Severity::Error, col::I, "value is a bad regional address: card bypassed (BYPASS)".into());
+                    self.diag(
+                        Severity::Error,
+                        col::I,
+                        "value is a bad regional address: card bypassed (BYPASS)".into(),
+                    );
                     None
                 }
             },

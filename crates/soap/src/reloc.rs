@@ -15,7 +15,8 @@ impl Soap<'_> {
             self.diag(
                 Severity::Warning,
                 col::TYPE,
-                "type-2 card before any REL card: SOAP II relocates with junk deltas (unsupported)".into(),
+                "type-2 card before any REL card: SOAP II relocates with junk deltas (unsupported)"
+                    .into(),
             );
         }
         let mut flags = Flags::default();
@@ -61,7 +62,11 @@ impl Soap<'_> {
     }
 
     /// Resolves a D or I field of a type-2 card.
-    pub(crate) fn resolve_relocatable(&mut self, field: &[u8; 5], column: usize) -> Result<Resolved, Halt> {
+    pub(crate) fn resolve_relocatable(
+        &mut self,
+        field: &[u8; 5],
+        column: usize,
+    ) -> Result<Resolved, Halt> {
         if field[0] == b' ' {
             if field == &[b' '; 5] {
                 self.diag(

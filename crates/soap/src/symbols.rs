@@ -58,16 +58,6 @@ impl SymbolTable {
         self.entries.len() >= CAPACITY
     }
 
-    /// Number of stored symbols.
-    pub fn len(&self) -> usize {
-        self.entries.len()
-    }
-
-    /// True when empty.
-    pub fn is_empty(&self) -> bool {
-        self.entries.is_empty()
-    }
-
     /// Enters or redefines a symbol (the caller checks capacity first).
     pub fn define(&mut self, w: u64, value: i64, origin: Origin, card: u32, line: usize) {
         let sym = Symbol {
@@ -121,7 +111,10 @@ pub struct Regions {
 impl Regions {
     /// The origin of a region letter (upper case).
     pub fn origin(&self, letter: u8) -> Option<i64> {
-        self.origin.get(usize::from(letter.wrapping_sub(b'A'))).copied().flatten()
+        self.origin
+            .get(usize::from(letter.wrapping_sub(b'A')))
+            .copied()
+            .flatten()
     }
 
     /// Defines a region.
@@ -155,7 +148,7 @@ mod tests {
         assert_eq!(t.get(6100000000), Some(3));
         t.define(6100000000, 20, Origin::Equ, 2, 2);
         assert_eq!(t.get(6100000000), Some(20));
-        assert_eq!(t.len(), 1);
+        assert_eq!(t.symbols().count(), 1);
         for i in 1..CAPACITY as u64 {
             t.define(i, 0, Origin::Equ, 3, 3);
         }

@@ -14,7 +14,11 @@ fn assert_same(what: &str, ours: &[u8], reference: &[u8]) {
     }
     let o: Vec<&[u8]> = ours.split(|&b| b == b'\n').collect();
     let r: Vec<&[u8]> = reference.split(|&b| b == b'\n').collect();
-    let n = o.iter().zip(&r).position(|(a, b)| a != b).unwrap_or(o.len().min(r.len()));
+    let n = o
+        .iter()
+        .zip(&r)
+        .position(|(a, b)| a != b)
+        .unwrap_or(o.len().min(r.len()));
     let show = |v: &Vec<&[u8]>| {
         v.get(n)
             .map(|l| format!("{:?}", String::from_utf8_lossy(l)))
@@ -75,13 +79,24 @@ fn example1_deck_and_print() {
     let print = kit::require!("soap2_example1/output/print.txt");
     let asm = assemble_file(&src);
     assert!(asm.halt.is_none());
-    assert_same("example deck_out.dck", asm.deck_text().as_bytes(), &read(&deck));
+    assert_same(
+        "example deck_out.dck",
+        asm.deck_text().as_bytes(),
+        &read(&deck),
+    );
     // print.txt continues with the run stage's 8WORD punch lines after SOAP's listing.
     let reference = read(&print);
     let ours = asm.print_text();
     assert!(reference.len() > ours.len());
-    assert_same("example print.txt (SOAP part)", ours.as_bytes(), &reference[..ours.len()]);
-    assert!(!reference[ours.len()..].starts_with(b" "), "SOAP part must end where the run output begins");
+    assert_same(
+        "example print.txt (SOAP part)",
+        ours.as_bytes(),
+        &reference[..ours.len()],
+    );
+    assert!(
+        !reference[ours.len()..].starts_with(b" "),
+        "SOAP part must end where the run output begins"
+    );
 }
 
 #[test]
@@ -90,7 +105,11 @@ fn self_assembly_deck() {
     let deck = kit::require!("soap2_build_from_source/output/deck_out.dck");
     let asm = assemble_file(&src);
     assert!(asm.halt.is_none());
-    assert_same("soap_src deck_out.dck", asm.deck_text().as_bytes(), &read(&deck));
+    assert_same(
+        "soap_src deck_out.dck",
+        asm.deck_text().as_bytes(),
+        &read(&deck),
+    );
 }
 
 #[test]
@@ -98,7 +117,11 @@ fn self_assembly_print() {
     let src = kit::require!("soap2_build_from_source/input/soap/soap_src.txt");
     let print = kit::require!("soap2_build_from_source/output/print.txt");
     let asm = assemble_file(&src);
-    assert_same("soap_src print.txt", asm.print_text().as_bytes(), &read(&print));
+    assert_same(
+        "soap_src print.txt",
+        asm.print_text().as_bytes(),
+        &read(&print),
+    );
 }
 
 macro_rules! cases {
@@ -134,7 +157,9 @@ cases!(
 
 #[test]
 fn every_case_folder_is_tested() {
-    let Some(dir) = kit::folder("soap-cases") else { return };
+    let Some(dir) = kit::folder("soap-cases") else {
+        return;
+    };
     let mut names: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .filter_map(|e| e.ok())
