@@ -73,12 +73,12 @@ pub fn code_to_hol(code: u8, lowercase: bool) -> u16 {
 }
 
 /// The characters of a word's codes, digits 10–9 first, `n` characters from the left
-/// (invalid codes shown as `~`, as SIMH does). Invalid bi-quinary digits count as 0.
+/// (invalid codes as blanks). Invalid bi-quinary digits count as 0.
 pub fn word_chars(w: &biquinary::Word, n: usize) -> String {
     word_codes(w)
         .iter()
         .take(n)
-        .map(|&c| code_to_char(c).unwrap_or('~'))
+        .map(|&c| code_to_char(c).unwrap_or(' '))
         .collect()
 }
 

@@ -1,15 +1,142 @@
-//! The IT wiring (MACHINE.md §5.4).
+//! The IT wiring (Internal Translator, MACHINE.md §5.4): IT statement and data cards in; data
+//! output and SOAP source cards (for the IT/SOAP chain) out.
+//!
+//! The card layouts follow the spec. Details the spec leaves open, chosen here and unverified
+//! (no IT output is in the kit): the type column 3/4 is punched for reservation cards (word 10
+//! digit 10 = 8) only; the data-output print line shows each word right-aligned in 10 columns
+//! with leading zeros blanked, then its sign and a blank; the SOAP-card print line is the card
+//! text in upper case.
 
+use super::columns::{alpha, num_field};
+use super::eightword::{word_text, zoned_digit, Zone};
 use super::{PunchOut, ReadOut};
 use crate::card::Card;
+use crate::code650::word_chars;
+use crate::{digit, field, word};
 use biquinary::Word;
 
-/// Read one card.
+/// IT read: `+` in column 3 is a data card (8WORD rule); otherwise a statement card.
 pub fn read(card: &Card) -> ReadOut {
-    super::eightword::read(card)
+    if card.char_at(3) == '+' {
+        return super::eightword::read(card);
+    }
+    ReadOut::plain(statement(card, 3))
 }
 
-/// Punch one card.
+/// A statement card: w1–w5 = cols 43–67 (5 characters each), w6 = cols 68–70 (`last` = 3) or
+/// 68–72 (`last` = 5), w7 = the statement number in cols 1–4.
+pub fn statement(card: &Card, last: usize) -> [Word; 10] {
+    let mut w = [Word::ZERO; 10];
+    for (k, x) in w.iter_mut().take(5).enumerate() {
+        *x = word(false, alpha(card, 43 + 5 * k, 47 + 5 * k));
+    }
+    w[5] = word(false, alpha(card, 68, 67 + last));
+    w[6] = word(false, num_field(card, 1, 4, true));
+    w
+}
+
+/// IT punch: type-1 data output (w10 digit 3 = 8) or a SOAP source card.
 pub fn punch(words: &[Word; 10]) -> PunchOut {
-    super::eightword::punch(words)
+    let f = &words[9];
+    if digit(f, 3) == 8 {
+        return data_output(words);
+    }
+    let mut card = Card::BLANK;
+    if digit(f, 10) == 8 {
+        card.put_text(41, if digit(f, 9) == 8 { "4" } else { "3" });
+    }
+    if digit(f, 7) == 8 {
+        card.put_text(42, "-");
+    }
+    let text = |w: &Word, n: usize| word_chars(w, n).to_ascii_lowercase();
+    card.put_text(43, &text(&words[0], 5));
+    card.put_text(48, &text(&words[1], 3));
+    card.put_text(51, &text(&words[2], 5));
+    card.put_text(57, &text(&words[3], 5));
+    card.put_text(63, &text(&words[4], 5));
+    card.put_text(68, &text(&words[5], 5));
+    let line = card.to_text().to_ascii_uppercase();
+    PunchOut::printed(card, line)
+}
+
+/// Up to 4 (variable, value) pairs, stopping after a pair when the next word is 0; the first
+/// pair's variable word is 12-punched on its 3rd digit.
+fn data_output(words: &[Word; 10]) -> PunchOut {
+    let mut card = Card::BLANK;
+    let mut line = String::new();
+    for p in 0..4 {
+        let (var, val) = (&words[2 * p], &words[2 * p + 1]);
+        for (k, w) in [var, val].into_iter().enumerate() {
+            let col = 20 * p + 10 * k + 1;
+            card.put_text(col, &word_text(w, super::eightword::sign_zone(w)));
+            line.push_str(&format!(
+                "{:>10}{} ",
+                blank_zeros(w),
+                if w.is_negative() { '-' } else { ' ' }
+            ));
+        }
+        if p == 0 {
+            card.put_text(3, &zoned_digit(digit(var, 8), Zone::Y).to_string());
+        }
+        if p == 3 || words[2 * p + 2].is_zero() {
+            break;
+        }
+    }
+    PunchOut::printed(card, line)
+}
+
+/// A word's digits with leading zeros blanked (a zero word prints as `0`).
+pub fn blank_zeros(w: &Word) -> String {
+    field(w, 10, 1).to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn w(s: &str) -> Word {
+        s.parse().unwrap()
+    }
+
+    #[test]
+    fn statement_and_data_cards() {
+        let mut text = String::from("0012");
+        text.push_str(&" ".repeat(38));
+        text.push_str(" y1 = x1 + 2.0 *z(3) abc");
+        let r = read(&Card::from_text(&text));
+        assert!(!r.load_card);
+        assert_eq!(r.words[0], w("0088910048"));
+        assert_eq!(r.words[6], w("12"));
+        assert_eq!(r.words[4], w("0061626300"));
+        let r = read(&Card::from_text("00+0000001"));
+        assert_eq!(r.words[0], w("1"));
+    }
+
+    #[test]
+    fn soap_card_and_data_output() {
+        let mut words = [Word::ZERO; 10];
+        words[0] = w("8265838700");
+        words[1] = w("7961840000");
+        words[9] = w("8800000000");
+        let out = punch(&words);
+        assert_eq!(
+            out.card.unwrap().to_text(),
+            format!("{}4 setx rau", " ".repeat(40))
+        );
+        let mut words = [Word::ZERO; 10];
+        words[0] = w("100");
+        words[1] = w("-25");
+        words[2] = w("101");
+        words[3] = w("7");
+        words[9] = w("800");
+        let out = punch(&words);
+        assert_eq!(
+            out.card.unwrap().to_text(),
+            "00?0000100000000002N00000001010000000007"
+        );
+        assert!(out
+            .print_line
+            .unwrap()
+            .starts_with("       100          25- "));
+    }
 }
