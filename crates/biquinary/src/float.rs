@@ -29,6 +29,9 @@ pub enum AddKind {
 pub struct FloatOutcome {
     /// Characteristic overflow or underflow (the overflow indicator is set; never cleared).
     pub overflow: bool,
+    /// Set together with `overflow` when the cause was a characteristic underflow (below 00).
+    /// Added by the core for the host type; the machine only needs `overflow`.
+    pub underflow: bool,
     /// The execution word times SIMH charges, WITHOUT the "(p odd)" term, which the machine adds.
     pub word_times: u32,
 }
@@ -45,20 +48,36 @@ pub enum FloatDivideError {
 }
 
 /// FAD/FSB/FAM/FSM/UFA.
+///
+/// Follows SIMH's algorithm step by step (MACHINE.md §2.8, including its word-time counts) with
+/// ONE deliberate difference: the operand is negated (FSB, FSM) or made absolute (FAM, FSM)
+/// *before* the exponent-alignment exchange, as on the real 653. SIMH does it after the
+/// exchange, so when c(acc) > c(operand) it negates/abs'es the accumulator's value instead
+/// (SIMH: 2.0 − 0.1 = −1.9; here +1.9). `dist` ends as SIMH leaves it: the old accumulator
+/// word after an exchange (1 ≤ k ≤ 8) or when c(acc) − c(operand) > 8, else unchanged (never
+/// the negated operand). Digits are checked first (operand, then accumulator); on error nothing
+/// changes.
 pub fn add(
-    _acc: &mut Accumulator,
-    _dist: &mut Word,
-    _kind: AddKind,
+    acc: &mut Accumulator,
+    dist: &mut Word,
+    kind: AddKind,
 ) -> Result<FloatOutcome, InvalidDigit> {
-    todo!("core helper")
+    crate::float_add::add(acc, dist, kind)
 }
 
-/// FMP 39.
-pub fn multiply(_acc: &mut Accumulator, _dist: &Word) -> Result<FloatOutcome, InvalidDigit> {
-    todo!("core helper")
+/// FMP 39: the mantissas are multiplied by the fixed-point MPY loop (18 word times per
+/// addition, 2 per shift), then rounded and normalised; the characteristic wraps modulo 100 with
+/// overflow (MACHINE.md §2.8). As in SIMH the lower half is not cleared first.
+pub fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome, InvalidDigit> {
+    crate::float_muldiv::multiply(acc, dist)
 }
 
-/// FDV 34.
-pub fn divide(_acc: &mut Accumulator, _dist: &Word) -> Result<FloatOutcome, FloatDivideError> {
-    todo!("core helper")
+/// FDV 34: repeated subtraction of the divisor mantissa, ten quotient digits (nine when the
+/// dividend mantissa is not smaller than the divisor's), then round and normalise. A zero divisor
+/// mantissa is [`FloatDivideError::DivideByZero`] with the accumulator unchanged.
+///
+/// The repeated subtraction is literal: an unnormalised divisor much smaller than the dividend
+/// makes the first quotient "digit" large (up to 10^8 subtractions, as SIMH counts them).
+pub fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome, FloatDivideError> {
+    crate::float_muldiv::divide(acc, dist)
 }

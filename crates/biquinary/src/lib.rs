@@ -9,6 +9,8 @@
 
 mod adder;
 pub mod digit;
+mod float_add;
+mod float_muldiv;
 mod muldiv;
 mod shift;
 pub mod word;

@@ -1,0 +1,162 @@
+//! FMP 39 and FDV 34 on bi-quinary digits, in SIMH's order of steps and with its word-time
+//! counts (MACHINE.md §2.8). Both use the fixed-point loops of [`crate::muldiv`] (repeated
+//! digit-serial addition / subtraction) and end in the common round-and-normalise step.
+//!
+//! As in SIMH, the lower accumulator is not cleared first: a non-zero lower half perturbs the
+//! result (in practice it is 0). Two points MACHINE.md leaves open are decided here: the FDV
+//! quotient step "add 10 to the lower" carries into the upper like any accumulator add, and the
+//! normalising loop stops with underflow when the characteristic is exactly 0 (as FAD's does);
+//! a characteristic that is already negative is only caught by the final wrap.
+
+use crate::accumulator::check_operand;
+use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, Digits, ZEROS};
+use crate::float::{FloatDivideError, FloatOutcome};
+use crate::float_add::{characteristic, mantissa, mantissa_left, with_characteristic, UNIT};
+use crate::{Accumulator, Digit, InvalidDigit, Word};
+
+/// 10: one unit in position 2 (the FDV quotient step).
+const TEN: Digits = {
+    let mut d = ZEROS;
+    d[1] = Digit::from_value(1);
+    d
+};
+
+/// The round-and-normalise step shared by FMP and FDV; writes the final upper, clears the lower.
+fn round_and_normalise(acc: &mut Accumulator, mut c: i32, negative: bool, out: &mut FloatOutcome) {
+    if acc.upper[9] == Digit::ZERO {
+        acc.shift_left_digits(1);
+        if c == 0 {
+            out.overflow = true;
+            out.underflow = true;
+        }
+        c -= 1;
+        out.word_times += 2;
+    }
+    let mut m = acc.upper;
+    if m[1].bi_five() {
+        let (r, carry) = add10(&m, &UNIT, false);
+        m = r;
+        if carry {
+            // 99999999 + 1: shift right, the mantissa becomes 10000000.
+            m = ZEROS;
+            m[9] = Digit::from_value(1);
+            c += 1;
+            out.word_times += 2;
+        }
+    }
+    m = mantissa(&m);
+    while m[9] == Digit::ZERO && !is_zero10(&m) {
+        if c == 0 {
+            out.overflow = true;
+            out.underflow = true;
+            break;
+        }
+        c -= 1;
+        mantissa_left(&mut m);
+        out.word_times += 2;
+    }
+    if c < 0 {
+        c += 100;
+        out.overflow = true;
+        out.underflow = true;
+    } else if c > 99 {
+        c -= 100;
+        out.overflow = true;
+    }
+    *acc = if is_zero10(&m) {
+        Accumulator::ZERO
+    } else {
+        Accumulator {
+            upper: with_characteristic(m, c),
+            lower: ZEROS,
+            negative,
+        }
+    };
+}
+
+pub(crate) fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome, InvalidDigit> {
+    check_operand(dist)?;
+    acc.check()?;
+    let mut out = FloatOutcome {
+        word_times: 9,
+        ..FloatOutcome::default()
+    };
+    let a = acc.upper();
+    let (ma, mb) = (mantissa(a.digits()), mantissa(dist.digits()));
+    if is_zero10(&ma) || is_zero10(&mb) {
+        *acc = Accumulator::ZERO;
+        return Ok(out);
+    }
+    let c = characteristic(a.digits()) + characteristic(dist.digits()) - 50;
+    let negative = a.is_negative() != dist.is_negative();
+    acc.upper = ma;
+    let mo = acc.multiply_magnitudes(&mb);
+    out.word_times += 20 + 18 * mo.additions;
+    out.overflow |= mo.overflow;
+    round_and_normalise(acc, c, negative, &mut out);
+    Ok(out)
+}
+
+/// Subtract `d` from the 11-digit `eleventh:upper` as often as it goes, adding 10 to the 20-digit
+/// accumulator each time; returns the number of subtractions.
+fn subtract_as_often(acc: &mut Accumulator, eleventh: &mut Digit, d: &Digits) -> u32 {
+    let mut n = 0;
+    loop {
+        let (r, no_borrow) = sub10(&acc.upper, d, false);
+        if !no_borrow {
+            let (e, had) = pred_digit(*eleventh);
+            if !had {
+                return n;
+            }
+            *eleventh = e;
+        }
+        let (l, carry) = add10(&acc.lower, &TEN, false);
+        acc.lower = l;
+        acc.upper = increment10(&r, carry).0;
+        n += 1;
+    }
+}
+
+pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome, FloatDivideError> {
+    check_operand(dist)?;
+    acc.check()?;
+    let a = acc.upper();
+    if is_zero10(&mantissa(dist.digits())) {
+        return Err(FloatDivideError::DivideByZero);
+    }
+    let mut out = FloatOutcome {
+        word_times: 25,
+        ..FloatOutcome::default()
+    };
+    if is_zero10(&mantissa(a.digits())) {
+        *acc = Accumulator::ZERO;
+        return Ok(out);
+    }
+    let mut c = characteristic(a.digits()) - characteristic(dist.digits()) + 50;
+    let negative = a.is_negative() != dist.is_negative();
+    acc.upper = right_aligned(a.digits());
+    let divisor = right_aligned(dist.digits());
+    let mut eleventh = Digit::ZERO;
+    for digit in 1..=10 {
+        out.word_times += 18 * subtract_as_often(acc, &mut eleventh, &divisor);
+        if digit == 10 {
+            break;
+        }
+        if digit == 9 && acc.lower[9] != Digit::ZERO {
+            c += 1;
+            break;
+        }
+        eleventh = acc.shift_left_digits(1);
+        out.word_times += 2;
+    }
+    acc.upper = acc.lower;
+    round_and_normalise(acc, c, negative, &mut out);
+    Ok(out)
+}
+
+/// The mantissa (positions 10–3) moved to positions 8–1.
+fn right_aligned(d: &Digits) -> Digits {
+    let mut r = ZEROS;
+    r[..8].copy_from_slice(&d[2..]);
+    r
+}
