@@ -90,7 +90,7 @@ pub(crate) fn add(
     // Step 2: alignment. `work` holds the aligned first term in its upper half.
     let mut work = *acc;
     let (mut a_neg, v) = (a.is_negative(), if k > 0 { a } else { v0 });
-    if k > 8 || k < -8 {
+    if !(-8..=8).contains(&k) {
         if k > 8 {
             *dist = a;
         }
