@@ -20,7 +20,7 @@ pub use card::Card;
 pub use code650::{char_to_code, code_to_char};
 pub use deck::{Deck, DeckError};
 pub use describe::describe_card;
-pub use ops::{join, load_card_for_word, split_5cd, split_count, split_pat};
+pub use ops::{join, load_card_for_word, print_card, split_5cd, split_count, split_pat};
 pub use wiring::{punch_card, read_card, ParseWiringError, PunchOut, ReadOut, Wiring};
 
 /// The value of digit `pos` (1..=10) of a word; an invalid bi-quinary code counts as 0 (cards

@@ -55,6 +55,20 @@ pub fn split_pat(deck: &Deck) -> (Deck, Deck) {
     split_by(deck, is_pat_card)
 }
 
+/// `carddeck print`: the card trimmed, upper case, `?` and `!` shown as `0`, characters
+/// outside the 650 set as blanks (the caller ends the line with CR LF).
+pub fn print_card(card: &Card) -> String {
+    let line: String = card
+        .columns
+        .iter()
+        .map(|&h| match crate::code026::hol_to_ascii(h) {
+            Some('?' | '!') => '0',
+            _ => crate::code_to_char(crate::code650::hol_to_code(h)).unwrap_or(' '),
+        })
+        .collect();
+    line.trim_end().to_string()
+}
+
 /// A SOAP-style 1-word load card storing `word` at drum `address` (MACHINE.md §5.3): word 1
 /// `69 1954 1953` (LDD 1954 → 1953) 12-punched, word 2 the card number, word 3 `24 aaaa 8000`
 /// (STD aaaa → 8000) 12-punched, word 4 the data word, 12-punched on its units digit (11 if
@@ -72,4 +86,82 @@ pub fn load_card_for_word(address: u16, word: Word, card_number: u32) -> Card {
     let zone = if word.is_negative() { Zone::X } else { Zone::Y };
     card.put_text(31, &word_text(&word, zone));
     card
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wiring::{read_card, Wiring};
+
+    fn deck(lines: &[&str]) -> Deck {
+        Deck {
+            cards: lines.iter().map(|l| Card::from_text(l)).collect(),
+        }
+    }
+
+    fn texts(d: &Deck) -> Vec<String> {
+        d.cards.iter().map(Card::to_text).collect()
+    }
+
+    #[test]
+    fn join_and_split_count() {
+        let d = join(&[deck(&["1", "2"]), deck(&[]), deck(&["3"])]);
+        assert_eq!(texts(&d), ["1", "2", "3"]);
+        let (a, b) = split_count(&d, 1);
+        assert_eq!(
+            (texts(&a), texts(&b)),
+            (vec!["1".into()], vec!["2".into(), "3".into()])
+        );
+        let (a, b) = split_count(&d, -1);
+        assert_eq!((a.len(), texts(&b)), (2, vec!["3".to_string()]));
+        assert_eq!(split_count(&d, 10).1.len(), 0);
+        assert_eq!(split_count(&d, -10).0.len(), 0);
+        assert_eq!(split_count(&d, 0).0.len(), 0);
+    }
+
+    #[test]
+    fn split_5cd_and_pat() {
+        let pat =
+            "000000045?000111111A000500095?111111111A001000145?111111111A001500195?111111111A";
+        let five = "01234567890000010203";
+        let d = deck(&["0?0000800?      0001", pat, five, "8888880001", "01"]);
+        let (rest, moved) = split_5cd(&d);
+        assert_eq!(texts(&moved), [five, "8888880001"]);
+        assert_eq!(rest.len(), 3);
+        let (rest, moved) = split_pat(&d);
+        assert_eq!(texts(&moved), [pat]);
+        assert_eq!(rest.len(), 4);
+    }
+
+    #[test]
+    fn carddeck_print() {
+        let c = Card::from_text("0?0000800?  abc;#@ !x");
+        assert_eq!(print_card(&c), "0000008000  ABC  - 0X");
+    }
+
+    #[test]
+    fn load_cards_reload_the_word() {
+        let cases = [
+            (4u16, "6000070011"),
+            (50, "-6"),
+            (100, "-0"),
+            (1999, "9999999999"),
+            (0, "0"),
+        ];
+        for (i, (addr, w)) in cases.into_iter().enumerate() {
+            let word: Word = w.parse().unwrap();
+            let card = load_card_for_word(addr, word, i as u32 + 1);
+            let r = read_card(Wiring::EightWord, &card);
+            assert!(r.load_card);
+            assert_eq!(r.words[0], "6919541953".parse().unwrap());
+            assert_eq!(r.words[1], Word::from_i64(i as i64 + 1).unwrap());
+            assert_eq!(r.words[2], Word::instruction(24, addr, 8000));
+            assert_eq!(r.words[3], word, "{w}");
+            assert_eq!(r.words[3].is_minus_zero(), word.is_minus_zero());
+        }
+        let card = load_card_for_word(4, "6000070011".parse().unwrap(), 16);
+        assert_eq!(card.to_text(), "6I1954195C      0016240004800?600007001A");
+        let card = load_card_for_word(8001, "7".parse().unwrap(), 10016);
+        assert_eq!(card.to_text(), "6I1954800?      0016248001800?000000000G");
+    }
 }

@@ -233,3 +233,42 @@ fn soap_deck_load_cards_rebuild() {
     }
     assert!(rebuilt > 1000, "{rebuilt}");
 }
+
+/// PAT output: the availability cards of pseudo_pat are exactly the 12-punched 8-word cards.
+#[test]
+fn split_pat_finds_the_availability_cards() {
+    let Some(bytes) = load("soap-cases/pseudo_pat/deck_out.dck") else {
+        return;
+    };
+    let deck = Deck::parse(&bytes).unwrap();
+    let (rest, pat) = cards::split_pat(&deck);
+    assert_eq!(pat.len(), 50);
+    assert_eq!(rest.len(), deck.len() - 50);
+    assert!(rest.cards.iter().all(|c| !c.to_text().ends_with('A')));
+    let (_, five) = cards::split_5cd(&deck);
+    assert!(five.is_empty());
+}
+
+/// Every input deck of the kit parses, and every card of the self-starting condensed SOAP deck
+/// is a load card.
+#[test]
+fn kit_input_decks_parse() {
+    for f in [
+        "soap2_example1/input/soap/soapII.dck",
+        "soap2_example1/input/soap/soap_example_1_src.txt",
+        "soap2_build_from_source/input/soap/soapII_condensed_card.dck",
+        "soap2_build_from_source/input/soap/soap_src.txt",
+    ] {
+        let Some(bytes) = load(f) else { return };
+        let deck = Deck::parse(&bytes).unwrap_or_else(|e| panic!("{f}:{e}"));
+        assert!(!deck.is_empty(), "{f}");
+    }
+    let Some(bytes) = load("soap2_build_from_source/input/soap/soapII_condensed_card.dck") else {
+        return;
+    };
+    let deck = Deck::parse(&bytes).unwrap();
+    assert!(deck
+        .cards
+        .iter()
+        .all(|c| read_card(Wiring::EightWord, c).load_card));
+}
