@@ -37,6 +37,8 @@ pub(crate) struct Soap<'o> {
     pub orxeq: i64,
     pub orceq: i64,
     pub w: u64,
+    /// The op code of the current card (for halts on damaged timing words).
+    pub opcode: u8,
     pub ddiff: i64,
     pub cdiff: i64,
     pub rel_seen: bool,
@@ -80,6 +82,7 @@ impl<'o> Soap<'o> {
             orxeq: 0,
             orceq: 0,
             w: 0,
+            opcode: 0,
             ddiff: JUNK_DDIFF,
             cdiff: JUNK_CDIFF,
             rel_seen: false,
@@ -226,11 +229,11 @@ impl<'o> Soap<'o> {
             OpField::Pseudo(p) => self.pseudo(card, p),
             OpField::Machine(code) => {
                 self.w = u64::from(code) * 100_000_000;
-                let t = self.timing_of(code)?;
+                let t = self.timing_of(code);
                 self.instruction(card, t, Flags::default())
             }
             OpField::Illegal => {
-                let t = Timing::decode(ILLEGAL_TIMING).expect("valid timing word");
+                let t = Timing::new(ILLEGAL_TIMING);
                 self.diag_bad_op(card);
                 let flags = Flags {
                     blank_op: true,
@@ -252,10 +255,15 @@ impl<'o> Soap<'o> {
         self.diag(Severity::Error, col::OP, msg);
     }
 
-    /// The decoded timing word of an op (SOAP's table may have been damaged, §8.4).
-    pub fn timing_of(&self, code: u8) -> Result<Timing, Halt> {
-        Timing::decode(self.tables.timing(code))
-            .ok_or_else(|| self.halt(HaltKind::TimingDamaged(code), col::OP))
+    /// The current timing word of an op (SOAP's table may have been damaged, §8.4).
+    pub fn timing_of(&mut self, code: u8) -> Timing {
+        self.opcode = code;
+        Timing::new(self.tables.timing(code))
+    }
+
+    /// SOAP II's BD test of a damaged timing digit: "Opcode Execution Error".
+    fn damaged(&self, column: usize) -> Halt {
+        self.halt(HaltKind::TimingDamaged(self.opcode), column)
     }
 
     /// Resolves an L, D or I field of a type-0 card.
@@ -406,9 +414,17 @@ impl<'o> Soap<'o> {
         &mut self,
         r: Resolved,
         tag: i64,
-        p_i: i64,
+        p_i: Option<i64>,
         d_blank: bool,
     ) -> Result<Option<i64>, Halt> {
+        let needs_p_i = matches!(r, Resolved::New(_))
+            || (r == Resolved::Blank && !d_blank)
+            || matches!(r, Resolved::Value(v) if matches!(class_of(v), Class::X800 | Class::Core));
+        let p_i = match p_i {
+            Some(p) => p,
+            None if needs_p_i => return Err(self.damaged(col::I)),
+            None => 0,
+        };
         Ok(match r {
             Resolved::Blank if d_blank => Some(self.orbal),
             Resolved::Blank => {
@@ -467,7 +483,7 @@ impl<'o> Soap<'o> {
         t: &Timing,
         mode: Mode,
         flags: &mut Flags,
-    ) -> Result<(i64, i64), Halt> {
+    ) -> Result<(i64, Option<i64>), Halt> {
         let base_l = self.opreg;
         let p_d = (base_l + t.d_delta(base_l)).rem_euclid(50);
         let (d, d_tag) = self.field(card, Which::D, mode)?;
@@ -475,7 +491,7 @@ impl<'o> Soap<'o> {
         match step.value {
             Some(v) => {
                 self.w = self.w / 100_000_000 * 100_000_000 + (v as u64) * 10_000 + self.w % 10_000;
-                if t.d_based {
+                if t.d_based().ok_or_else(|| self.damaged(col::D))? {
                     self.opreg = step.equiv;
                 }
             }
@@ -485,7 +501,9 @@ impl<'o> Soap<'o> {
         let (i, i_tag) = self.field(card, Which::I, mode)?;
         let base = self.opreg;
         let stored_d = ((self.w / 10_000) % 10_000) as i64;
-        let p_i = (base + t.i_delta(base, stored_d)).rem_euclid(50);
+        let p_i = t
+            .i_delta(base, stored_d)
+            .map(|delta| (base + delta).rem_euclid(50));
         match self.instr_step(i, i_tag, p_i, d == Resolved::Blank)? {
             Some(v) => {
                 self.w = self.w / 10_000 * 10_000 + v as u64;
@@ -548,7 +566,7 @@ impl<'o> Soap<'o> {
         loc: i64,
         x800: bool,
         flags: Flags,
-        optimum: Option<(i64, i64)>,
+        optimum: Option<(i64, Option<i64>)>,
         kind: CardKind,
     ) {
         let loc = if flags.blank_l { 0 } else { loc };

@@ -221,9 +221,9 @@ pub struct ListingEntry {
     pub d_optimum: Option<i64>,
     /// Optimum position of I (0–49) that SOAP aimed at.
     pub i_optimum: Option<i64>,
-    /// Word times lost on D versus the optimum (drum D only).
+    /// Word times lost on D versus the optimum (drum D of a symbolic op only; not for constants).
     pub d_latency: Option<i64>,
-    /// Word times lost on I versus the optimum (drum I only).
+    /// Word times lost on I versus the optimum (drum I of a symbolic op only; not for constants).
     pub i_latency: Option<i64>,
 }
 

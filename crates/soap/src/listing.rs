@@ -27,14 +27,21 @@ impl ListingEntry {
         loc: i64,
         word: u64,
         flags: Flags,
-        optimum: Option<(i64, i64)>,
+        optimum: Option<(i64, Option<i64>)>,
         kind: CardKind,
     ) -> ListingEntry {
         let d = ((word / 10_000) % 10_000) as i64;
         let i = (word % 10_000) as i64;
         let (d_opt, i_opt) = match optimum {
-            Some((pd, pi)) => (Some(pd), Some(pi)),
+            Some((pd, pi)) => (Some(pd), pi),
             None => (None, None),
+        };
+        // A numeric op (column 48 blank) is almost always a constant: its "addresses" are
+        // data, so no latency is reported for it.
+        let constant = card.op[0] == b' ';
+        let lat = |v: i64, p: Option<i64>, blank: bool| {
+            p.filter(|_| !blank && !constant)
+                .and_then(|p| latency(v, p))
         };
         ListingEntry {
             card: Some(soap.card_no),
@@ -48,8 +55,8 @@ impl ListingEntry {
             flags,
             d_optimum: d_opt,
             i_optimum: i_opt,
-            d_latency: d_opt.filter(|_| !flags.blank_d).and_then(|p| latency(d, p)),
-            i_latency: i_opt.filter(|_| !flags.blank_i).and_then(|p| latency(i, p)),
+            d_latency: lat(d, d_opt, flags.blank_d),
+            i_latency: lat(i, i_opt, flags.blank_i),
         }
     }
 

@@ -247,39 +247,39 @@ pub enum IRule {
     Index,
 }
 
-/// A decoded timing word.
+/// A timing word. SOAP II tests its control digits with BD (branch on digit 8/9) instructions
+/// only when it needs them, so a damaged digit (§8.4) matters only then: the accessors return
+/// `None` where SOAP II would stop with an "Opcode Execution Error".
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Timing {
     /// The raw word.
     pub word: u64,
-    /// True for D-based ops (B = 9), false for L-based (B = 8).
-    pub d_based: bool,
-    /// Which I-delta rule applies.
-    pub rule: IRule,
 }
 
 impl Timing {
-    /// Decodes a timing word; `None` if its control digits are neither 8 nor 9 (SOAP II would
-    /// then branch into unrelated code: "Opcode Execution Error" on SIMH).
-    pub fn decode(word: u64) -> Option<Timing> {
-        let (x, s, b) = (digit(word, 3), digit(word, 2), digit(word, 1));
-        let d_based = match b {
-            9 => true,
-            8 => false,
-            _ => return None,
-        };
-        let rule = match (s, x) {
-            (9, 9) => IRule::Table,
-            (9, 8) => IRule::Index,
-            (8, 9) => IRule::Shift,
-            (8, 8) => IRule::ShiftSrd,
-            _ => return None,
-        };
-        Some(Timing {
-            word,
-            d_based,
-            rule,
-        })
+    /// Wraps a timing word.
+    pub fn new(word: u64) -> Timing {
+        Timing { word }
+    }
+
+    /// True for D-based ops (B = 9), false for L-based (B = 8); tested after a successful D.
+    pub fn d_based(&self) -> Option<bool> {
+        match digit(self.word, 1) {
+            9 => Some(true),
+            8 => Some(false),
+            _ => None,
+        }
+    }
+
+    /// Which I-delta rule applies (digits S and X).
+    pub fn rule(&self) -> Option<IRule> {
+        match (digit(self.word, 2), digit(self.word, 3)) {
+            (9, 9) => Some(IRule::Table),
+            (9, 8) => Some(IRule::Index),
+            (8, 9) => Some(IRule::Shift),
+            (8, 8) => Some(IRule::ShiftSrd),
+            _ => None,
+        }
     }
 
     /// The D delta for a base of the given parity.
@@ -289,18 +289,17 @@ impl Timing {
     }
 
     /// The I delta for a base of the given parity and the D address stored in the word.
-    pub fn i_delta(&self, base: i64, stored_d: i64) -> i64 {
+    pub fn i_delta(&self, base: i64, stored_d: i64) -> Option<i64> {
         let odd = base.rem_euclid(2) == 1;
-        match self.rule {
+        Some(match self.rule()? {
             IRule::Table => {
                 let (hi, lo) = if odd { (6, 5) } else { (8, 7) };
                 (digit(self.word, hi) * 10 + digit(self.word, lo)) as i64
             }
-            IRule::Shift | IRule::ShiftSrd => {
-                shift_delta(stored_d, odd, self.rule == IRule::ShiftSrd)
-            }
+            IRule::Shift => shift_delta(stored_d, odd, false),
+            IRule::ShiftSrd => shift_delta(stored_d, odd, true),
             IRule::Index => index_delta(stored_d, odd),
-        }
+        })
     }
 }
 
@@ -368,28 +367,29 @@ mod tests {
 
     #[test]
     fn deltas() {
-        let rau = Timing::decode(timing_word(60)).unwrap();
-        assert!(rau.d_based);
+        let rau = Timing::new(timing_word(60));
+        assert_eq!(rau.d_based(), Some(true));
         assert_eq!(rau.d_delta(4), 3);
-        assert_eq!(rau.i_delta(7, 0), 4);
-        assert_eq!(rau.i_delta(6, 0), 5);
-        let stl = Timing::decode(timing_word(20)).unwrap();
+        assert_eq!(rau.i_delta(7, 0), Some(4));
+        assert_eq!(rau.i_delta(6, 0), Some(5));
+        let stl = Timing::new(timing_word(20));
         assert_eq!(stl.d_delta(1), 4);
         assert_eq!(stl.d_delta(2), 5);
-        let srt = Timing::decode(timing_word(30)).unwrap();
-        assert_eq!(srt.rule, IRule::Shift);
-        assert_eq!(srt.i_delta(21, 0), 22);
-        assert_eq!(srt.i_delta(49, 4), 10);
-        let srd = Timing::decode(timing_word(31)).unwrap();
-        assert_eq!(srd.rule, IRule::ShiftSrd);
-        assert_eq!(srd.i_delta(29, 0), 24);
-        assert_eq!(srd.i_delta(0, 9), 23);
-        let raa = Timing::decode(timing_word(80)).unwrap();
-        assert_eq!(raa.rule, IRule::Index);
-        assert!(!raa.d_based);
-        assert_eq!(raa.i_delta(0, 8002), 9);
-        assert_eq!(raa.i_delta(1, 8003), 9);
-        assert_eq!(raa.i_delta(1, 9999), 9);
-        assert!(Timing::decode(33_0504_0990).is_none());
+        let srt = Timing::new(timing_word(30));
+        assert_eq!(srt.rule(), Some(IRule::Shift));
+        assert_eq!(srt.i_delta(21, 0), Some(22));
+        assert_eq!(srt.i_delta(49, 4), Some(10));
+        let srd = Timing::new(timing_word(31));
+        assert_eq!(srd.rule(), Some(IRule::ShiftSrd));
+        assert_eq!(srd.i_delta(29, 0), Some(24));
+        assert_eq!(srd.i_delta(0, 9), Some(23));
+        let raa = Timing::new(timing_word(80));
+        assert_eq!(raa.rule(), Some(IRule::Index));
+        assert_eq!(raa.d_based(), Some(false));
+        assert_eq!(raa.i_delta(0, 8002), Some(9));
+        assert_eq!(raa.i_delta(1, 8003), Some(9));
+        assert_eq!(raa.i_delta(1, 9999), Some(9));
+        assert_eq!(Timing::new(33_0504_0990).d_based(), None);
+        assert_eq!(Timing::new(33_0504_0909).i_delta(0, 0), None);
     }
 }

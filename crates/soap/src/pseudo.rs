@@ -92,7 +92,7 @@ impl Soap<'_> {
     fn equivalence(&mut self, card: &SourceCard, p: Pseudo) -> Result<(), Halt> {
         let value = match p {
             Pseudo::Req => Some(self.req_value(card)),
-            _ => self.equ_value(card),
+            _ => self.equ_value(card)?,
         };
         let Some(value) = value else {
             let print = output::print_bypass(&Echo::of(card, false));
@@ -124,9 +124,10 @@ impl Soap<'_> {
         Ok(())
     }
 
-    /// The value of EQU/SYN's I field (None: bypass).
-    fn equ_value(&mut self, card: &SourceCard) -> Option<i64> {
-        match classify(&card.i, self.heading) {
+    /// The value of EQU/SYN's I field (None: bypass). SOAP II's symbol lookup halts (0111) on
+    /// an unknown symbol when the table is full, even though EQU would not enter it.
+    fn equ_value(&mut self, card: &SourceCard) -> Result<Option<i64>, Halt> {
+        Ok(match classify(&card.i, self.heading) {
             AddrField::Blank => Some(9999),
             AddrField::Absolute(v) => Some(v),
             AddrField::Regional { letter, n } => match self.regional(letter, n, col::I) {
@@ -142,6 +143,9 @@ impl Soap<'_> {
             },
             AddrField::Symbol(w) => {
                 let v = self.symbols.get(w);
+                if v.is_none() && self.symbols.is_full() {
+                    return Err(self.halt(HaltKind::SymbolTableFull, col::I));
+                }
                 if v.is_none() {
                     self.diag(
                         Severity::Error,
@@ -154,7 +158,7 @@ impl Soap<'_> {
                 }
                 v
             }
-        }
+        })
     }
 
     /// REQ's value: numeric I + the drum or core delta.

@@ -23,11 +23,11 @@ impl Soap<'_> {
         let t = match decode_op(&card.op) {
             OpField::Machine(code) => {
                 self.w = u64::from(code) * 100_000_000;
-                self.timing_of(code)?
+                self.timing_of(code)
             }
             OpField::Pseudo(_) | OpField::Illegal => {
                 flags.blank_op = true;
-                Timing::decode(ILLEGAL_TIMING).expect("valid timing word")
+                Timing::new(ILLEGAL_TIMING)
             }
             OpField::Garbage => return Err(self.halt(HaltKind::GarbageOp, col::OP)),
         };

@@ -468,3 +468,39 @@ fn latencies_in_listing() {
     assert_eq!(e.i_optimum, Some(4));
     assert_eq!(e.i_latency, Some(1));
 }
+
+#[test]
+fn damaged_timing_digit_matters_only_when_tested() {
+    // SYN of 9899 clears digit X of ALO's timing word (walk word 215, digit 7). SOAP II tests
+    // X only when it computes an I optimum (sub 13), so ALO with a given drum I still assembles.
+    let a = run(&[
+        card("", "syn", "x", " 9899"),
+        card(" 0000", "alo", " 0001", " 0002"),
+        card(" 0004", "alo", " 0001", ""),
+    ]);
+    assert_eq!(word_at(&a, 1), (0, 15, 1, 2));
+    let h = a.halt.unwrap();
+    assert_eq!(h.kind, HaltKind::TimingDamaged(15));
+    assert_eq!(h.column, 57);
+}
+
+#[test]
+fn equ_value_lookup_halts_when_the_table_is_full() {
+    // SOAP II's symbol routine (sub 6) halts on any unknown symbol when 400 are stored, also
+    // for the value field of EQU, which would otherwise only be bypassed.
+    let mut lines: Vec<String> = (0..400)
+        .map(|n| card("", "equ", &format!("y{n:04}"), " 0001"))
+        .collect();
+    lines.push(card("", "equ", "y0001", "nosym"));
+    let a = run(&lines);
+    let h = a.halt.unwrap();
+    assert_eq!((h.kind, h.column), (HaltKind::SymbolTableFull, 57));
+    // an existing symbol as value is fine
+    let mut ok: Vec<String> = (0..400)
+        .map(|n| card("", "equ", &format!("s{n:03}z"), " 0001"))
+        .collect();
+    ok.push(card("", "equ", "s000z", "s001z"));
+    let a = run(&ok);
+    assert!(a.halt.is_none());
+    assert_eq!(a.print[400].len(), 45);
+}
