@@ -154,6 +154,10 @@ pub struct Params {
     /// Degrees per radian as the program printed γ (57.295779: this is what makes vertical
     /// flight print as 89.999999 in 8 digits).
     pub deg_per_rad: f64,
+    /// Significant digits of the tilt rate and of Um as the program held them, in radians.
+    /// `None`: the model's default (reconstructed: 4, i.e. DU/DT = 0.03491 rad/s and
+    /// Um = 0.3491 for 20°; as-printed: exact). `Some(0)`: exact.
+    pub radian_digits: Option<u32>,
 }
 
 impl Params {
@@ -178,6 +182,7 @@ impl Params {
             h_tilt: 1.0,
             h_gravity: 4.0,
             deg_per_rad: 57.295779,
+            radian_digits: None,
         }
     }
 
@@ -269,6 +274,27 @@ impl Params {
         Ok(())
     }
 
+    /// Significant digits of the radian tilt rate and Um under `model` (0: exact).
+    pub fn radian_digits(&self, model: Model) -> u32 {
+        self.radian_digits.unwrap_or(match model {
+            Model::Reconstructed => 4,
+            Model::AsPrinted => 0,
+        })
+    }
+
+    /// (tilt rate DU/DT in rad/s, Um in rad) as the program held them under `model`.
+    pub fn tilt_radians(&self, model: Model) -> (f64, f64) {
+        let rate = self.tilt_rate_deg.to_radians();
+        let um = self.um_deg.to_radians();
+        match self.radian_digits(model) {
+            0 => (rate, um),
+            d => (
+                round_significant(rate, d as i32),
+                round_significant(um, d as i32),
+            ),
+        }
+    }
+
     /// Step of the vertical-flight phase.
     pub fn h_vertical(&self) -> f64 {
         if self.tv >= self.vertical_long_from {
@@ -307,8 +333,14 @@ pub fn round_significant(x: f64, digits: i32) -> f64 {
         return 0.0;
     }
     let e = x.abs().log10().floor() as i32 + 1 - digits;
-    let scale = 10f64.powi(e);
-    (x / scale).round() * scale
+    if e < 0 {
+        // divide by an exact power of ten so that e.g. 0.3491 comes out as the nearest double
+        let scale = 10f64.powi(-e);
+        (x * scale).round() / scale
+    } else {
+        let scale = 10f64.powi(e);
+        (x / scale).round() * scale
+    }
 }
 
 #[cfg(test)]
@@ -328,6 +360,22 @@ mod tests {
         assert_eq!(tb, vec![90.0, 108.0, 180.0, 135.0]);
         assert_eq!(Case::C.params().h_vertical(), 4.0);
         assert_eq!(Case::A.params().h_vertical(), 1.0);
+    }
+
+    #[test]
+    fn tilt_angles_in_four_digit_radians() {
+        let (rate, um) = Case::A.params().tilt_radians(Model::Reconstructed);
+        assert_eq!((rate, um), (0.03491, 0.3491));
+        let um: Vec<f64> = Case::ALL
+            .iter()
+            .map(|c| c.params().tilt_radians(Model::Reconstructed).1)
+            .collect();
+        assert_eq!(um, vec![0.3491, 0.4538, 0.3142, 0.2094]);
+        let (rate, um) = Case::A.params().tilt_radians(Model::AsPrinted);
+        assert_eq!((rate, um), (2f64.to_radians(), 20f64.to_radians()));
+        let mut p = Case::A.params();
+        p.radian_digits = Some(0);
+        assert_eq!(p.tilt_radians(Model::Reconstructed).0, 2f64.to_radians());
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! - U, D/m and L/m are computed at the start of each interval and held through it;
 //! - steps: vertical 4 s if Tv ≥ 4 else 1 s (ending exactly at Tv), tilt 1 s, gravity turn 4 s,
 //!   the last step shortened to end at 0.9·Tu;
+//! - the tilt rate and Um are held in radians to 4 digits (0.03491 rad/s; Um = 0.3491 for 20°);
 //! - at the start of every interval with T ≥ Tv: U ← min(U + 2°, Um), α = (90° − γ) − U; the
 //!   tilt ends at the first such start after the first tilt interval where α ≥ 0: U = 90° − γ,
 //!   lift 0, and the row printed at that T carries the star of Table V;
@@ -142,6 +143,7 @@ struct Constants<A> {
 impl<A: Arith> Constants<A> {
     fn new(p: &Params, model: Model) -> Self {
         let f = A::from_f64;
+        let (rate, um) = p.tilt_radians(model);
         Constants {
             half: f(0.5),
             pi_2: f(std::f64::consts::FRAC_PI_2),
@@ -151,8 +153,8 @@ impl<A: Arith> Constants<A> {
             g0: f(p.g0),
             k: f(p.drag_constant(model)),
             s_over_a: f(p.s_over_a),
-            tilt_step: f((p.tilt_rate_deg * p.h_tilt).to_radians()),
-            um: f(p.um_deg.to_radians()),
+            tilt_step: f(rate * p.h_tilt),
+            um: f(um),
             deg_per_rad: f(p.deg_per_rad),
         }
     }

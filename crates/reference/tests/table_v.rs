@@ -107,3 +107,57 @@ fn summary_snapshot() {
     let table = summary_table(&comparisons(Model::Reconstructed));
     insta::assert_snapshot!("reconstructed_f64_vs_table_v", table);
 }
+
+#[test]
+fn below_mach_0_75_the_model_is_at_the_8_digit_level() {
+    // Below the first C_D0 knot (M = 0.75008) nothing fitted is involved: atmosphere, Table II,
+    // the tilt program with its 4-digit radians, Gill. There every unflagged value agrees with
+    // Table V to a few units of the 8th digit.
+    let golden = load_table_v().unwrap();
+    let mut n = 0;
+    for case in Case::ALL {
+        let traj = run::<F64>(&case.params(), Model::Reconstructed);
+        let subsonic = |t: f64| {
+            traj.rows
+                .iter()
+                .take_while(|r| r.t <= t + 1e-9)
+                .all(|r| r.v < 0.75 * reference::atmosphere::speed_of_sound(F64(r.y)).0)
+        };
+        let c = compare_case(case, &golden, &traj);
+        for q in &c.quantities {
+            for p in q.points.iter().filter(|p| subsonic(p.t)) {
+                n += 1;
+                assert!(
+                    p.rel_err < 3e-7,
+                    "case {case} {} T={}: {:.2e}",
+                    q.quantity,
+                    p.t,
+                    p.rel_err
+                );
+            }
+        }
+    }
+    eprintln!("{n} subsonic values");
+    assert!(n > 40, "only {n} subsonic values");
+}
+
+#[test]
+fn four_digit_radians_beat_exact_degrees_in_gamma() {
+    // Evidence for the 4-digit radian tilt rate and Um (0.03491 rad/s, Um = 0.3491 ...): with
+    // exact degrees (MODEL.md as written) γ is worse in every case, by 3 to 12 times.
+    let golden = load_table_v().unwrap();
+    for case in Case::ALL {
+        let gamma_median = |digits: Option<u32>| {
+            let mut p = case.params();
+            p.radian_digits = digits;
+            let c = compare_case(case, &golden, &run::<F64>(&p, Model::Reconstructed));
+            c.quantity(Quantity::Gamma).unwrap().median.unwrap()
+        };
+        let four = gamma_median(None);
+        let exact = gamma_median(Some(0));
+        assert!(
+            exact > 2.5 * four,
+            "case {case}: exact {exact:.1e}, 4 digits {four:.1e}"
+        );
+    }
+}
