@@ -1,1 +1,408 @@
-//! placeholder
+//! # machine — the IBM 650 with the 653 storage unit and the 533 read-punch
+//!
+//! A plain value ([`Machine`], `Clone + PartialEq + Debug`) holding the drum, the distributor, the
+//! 20-digit accumulator with its single sign, the program and address registers, the overflow
+//! indicator, the console, the 653 units (index registers A/B/C at 8005–8007, immediate-access
+//! storage 9000–9059 with its timing ring, floating point) and the 533's hopper and stacker.
+//! It does no file I/O: it is given cards and yields punched cards and print lines.
+//!
+//! Execution follows the Open SIMH `I650` model (MACHINE.md §1–§4) except for the documented
+//! deviations (docs/machine.md): the 653's correct FSB/FAM/FSM, and bi-quinary validity checking
+//! of every word read from storage. Timing is SIMH's model of one loop iteration per word time,
+//! computed arithmetically ([`timing`]).
+//!
+//! Layout: one module per hardware unit (`drum`, `accumulator`, `console`, `ias`, `index`,
+//! `read_punch`, `timing`, `control` — the program/address registers and the instruction cycle —
+//! and `stop`), and one module per op-code family under `ops`.
+
+mod accumulator;
+mod cell;
+mod console;
+mod control;
+mod drum;
+mod ias;
+mod index;
+mod ops;
+mod read_punch;
+mod stop;
+pub mod timing;
+
+pub use cards::{Card, Wiring};
+pub use console::Console;
+pub use stop::{Stop, StopKind};
+
+use accumulator::Accumulator;
+use biquinary::{Digit, Word};
+use cell::Cell;
+use drum::Drum;
+use ias::Ias;
+use index::IndexRegisters;
+use read_punch::ReadPunch;
+use timing::Timing;
+
+/// Drum size (`SET CPU 1K|2K|4K`).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum DrumSize {
+    /// 1000 words.
+    K1,
+    /// 2000 words.
+    K2,
+    /// 4000 words ("Model 4"; index tags encoded differently, MACHINE.md §1.4).
+    K4,
+}
+
+impl DrumSize {
+    /// Number of words.
+    pub const fn words(self) -> u16 {
+        match self {
+            DrumSize::K1 => 1000,
+            DrumSize::K2 => 2000,
+            DrumSize::K4 => 4000,
+        }
+    }
+}
+
+/// Machine configuration (SIMH's `SET CPU` options that this emulator models).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub struct Config {
+    /// Drum size.
+    pub drum: DrumSize,
+    /// The 653 storage unit (IAS, index registers, floating point, synchronizers 2/3).
+    pub storage_unit: bool,
+    /// Table lookup on equal (op 63).
+    pub table_lookup_equal: bool,
+    /// Drum timing on (SIMH REALTIME). Off = SIMH FAST: every instruction costs one word time.
+    pub timing: bool,
+}
+
+impl Default for Config {
+    /// 2K drum, no options, timing on.
+    fn default() -> Self {
+        Config {
+            drum: DrumSize::K2,
+            storage_unit: false,
+            table_lookup_equal: false,
+            timing: true,
+        }
+    }
+}
+
+/// What one `go` did.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub struct RunReport {
+    /// Why the machine stopped.
+    pub stop: Stop,
+    /// Instructions executed in this GO (a fetch that failed is not an instruction).
+    pub instructions: u64,
+    /// Instruction fetches that failed with an address error in this GO.
+    pub failed_fetches: u64,
+    /// Word times that passed in this GO.
+    pub word_times: u64,
+}
+
+impl RunReport {
+    /// Simulated 650 time of this GO in milliseconds (one word time = 0.096 ms).
+    pub fn simulated_ms(&self) -> f64 {
+        timing::word_times_to_ms(self.word_times)
+    }
+}
+
+/// Cumulative counters since the machine was made.
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub struct Counters {
+    /// Instructions executed.
+    pub instructions: u64,
+    /// Failed instruction fetches.
+    pub failed_fetches: u64,
+    /// Word times.
+    pub word_times: u64,
+}
+
+/// Why a fault could not be injected.
+#[derive(Clone, Copy, PartialEq, Eq, Debug, thiserror::Error)]
+pub enum FaultError {
+    /// Not a drum or IAS address of this machine.
+    #[error("address {0:04} is not a drum or IAS address of this machine")]
+    NotStorage(u16),
+    /// Digit position outside 1..=10.
+    #[error("digit position {0} is not 1..=10")]
+    Position(u8),
+}
+
+/// The IBM 650.
+#[derive(Clone, PartialEq, Debug)]
+pub struct Machine {
+    config: Config,
+    /// The console: storage-entry switches (8000), programmed-stop and overflow-stop switches.
+    pub console: Console,
+    drum: Drum,
+    ias: Ias,
+    dist: Cell,
+    acc: Accumulator,
+    /// Program register: the instruction being executed (with developed addresses).
+    pr: Cell,
+    /// Address register.
+    ar: u16,
+    /// Address the current instruction was fetched from (SIMH's IC).
+    ic: u16,
+    /// Op code of the last instruction fetched (SIMH's PROP).
+    prop: u8,
+    overflow: bool,
+    index: IndexRegisters,
+    read_punch: ReadPunch,
+    timing: Timing,
+    /// Set by a programmed stop: (AR at the stop, the STOP's IA) so GO resumes at the IA.
+    resume: Option<(u16, u16)>,
+    counters: Counters,
+}
+
+impl Machine {
+    /// A machine with cleared storage and registers.
+    pub fn new(config: Config) -> Machine {
+        Machine {
+            config,
+            console: Console::default(),
+            drum: Drum::new(config.drum),
+            ias: Ias::default(),
+            dist: Cell::ZERO,
+            acc: Accumulator::default(),
+            pr: Cell::ZERO,
+            ar: 0,
+            ic: 0,
+            prop: 0,
+            overflow: false,
+            index: IndexRegisters::default(),
+            read_punch: ReadPunch::default(),
+            timing: Timing::default(),
+            resume: None,
+            counters: Counters::default(),
+        }
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> Config {
+        self.config
+    }
+
+    /// Change the configuration. A different drum size clears the drum words above the new size
+    /// and the IAS, as SIMH's `SET CPU nK` does; the other options just switch.
+    pub fn set_config(&mut self, config: Config) {
+        if config.drum != self.config.drum {
+            self.drum.resize(config.drum);
+            self.ias = Ias::default();
+        }
+        self.config = config;
+    }
+
+    /// SIMH `RESET`: clears the distributor, accumulator, program and address registers,
+    /// overflow, IC, the IAS timing ring and the index registers. Storage is kept.
+    pub fn reset(&mut self) {
+        self.dist = Cell::ZERO;
+        self.acc = Accumulator::default();
+        self.pr = Cell::ZERO;
+        self.ar = 0;
+        self.ic = 0;
+        self.overflow = false;
+        self.ias.ring = 0;
+        self.index = IndexRegisters::default();
+        self.resume = None;
+    }
+
+    // ---- registers (SIMH `ex` / `d`) ----
+
+    /// Address register.
+    pub fn ar(&self) -> u16 {
+        self.ar
+    }
+    /// Set the address register (`d ar`); the next GO starts there.
+    pub fn set_ar(&mut self, ar: u16) {
+        self.ar = ar % 10_000;
+        self.resume = None;
+    }
+    /// Distributor (8001).
+    pub fn distributor(&self) -> Word {
+        self.dist.to_word()
+    }
+    /// Set the distributor (`d dist`). Returns false (and changes nothing) for a word with an
+    /// invalid digit.
+    pub fn set_distributor(&mut self, w: Word) -> bool {
+        match Cell::from_word(w) {
+            Ok(c) => {
+                self.dist = c;
+                true
+            }
+            Err(_) => false,
+        }
+    }
+    /// Upper accumulator (8003), as SIMH shows it (the common sign; −0 only if the whole
+    /// accumulator is −0).
+    pub fn upper(&self) -> Word {
+        self.acc.upper_cell().to_word()
+    }
+    /// Lower accumulator (8002).
+    pub fn lower(&self) -> Word {
+        self.acc.lower_cell().to_word()
+    }
+    /// Set the upper half (`d accup`); its sign is kept as given, as in SIMH.
+    /// Returns false (and changes nothing) for a word with an invalid digit.
+    pub fn set_upper(&mut self, w: Word) -> bool {
+        match w.to_i64() {
+            Ok(v) => {
+                self.acc.deposit_upper(v, w.is_minus_zero());
+                true
+            }
+            Err(_) => false,
+        }
+    }
+    /// Set the lower half (`d acclo`); returns false for a word with an invalid digit.
+    pub fn set_lower(&mut self, w: Word) -> bool {
+        match w.to_i64() {
+            Ok(v) => {
+                self.acc.deposit_lower(v, w.is_minus_zero());
+                true
+            }
+            Err(_) => false,
+        }
+    }
+    /// Program register (the last instruction, with developed addresses).
+    pub fn program_register(&self) -> Word {
+        self.pr.to_word()
+    }
+    /// SIMH's IC: the address the last instruction was fetched from.
+    pub fn ic(&self) -> u16 {
+        self.ic
+    }
+    /// SIMH's PROP: the op code of the last instruction fetched.
+    pub fn prop(&self) -> u8 {
+        self.prop
+    }
+    /// Overflow indicator.
+    pub fn overflow(&self) -> bool {
+        self.overflow
+    }
+    /// Set the overflow indicator (`d ov`).
+    pub fn set_overflow(&mut self, ov: bool) {
+        self.overflow = ov;
+    }
+    /// Index register A, B or C (0, 1, 2) as a signed value −9999…+9999.
+    pub fn index_register(&self, which: usize) -> i16 {
+        self.index.get(which)
+    }
+    /// Set an index register (the value is reduced into −9999…+9999).
+    pub fn set_index_register(&mut self, which: usize, v: i32) {
+        self.index.set(which, v);
+    }
+    /// IAS timing ring (0–59).
+    pub fn ias_ring(&self) -> u8 {
+        self.ias.ring
+    }
+
+    // ---- storage ----
+
+    /// Read any readable address as SIMH's `ex` does (drum, 8000–8003, 8005–8007 with the 653,
+    /// IAS with the 653). `None` for an address that does not exist on this machine.
+    pub fn read(&self, addr: u16) -> Option<Word> {
+        match addr {
+            8000 => Some(self.console.storage_entry),
+            _ if self.drum_or_ias(addr) => Some(self.storage_word(addr)),
+            _ => self.peek_register(addr).map(Cell::to_word),
+        }
+    }
+
+    /// Write a drum or IAS word (SIMH `d`). Returns false for any other address. A word with an
+    /// invalid digit is stored as it is and stops the machine with a validity check when read.
+    pub fn write(&mut self, addr: u16, w: Word) -> bool {
+        if !self.drum_or_ias(addr) {
+            return false;
+        }
+        self.store_word(addr, w);
+        true
+    }
+
+    /// Replace digit `position` (1..=10) of the drum or IAS word at `addr` by the raw bi-quinary
+    /// `code` (a test hook for the validity check).
+    pub fn inject_fault(&mut self, addr: u16, position: u8, code: u8) -> Result<(), FaultError> {
+        if !(1..=10).contains(&position) {
+            return Err(FaultError::Position(position));
+        }
+        let w = self
+            .read(addr)
+            .filter(|_| self.drum_or_ias(addr))
+            .ok_or(FaultError::NotStorage(addr))?;
+        self.write(addr, w.with_digit(position, Digit::from_code(code)));
+        Ok(())
+    }
+
+    // ---- the 533 read-punch ----
+
+    /// Put cards in the hopper of reader 1, replacing what is there, with a wiring.
+    pub fn load_reader(&mut self, cards: Vec<Card>, wiring: Wiring) {
+        self.read_punch.load(1, cards, wiring);
+    }
+    /// Add cards to the end of reader 1's hopper.
+    pub fn append_reader(&mut self, cards: Vec<Card>) {
+        self.read_punch.append(1, cards);
+    }
+    /// Change reader 1's wiring (`set cdr1 wiring=`).
+    pub fn set_reader_wiring(&mut self, wiring: Wiring) {
+        self.read_punch.set_read_wiring(1, wiring);
+    }
+    /// Load the hopper of synchronizer `unit` (1, 2 or 3; 2 and 3 need the 653).
+    pub fn load_reader_unit(&mut self, unit: u8, cards: Vec<Card>, wiring: Wiring) {
+        self.read_punch.load(unit, cards, wiring);
+    }
+    /// Cards still in reader 1's hopper.
+    pub fn cards_in_hopper(&self) -> usize {
+        self.read_punch.hopper_len(1)
+    }
+    /// The last cards read by reader 1, oldest first (at most 10; SIMH `carddeck echolast`).
+    pub fn last_cards_read(&self) -> Vec<Card> {
+        self.read_punch.last_read(1)
+    }
+    /// Attach punch 1 with a wiring (a punch with nothing attached stops with I/O error).
+    pub fn set_punch(&mut self, wiring: Wiring) {
+        self.read_punch.attach_punch(1, wiring);
+    }
+    /// Attach the punch of synchronizer `unit` (1, 2 or 3).
+    pub fn set_punch_unit(&mut self, unit: u8, wiring: Wiring) {
+        self.read_punch.attach_punch(unit, wiring);
+    }
+    /// Detach punch 1 (`det cdp1`); punched cards stay until taken.
+    pub fn detach_punch(&mut self) {
+        self.read_punch.detach_punch(1);
+    }
+    /// Take the cards punched by punch 1 since the last call.
+    pub fn take_punched(&mut self) -> Vec<Card> {
+        self.read_punch.take_punched(1)
+    }
+    /// Take the cards punched by punch `unit`.
+    pub fn take_punched_unit(&mut self, unit: u8) -> Vec<Card> {
+        self.read_punch.take_punched(unit)
+    }
+    /// Take the 407 print lines (all punches, in punching order; no line terminators).
+    pub fn take_print_lines(&mut self) -> Vec<String> {
+        self.read_punch.take_print_lines()
+    }
+
+    // ---- running ----
+
+    /// SIMH `GO`: drum position reset to 0, interlocks cleared, then run from AR (or from the IA
+    /// of a programmed stop if AR was not changed) until a stop or until `limit` instructions
+    /// have been executed in this GO.
+    pub fn go(&mut self, limit: u64) -> RunReport {
+        self.run(limit)
+    }
+
+    /// Cumulative counters.
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    /// Cumulative simulated time in milliseconds.
+    pub fn simulated_ms(&self) -> f64 {
+        timing::word_times_to_ms(self.counters.word_times)
+    }
+}
+
+#[cfg(test)]
+mod tests;

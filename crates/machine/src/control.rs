@@ -1,0 +1,342 @@
+//! The control unit: program register, address register and the instruction cycle (fetch,
+//! index tagging, operand, execute, store), with SIMH's timing (MACHINE.md §3.2) and the stops
+//! of §4. Storage addressing helpers (what each address means) are here too.
+
+use crate::cell::Cell;
+use crate::stop::{Stop, StopKind};
+use crate::{Machine, RunReport};
+use biquinary::Word;
+use isa::{AddrClass, Family, Fields, OpInfo, OptionNeeded};
+
+/// An instruction ready to execute: its table row, developed addresses, the iteration and drum
+/// position at which it executes, and its operand (for R ops).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Instr {
+    pub(crate) info: &'static OpInfo,
+    pub(crate) da: u16,
+    pub(crate) ia: u16,
+    /// Iteration of execution.
+    pub(crate) t: u64,
+    /// Drum position at execution.
+    pub(crate) p: u32,
+    /// The operand read from DA (R ops), already in the distributor.
+    pub(crate) operand: Cell,
+}
+
+/// What an executed instruction asks of the control unit.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) struct Done {
+    /// Execution word times S.
+    pub(crate) s: u32,
+    /// Take the next instruction from DA instead of IA.
+    pub(crate) branch: bool,
+}
+
+impl Done {
+    #[inline]
+    pub(crate) const fn next(s: u32) -> Done {
+        Done { s, branch: false }
+    }
+    #[inline]
+    pub(crate) const fn branch(s: u32, taken: bool) -> Done {
+        Done { s, branch: taken }
+    }
+}
+
+/// Result of an execution step.
+pub(crate) type Exec = Result<Done, StopKind>;
+
+impl Machine {
+    /// True for an address of the drum or (with the 653) the IAS.
+    #[inline]
+    pub(crate) fn drum_or_ias(&self, addr: u16) -> bool {
+        addr < self.drum.cells.len() as u16 || self.is_ias(addr)
+    }
+
+    /// True for an IAS address on a machine with the 653.
+    #[inline]
+    pub(crate) fn is_ias(&self, addr: u16) -> bool {
+        self.config.storage_unit && (9000..9060).contains(&addr)
+    }
+
+    /// The address classes `addr` belongs to on this machine.
+    #[inline]
+    pub(crate) fn class_of(&self, addr: u16) -> AddrClass {
+        if addr < self.drum.cells.len() as u16 {
+            return AddrClass::DRUM;
+        }
+        let su = self.config.storage_unit;
+        match addr {
+            8000..=8003 => AddrClass::REGISTER,
+            8005..=8007 if su => AddrClass::INDEX,
+            9000 if su => AddrClass::IAS.or(AddrClass::IAS_9000),
+            9001..=9059 if su => AddrClass::IAS,
+            _ => AddrClass(0),
+        }
+    }
+
+    /// Is the op's option enabled on this machine (and implemented)?
+    #[inline]
+    fn enabled(&self, info: &OpInfo) -> bool {
+        info.implemented
+            && match info.option {
+                OptionNeeded::Basic => true,
+                OptionNeeded::StorageUnit => self.config.storage_unit,
+                OptionNeeded::TableLookupEqual => self.config.table_lookup_equal,
+                OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => false,
+            }
+    }
+
+    /// Store a cell at a drum or IAS address (faulty cells keep their word from `read`'s map).
+    pub(crate) fn store_cell(&mut self, addr: u16, c: Cell) {
+        if (addr as usize) < self.drum.cells.len() {
+            self.drum.set(addr, c);
+        } else {
+            self.ias.set((addr - 9000) as usize, c);
+        }
+    }
+
+    /// Store a word (possibly invalid) at a drum or IAS address.
+    pub(crate) fn store_word(&mut self, addr: u16, w: Word) {
+        match Cell::from_word(w) {
+            Ok(c) => self.store_cell(addr, c),
+            Err(_) if (addr as usize) < self.drum.cells.len() => self.drum.set_faulty(addr, w),
+            Err(_) => self.ias.set_faulty((addr - 9000) as usize, w),
+        }
+    }
+
+    /// The word at a drum or IAS address, invalid digits included.
+    pub(crate) fn storage_word(&self, addr: u16) -> Word {
+        if (addr as usize) < self.drum.cells.len() {
+            self.drum.word(addr)
+        } else {
+            self.ias.word((addr - 9000) as usize)
+        }
+    }
+
+    /// Validity stop for the faulty drum/IAS word at `addr`.
+    pub(crate) fn validity(&self, addr: u16) -> StopKind {
+        let w = if (addr as usize) < self.drum.cells.len() {
+            self.drum.fault(addr)
+        } else {
+            self.ias.fault((addr - 9000) as usize)
+        };
+        let position = w.and_then(|w| w.check().err()).map_or(10, |e| e.position);
+        StopKind::Validity {
+            address: addr,
+            position,
+        }
+    }
+
+    /// A register as the machine reads it (8001–8003, 8005–8007), without side effects.
+    pub(crate) fn peek_register(&self, addr: u16) -> Option<Cell> {
+        let su = self.config.storage_unit;
+        match addr {
+            8001 => Some(self.dist),
+            8002 => Some(self.acc.lower_cell()),
+            8003 => Some(self.acc.upper_cell()),
+            8005..=8007 if su => {
+                Some(Cell::from_i64(self.index.get((addr - 8005) as usize) as i64))
+            }
+            _ => None,
+        }
+    }
+
+    /// Read a word for the machine: drum, IAS, console, registers; validity-checked.
+    #[inline]
+    pub(crate) fn read_cell(&self, addr: u16) -> Result<Cell, StopKind> {
+        let c = if (addr as usize) < self.drum.cells.len() {
+            self.drum.get(addr)
+        } else if self.is_ias(addr) {
+            self.ias.get((addr - 9000) as usize)
+        } else if addr == 8000 {
+            return match Cell::from_word(self.console.storage_entry) {
+                Ok(c) => Ok(if c.is_minus_zero() { Cell::ZERO } else { c }),
+                Err(position) => Err(StopKind::Validity {
+                    address: 8000,
+                    position,
+                }),
+            };
+        } else {
+            return self.peek_register(addr).ok_or(StopKind::AddressError);
+        };
+        if c.is_faulty() {
+            Err(self.validity(addr))
+        } else {
+            Ok(c)
+        }
+    }
+
+    /// Write the distributor-style cell `c` at a drum or IAS address (class-checked already).
+    #[inline]
+    pub(crate) fn write_cell(&mut self, addr: u16, c: Cell) {
+        self.store_cell(addr, c);
+    }
+
+    /// Make a stop value at iteration `t`.
+    #[inline]
+    fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Cell>) -> Stop {
+        self.timing.now = t;
+        Stop {
+            kind,
+            ic: self.ic,
+            ar: self.ar,
+            instruction: word.map(Cell::to_word),
+        }
+    }
+
+    /// SIMH's GO.
+    pub(crate) fn run(&mut self, limit: u64) -> RunReport {
+        self.timing.start_go();
+        if let Some((ar, ia)) = self.resume.take() {
+            if ar == self.ar {
+                self.ar = ia;
+            }
+        }
+        let start = self.counters;
+        let t0 = self.timing.now;
+        let stop = loop {
+            if self.counters.instructions - start.instructions >= limit {
+                self.timing.now = self.timing.ready - 1;
+                break Stop {
+                    kind: StopKind::Limit,
+                    ic: self.ar,
+                    ar: self.ar,
+                    instruction: None,
+                };
+            }
+            if let Err(stop) = self.step() {
+                break stop;
+            }
+        };
+        self.counters.word_times += self.timing.now - t0;
+        RunReport {
+            stop,
+            instructions: self.counters.instructions - start.instructions,
+            failed_fetches: self.counters.failed_fetches - start.failed_fetches,
+            word_times: self.timing.now - t0,
+        }
+    }
+
+    /// Fetch the instruction at AR: the iteration of the fetch and the word.
+    #[inline]
+    fn fetch(&mut self) -> Result<(u64, Cell), Stop> {
+        let ar = self.ar;
+        let ready = self.timing.ready;
+        let timing = self.config.timing;
+        let t = if (ar as usize) < self.drum.cells.len() {
+            if timing {
+                self.timing.align(ready, (ar % 50) as u32)
+            } else {
+                ready
+            }
+        } else if ar <= 8003 && ar >= 8000
+            || self
+                .class_of(ar)
+                .intersects(AddrClass::INDEX.or(AddrClass::IAS))
+        {
+            ready
+        } else {
+            self.counters.failed_fetches += 1;
+            self.ic = ar;
+            return Err(self.stop_at(ready, StopKind::AddressError, None));
+        };
+        self.ic = ar;
+        match self.read_cell(ar) {
+            Ok(c) => Ok((t, c)),
+            Err(kind) => Err(self.stop_at(t, kind, None)),
+        }
+    }
+
+    /// One instruction.
+    #[inline]
+    fn step(&mut self) -> Result<(), Stop> {
+        let (fetch_t, word) = self.fetch()?;
+        let f = Fields::from_magnitude(word.mag());
+        self.prop = f.op;
+        self.pr = word;
+        let info = match isa::op(f.op) {
+            Some(info) if self.enabled(info) => info,
+            _ => return Err(self.stop_at(fetch_t, StopKind::UnknownOpcode, Some(word))),
+        };
+        let (mut da, mut ia, mut e0) = (f.da, f.ia, fetch_t);
+        if self.config.storage_unit {
+            if let Some(tag) = isa::index_tag(da, ia, self.config.drum == crate::DrumSize::K4) {
+                da = self.index.developed(tag.da, tag.da_reg);
+                ia = self.index.developed(tag.ia, tag.ia_reg);
+                if self.config.timing {
+                    e0 += tag.count() as u64;
+                }
+                self.pr = Cell::new(word.is_negative(), Fields { op: f.op, da, ia }.magnitude());
+            }
+        }
+        self.ar = da;
+        if !self.class_of(da).intersects(info.da) {
+            return Err(self.stop_at(e0, StopKind::AddressError, Some(word)));
+        }
+        let timing = self.config.timing;
+        if timing {
+            e0 = e0.max(self.interlock_free(info.family));
+        }
+        let mut t = e0;
+        let mut operand = Cell::ZERO;
+        if info.reads {
+            if (da as usize) < self.drum.cells.len() && timing {
+                t = self.timing.align(e0, (da % 50) as u32);
+            }
+            match self.read_cell(da) {
+                Ok(c) => operand = c,
+                Err(kind) => return Err(self.stop_at(t, kind, Some(word))),
+            }
+            self.dist = operand;
+        }
+        if self.is_ias(da) {
+            self.ias.ring = (da - 9000) as u8;
+        }
+        let x = Instr {
+            info,
+            da,
+            ia,
+            t,
+            p: self.timing.position(t),
+            operand,
+        };
+        let done = match self.execute(&x) {
+            Ok(done) => done,
+            Err(kind) => {
+                self.counters.instructions += 1;
+                if kind == StopKind::Programmed {
+                    self.resume = Some((self.ar, ia));
+                }
+                return Err(self.stop_at(t, kind, Some(word)));
+            }
+        };
+        self.counters.instructions += 1;
+        self.timing.ready = if !timing {
+            t + 1
+        } else if info.writes && (da as usize) < self.drum.cells.len() {
+            self.timing.align(t + done.s as u64 + 1, (da % 50) as u32) + 1
+        } else {
+            t + done.s as u64 + 1
+        };
+        self.timing.now = self.timing.ready - 1;
+        if self.overflow && self.console.overflow_stop {
+            let now = self.timing.now;
+            return Err(self.stop_at(now, StopKind::Overflow, Some(word)));
+        }
+        self.ar = if done.branch { da } else { ia };
+        Ok(())
+    }
+
+    /// The iteration from which the unit an op needs is free (card ops only).
+    #[inline]
+    fn interlock_free(&self, family: Family) -> u64 {
+        match family {
+            Family::CardRead { sync: 1 } => self.timing.reader1,
+            Family::CardRead { .. } => self.timing.sync23_read,
+            Family::CardPunch { sync: 1 } => self.timing.punch1,
+            Family::CardPunch { .. } => self.timing.sync23_punch,
+            _ => 0,
+        }
+    }
+}

@@ -1,0 +1,87 @@
+//! The op-code families: one function per family, one file per group, dispatched from the
+//! op-code table's [`isa::Family`].
+
+mod arith;
+mod branch;
+mod float;
+mod ias_ops;
+mod index_ops;
+mod io_ops;
+mod shift;
+mod store;
+mod tlu;
+
+use crate::control::{Done, Exec, Instr};
+use crate::stop::StopKind;
+use crate::Machine;
+use isa::Family as F;
+
+impl Machine {
+    /// Execute one instruction (operand already read for R ops).
+    #[inline]
+    pub(crate) fn execute(&mut self, x: &Instr) -> Exec {
+        match x.info.family {
+            F::NoOperation => self.no_operation(x),
+            F::Stop => self.programmed_stop(),
+            F::ResetAdd {
+                upper,
+                negate,
+                absolute,
+            } => self.reset_add(x, upper, negate, absolute),
+            F::Add {
+                upper,
+                negate,
+                absolute,
+            } => self.add(x, upper, negate, absolute),
+            F::Multiply => self.multiply(x),
+            F::Divide { reset_upper } => self.divide(x, reset_upper),
+            F::StoreLower => self.store_lower(x),
+            F::StoreUpper => self.store_upper(x),
+            F::StoreDataAddress => self.store_address(x, 8, 5),
+            F::StoreInstructionAddress => self.store_address(x, 4, 1),
+            F::StoreDistributor => self.store_distributor(x),
+            F::LoadDistributor => Ok(Done::next(4)),
+            F::ShiftRight => self.shift_right(x),
+            F::ShiftRightRound => self.shift_right_round(x),
+            F::ShiftLeft => self.shift_left(x),
+            F::ShiftLeftCount => self.shift_left_count(x),
+            F::BranchUpperNonZero => self.branch_upper_non_zero(x),
+            F::BranchNonZero => self.branch_non_zero(x),
+            F::BranchMinus => self.branch_minus(),
+            F::BranchOverflow => self.branch_overflow(),
+            F::BranchIndexNonZero(r) => self.branch_index(r, false),
+            F::BranchIndexMinus(r) => self.branch_index(r, true),
+            F::BranchDigit8 { position } => self.branch_digit_8(position),
+            F::IndexLoad { reg, negate } => self.index_load(x, reg, negate),
+            F::IndexAdd { reg, negate } => self.index_add(x, reg, negate),
+            F::FloatAdd(kind) => self.float_add(x, kind),
+            F::FloatMultiply => self.float_multiply(x),
+            F::FloatDivide => self.float_divide(x),
+            F::TableLookup { equal } => self.table_lookup(x, equal),
+            F::SetRing => Ok(Done::next(3)),
+            F::IasLoad { block } => self.ias_load(x, block),
+            F::IasStore { block } => self.ias_store(x, block),
+            F::CardRead { sync } => self.card_read(x, sync),
+            F::CardPunch { sync } => self.card_punch(x, sync),
+            F::NotImplemented => Err(StopKind::UnknownOpcode),
+        }
+    }
+
+    /// NOP; SIMH's idle detector stops on a NOP at 0000 whose IA is 0000.
+    fn no_operation(&mut self, x: &Instr) -> Exec {
+        if self.ic == 0 && x.ia == 0 {
+            self.ar = 0;
+            return Err(StopKind::Halt);
+        }
+        Ok(Done::next(0))
+    }
+
+    /// HLT: stop if the programmed-stop switch is on STOP (AR shows the DA).
+    fn programmed_stop(&mut self) -> Exec {
+        if self.console.programmed_stop {
+            Err(StopKind::Programmed)
+        } else {
+            Ok(Done::next(0))
+        }
+    }
+}

@@ -1,0 +1,41 @@
+//! Stores (STL, STU, SDA, SIA, STD): the distributor takes the value and is written to the DA
+//! (MACHINE.md §2.5). The control unit charges the wait for the drum.
+
+use crate::control::{Done, Exec, Instr};
+use crate::timing::{even, odd};
+use crate::Machine;
+
+impl Machine {
+    /// STL.
+    #[inline]
+    pub(super) fn store_lower(&mut self, x: &Instr) -> Exec {
+        self.dist = self.acc.lower_cell();
+        self.write_cell(x.da, self.dist);
+        Ok(Done::next(5 + even(x.p)))
+    }
+
+    /// STU.
+    #[inline]
+    pub(super) fn store_upper(&mut self, x: &Instr) -> Exec {
+        self.dist = self.acc.upper_cell();
+        self.write_cell(x.da, self.dist);
+        Ok(Done::next(5 + odd(x.p)))
+    }
+
+    /// SDA (positions 8–5) / SIA (4–1): the lower half's digits into the distributor.
+    #[inline]
+    pub(super) fn store_address(&mut self, x: &Instr, hi: u32, lo: u32) -> Exec {
+        self.dist = self
+            .dist
+            .with_field_of(self.acc.lower.unsigned_abs(), hi, lo);
+        self.write_cell(x.da, self.dist);
+        Ok(Done::next(4 + odd(x.p)))
+    }
+
+    /// STD.
+    #[inline]
+    pub(super) fn store_distributor(&mut self, x: &Instr) -> Exec {
+        self.write_cell(x.da, self.dist);
+        Ok(Done::next(4))
+    }
+}

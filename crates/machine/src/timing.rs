@@ -1,0 +1,95 @@
+//! Drum timing, SIMH's model (MACHINE.md §3): one loop iteration per word time, the drum
+//! position p advancing by one (mod 50) per iteration, p = 0 at every GO so that the first
+//! iteration of a GO has p = 1. Waiting for the drum is computed with modular arithmetic, never by
+//! stepping word by word. Interlocks (card reader, punch) are kept as the iteration from which the
+//! unit is free.
+
+/// One word time in milliseconds (12,500 rpm, 50 words per revolution).
+pub const WORD_TIME_MS: f64 = 0.096;
+
+/// Word times → milliseconds.
+pub fn word_times_to_ms(word_times: u64) -> f64 {
+    word_times as f64 * WORD_TIME_MS
+}
+
+/// Read interlock after a card read: 300 ms.
+pub const READ_INTERLOCK: u64 = 3125;
+/// Interlock after a punch: 600 ms.
+pub const PUNCH_INTERLOCK: u64 = 6250;
+/// Execution word times of a card read (30 ms).
+pub const READ_TIME: u32 = 312;
+/// Execution word times of a punch (35 ms).
+pub const PUNCH_TIME: u32 = 364;
+
+/// The clock and the interlocks. Times are absolute iteration numbers since the machine was
+/// made; `base` is the iteration count at the last GO (its iteration `base + 1` has p = 1).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) struct Timing {
+    /// Last iteration consumed.
+    pub(crate) now: u64,
+    /// Earliest iteration of the next fetch.
+    pub(crate) ready: u64,
+    /// `now` at the last GO.
+    pub(crate) base: u64,
+    /// Reader 1 free from this iteration.
+    pub(crate) reader1: u64,
+    /// Punch 1 free from this iteration (SIMH never sets it: see docs/machine.md).
+    pub(crate) punch1: u64,
+    /// Synchronizer 2/3 readers free.
+    pub(crate) sync23_read: u64,
+    /// Synchronizer 2/3 punches free.
+    pub(crate) sync23_punch: u64,
+}
+
+impl Timing {
+    /// GO: drum position 0, interlocks cleared.
+    pub(crate) fn start_go(&mut self) {
+        self.base = self.now;
+        self.ready = self.now + 1;
+        self.reader1 = 0;
+        self.punch1 = 0;
+        self.sync23_read = 0;
+        self.sync23_punch = 0;
+    }
+
+    /// Drum position at iteration `t`.
+    #[inline]
+    pub(crate) fn position(&self, t: u64) -> u32 {
+        ((t - self.base) % 50) as u32
+    }
+
+    /// The first iteration at or after `t` at which drum position `pos` is under the heads.
+    #[inline]
+    pub(crate) fn align(&self, t: u64, pos: u32) -> u64 {
+        let p = self.position(t);
+        t + ((pos + 50 - p) % 50) as u64
+    }
+}
+
+/// 1 when p is odd.
+#[inline]
+pub(crate) const fn odd(p: u32) -> u32 {
+    p & 1
+}
+
+/// 1 when p is even.
+#[inline]
+pub(crate) const fn even(p: u32) -> u32 {
+    (p & 1) ^ 1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn align_waits_modulo_fifty() {
+        let mut t = Timing::default();
+        t.now = 1000;
+        t.start_go();
+        assert_eq!(t.position(1001), 1);
+        assert_eq!(t.align(1001, 0), 1050);
+        assert_eq!(t.align(1001, 1), 1001);
+        assert_eq!(t.align(1001, 49), 1049);
+    }
+}
