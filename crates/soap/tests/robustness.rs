@@ -1,0 +1,88 @@
+//! Robustness: random decks never make the assembler panic, and its outputs keep their shape
+//! (one print line per punched card, at most 80 columns per card, an error diagnostic for every
+//! halt).
+
+/// A small deterministic xorshift generator (no dependency needed).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn pick<'a>(&mut self, items: &[&'a str]) -> &'a str {
+        items[(self.next() % items.len() as u64) as usize]
+    }
+}
+
+const OPS: &[&str] = &[
+    "rau", "ral", "alo", "stl", "stu", "std", "ldd", "mpy", "div", "nzu", "nze", "bmi", "srt",
+    "srd", "sct", "raa", "axb", "hlt", "nop", "pch", "rcd", "tlu", "fad", "bd1", " 00", " 69",
+    " 1 ", "xyz", "   ", "equ", "syn", "req", "blr", "bla", "reg", "rbr", "rel", "hed", "alf",
+    "pat", "bop", "ufa",
+];
+const ADDRS: &[&str] = &[
+    "     ", " 0000", " 0100", " 1999", " 8002", " 8003", " 8001", " 9000", " 9059", " 9999",
+    " 2500", " 100 ", "p0001", "p0000", "q0003", "c0010", "d0020", "f0030", "x    ", "y    ",
+    "loop ", "a.b  ", "01000", "tab  ", "out  ", "z    ", " 1951", " 1960",
+];
+const TAGS: &[&str] = &[" ", " ", " ", "a", "b", "c", "j", "1"];
+const TYPES: &[&str] = &[" ", " ", " ", " ", " ", "1", "2"];
+const SIGNS: &[&str] = &[" ", " ", " ", "-"];
+
+fn random_card(r: &mut Rng) -> String {
+    format!(
+        "{:40}{}{}{}{}{}{}{}{}",
+        "",
+        r.pick(TYPES),
+        r.pick(SIGNS),
+        r.pick(ADDRS),
+        r.pick(OPS),
+        r.pick(ADDRS),
+        r.pick(TAGS),
+        r.pick(ADDRS),
+        r.pick(TAGS),
+    )
+}
+
+#[test]
+fn random_decks_do_not_panic() {
+    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    for _ in 0..300 {
+        let n = 1 + (r.next() % 300) as usize;
+        let mut src = String::new();
+        for _ in 0..n {
+            src.push_str(&random_card(&mut r));
+            src.push('\n');
+        }
+        let a = soap::assemble(&src, &soap::Options::default());
+        assert_eq!(a.deck.len(), a.print.len());
+        assert_eq!(a.deck.len(), a.listing.len());
+        assert!(a.deck.iter().all(|c| c.len() <= 80 && c.is_ascii()));
+        if a.halt.is_some() {
+            assert!(a
+                .diagnostics
+                .iter()
+                .any(|d| d.severity == soap::Severity::Error));
+        }
+        let _ = a.to_json();
+        let _ = a.listing_text();
+        let back = soap::disassemble(&a.deck_text()).expect("own decks disassemble");
+        assert!(back.len() <= a.deck.len());
+    }
+}
+
+#[test]
+fn arbitrary_bytes_do_not_panic() {
+    let mut r = Rng(12345);
+    for _ in 0..200 {
+        let n = (r.next() % 4000) as usize;
+        let bytes: Vec<u8> = (0..n).map(|_| (r.next() % 128) as u8).collect();
+        let text = String::from_utf8_lossy(&bytes);
+        let a = soap::assemble(&text, &soap::Options::default());
+        assert_eq!(a.deck.len(), a.print.len());
+        let _ = soap::disassemble(&text);
+    }
+}
