@@ -101,9 +101,12 @@ impl fmt::Display for Stop {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}, IC: {:05}", self.kind.message(), self.ic)?;
         if let Some(w) = self.instruction {
-            let text = Fields::from_word(&w).ok().map(|fl| {
-                isa::disassemble_simh(&fl)
-                    .unwrap_or_else(|| format!(" {:02} Unknown opcode", fl.op))
+            // SIMH disassembles with the options in force: an op that stopped as unknown shows
+            // as "NN Unknown opcode" even when it is defined for another option.
+            let text = Fields::from_word(&w).ok().map(|fl| match self.kind {
+                StopKind::UnknownOpcode => format!(" {:02} Unknown opcode", fl.op),
+                _ => isa::disassemble_simh(&fl)
+                    .unwrap_or_else(|| format!(" {:02} Unknown opcode", fl.op)),
             });
             match text {
                 Some(t) if t.starts_with(' ') => write!(f, " ( {w}   {t})")?,
