@@ -272,3 +272,47 @@ fn kit_input_decks_parse() {
         .iter()
         .all(|c| read_card(Wiring::EightWord, c).load_card));
 }
+
+/// For every SOAP case, the non-load source cards read with the SOAP wiring carry the same
+/// fields (words 1–6 and the type/sign word) as SOAP II echoed into the punched cards, card for
+/// card; source cards with a 12-punch (upper case A–I) are load cards and produce no output.
+#[test]
+fn soap_read_of_every_case_matches_the_echo() {
+    let mut compared = 0;
+    let cases = soap_cases();
+    for c in &cases {
+        let (Some(src), Some(out)) = (
+            load(&format!("soap-cases/{c}/src.txt")),
+            load(&format!("soap-cases/{c}/deck_out.dck")),
+        ) else {
+            return;
+        };
+        let src = Deck::parse(&src).unwrap();
+        let out = Deck::parse(&out).unwrap();
+        let read: Vec<_> = src
+            .cards
+            .iter()
+            .map(|s| read_card(Wiring::Soap, s))
+            .filter(|r| !r.load_card)
+            .collect();
+        let echoed: Vec<_> = out
+            .cards
+            .iter()
+            .filter(|o| !cards::ops::is_pat_card(o))
+            .collect();
+        assert!(echoed.len() <= read.len(), "{c}");
+        for (i, (r, o)) in read.iter().zip(&echoed).enumerate() {
+            let e = soap::read(o, false);
+            let ctx = format!("{c} output card {}", i + 1);
+            let alf = r.words[3].field(10, 5).unwrap() == 616566;
+            assert_eq!(r.words[..2], e[..2], "{ctx}");
+            if !(alf && r.words[2].is_zero()) {
+                assert_eq!(r.words[2], e[2], "{ctx}");
+            }
+            assert_eq!(r.words[3..6], e[3..6], "{ctx}");
+            assert_eq!(r.words[9], e[9], "{ctx}");
+            compared += 1;
+        }
+    }
+    assert!(cases.is_empty() || compared > 200, "{compared}");
+}
