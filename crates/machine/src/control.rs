@@ -315,7 +315,7 @@ impl Machine {
         self.timing.ready = if !timing {
             t + 1
         } else if info.writes && (da as usize) < self.drum.cells.len() {
-            self.timing.align(t + done.s as u64 + 1, (da % 50) as u32) + 1
+            self.timing.align(t + done.s as u64, (da % 50) as u32) + 1
         } else {
             t + done.s as u64 + 1
         };

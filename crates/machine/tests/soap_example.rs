@@ -1,0 +1,106 @@
+//! SOAP II loading and assembling its example, and running the result, exactly as the kit's
+//! `run_soap.ini` does in SIMH (`../shared/decks/soap2_example1`): per stage, the stop, the
+//! instruction count and the word times must equal SIMH's (`expected_steps.json`), and the punched
+//! decks and the print file must be byte-identical to SIMH's output files.
+
+use biquinary::Word;
+use cards::{Deck, Wiring};
+use machine::{Config, Machine, RunReport, StopKind};
+use serde_json::Value;
+
+fn deck(rel: &str) -> Option<Deck> {
+    let p = kit::file(rel)?;
+    Some(Deck::parse(&std::fs::read(p).unwrap()).unwrap())
+}
+
+fn check(stage: &Value, r: &RunReport) {
+    let name = stage["name"].as_str().unwrap();
+    assert_eq!(
+        r.stop.to_string(),
+        stage["stop"]["message"].as_str().unwrap(),
+        "{name}"
+    );
+    assert_eq!(
+        r.stop.name(),
+        stage["stop"]["kind"].as_str().unwrap(),
+        "{name}"
+    );
+    assert_eq!(
+        format!("{:04}", r.stop.ar),
+        stage["stop"]["ar"].as_str().unwrap(),
+        "{name}"
+    );
+    assert_eq!(
+        r.instructions,
+        stage["instructions"].as_u64().unwrap(),
+        "{name}"
+    );
+    assert_eq!(
+        r.instructions + r.failed_fetches,
+        stage["fast_steps"].as_u64().unwrap(),
+        "{name}"
+    );
+    assert_eq!(r.word_times, stage["wordtimes"].as_u64().unwrap(), "{name}");
+}
+
+fn bootstrap(m: &mut Machine) {
+    m.console.storage_entry = Word::instruction(70, 1951, 9999);
+    m.set_ar(8000);
+}
+
+#[test]
+fn soap2_example1_stages_match_simh() {
+    let expected = kit::require!("soap2_example1/expected_steps.json");
+    let expected: Value =
+        serde_json::from_str(&std::fs::read_to_string(expected).unwrap()).unwrap();
+    let steps = expected["steps"].as_array().unwrap();
+    let Some(soap) = deck("soap2_example1/input/soap/soapII.dck") else {
+        return;
+    };
+    let Some(source) = deck("soap2_example1/input/soap/soap_example_1_src.txt") else {
+        return;
+    };
+    let out =
+        |f: &str| std::fs::read(kit::file(&format!("soap2_example1/output/{f}")).unwrap()).unwrap();
+
+    let mut m = Machine::new(Config::default());
+    // 1: load SOAP II
+    m.load_reader(soap.cards, Wiring::EightWord);
+    bootstrap(&mut m);
+    let r = m.go(u64::MAX);
+    check(&steps[0], &r);
+    // 2: assemble
+    m.load_reader(source.cards, Wiring::Soap);
+    m.set_punch(Wiring::Soap);
+    m.set_ar(1000);
+    let r = m.go(u64::MAX);
+    check(&steps[1], &r);
+    let assembled = Deck {
+        cards: m.take_punched(),
+    };
+    assert_eq!(assembled.to_text().as_bytes(), out("deck_out.dck"));
+    // 3: load the assembled deck
+    m.detach_punch();
+    m.load_reader(assembled.cards, Wiring::EightWord);
+    m.set_punch(Wiring::EightWord);
+    bootstrap(&mut m);
+    let r = m.go(u64::MAX);
+    check(&steps[2], &r);
+    // 4: run it
+    m.set_ar(1000);
+    let r = m.go(u64::MAX);
+    check(&steps[3], &r);
+    assert_eq!(r.stop.kind, StopKind::AddressError);
+    let run = Deck {
+        cards: m.take_punched(),
+    };
+    assert_eq!(run.to_text().as_bytes(), out("deck_out_run.dck"));
+    let mut print = String::new();
+    for line in m.take_print_lines() {
+        print.push_str(&line);
+        print.push_str("\r\n");
+    }
+    assert_eq!(print.as_bytes(), out("print.txt"));
+    let total = expected["total"]["wordtimes"].as_u64().unwrap();
+    assert_eq!(m.counters().word_times, total);
+}
