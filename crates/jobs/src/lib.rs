@@ -1,1 +1,133 @@
-//! placeholder
+//! # jobs — the operator at the console
+//!
+//! A job file (TOML, schema in `docs/jobs.md` and [`schema`]) lists steps the way the historical
+//! kit's SIMH scripts do: attach decks to the 533 reader with a wiring, attach a punch file and
+//! the 407 printer file, set the console switches and registers, start the machine at an address
+//! and let it run until it stops; or join and split deck files. [`run_job`] performs the steps on
+//! a [`machine::Machine`] and returns a [`JobReport`] (per step the stop, instructions, word
+//! times; totals).
+//!
+//! This is the layer that does file I/O: decks are read from files (paths relative to the job
+//! file, `kit:` for the historical kit, see [`paths`]), and punch, printer and deck outputs are
+//! written whole or not at all (temporary file + rename, see [`files`]). Errors are one enum,
+//! [`JobError`], each naming the file, line and column and what is wrong.
+
+pub mod deckops;
+pub mod dump;
+pub mod error;
+pub mod files;
+pub mod paths;
+pub mod report;
+pub mod schema;
+pub mod session;
+
+pub use error::{JobError, Location};
+pub use report::{JobReport, StepReport, StopReport};
+pub use session::Session;
+
+use paths::{Paths, Source};
+use schema::JobFile;
+use std::path::{Path, PathBuf};
+
+/// The default `--max-instructions`: the kit driver's `runlimit 2000M instructions`.
+pub const DEFAULT_MAX_INSTRUCTIONS: u64 = 2_000_000_000;
+
+/// How to run a job (the command-line options).
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Put outputs here instead of beside the job file.
+    pub out_dir: Option<PathBuf>,
+    /// Stop the job when this many instructions have been executed in all.
+    pub max_instructions: u64,
+    /// Run without the drum timing model (faster; word times are then not counted).
+    pub timing: bool,
+    /// Punch the drum as a load deck at the end of the job.
+    pub dump_drum: Option<PathBuf>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            out_dir: None,
+            max_instructions: DEFAULT_MAX_INSTRUCTIONS,
+            timing: true,
+            dump_drum: None,
+        }
+    }
+}
+
+/// Read a job file and check it against the schema.
+pub fn load_job(path: &Path) -> Result<(Source, JobFile), JobError> {
+    let bytes = files::read_bytes(path, &Location::file(path))?;
+    let text = String::from_utf8(bytes).map_err(|e| JobError::Job {
+        at: Location::at_offset(path, "", 0),
+        message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
+    })?;
+    let src = Source {
+        file: path.to_path_buf(),
+        text,
+    };
+    let job: JobFile = toml::from_str(&src.text).map_err(|e| {
+        let offset = e.span().map_or(0, |s| s.start);
+        JobError::job_at(path, &src.text, offset, e.message().trim().to_string())
+    })?;
+    Ok((src, job))
+}
+
+/// A job that did not complete: the report of the steps done so far and the error.
+#[derive(Debug)]
+pub struct JobFailure {
+    /// The steps done (the failing step included when the machine ran in it).
+    pub report: JobReport,
+    /// Why the job stopped.
+    pub error: JobError,
+}
+
+/// Run the job in `path`.
+pub fn run_job(path: &Path, options: &RunOptions) -> Result<JobReport, Box<JobFailure>> {
+    let mut report = JobReport {
+        job: path.display().to_string(),
+        steps: Vec::new(),
+        total: Default::default(),
+        outputs: Vec::new(),
+    };
+    match run_steps(path, options, &mut report) {
+        Ok(()) => Ok(report),
+        Err(error) => Err(Box::new(JobFailure { report, error })),
+    }
+}
+
+fn run_steps(path: &Path, options: &RunOptions, report: &mut JobReport) -> Result<(), JobError> {
+    let (src, job) = load_job(path)?;
+    let kit_key = job.paths.kit.as_ref().map(|k| k.get_ref().as_str());
+    let mut paths = Paths::new(path, options.out_dir.as_deref(), kit_key);
+    session::preflight(&src, &paths, &job)?;
+    let mut session = session::Session::new(&job, options);
+    for (i, step) in job.steps.iter().enumerate() {
+        let (step_report, failure) = match session.step(&src, &mut paths, i + 1, step) {
+            Ok(r) => (Some(r), None),
+            Err(f) => (f.report.map(|b| *b), Some(f.error)),
+        };
+        if let Some(r) = step_report {
+            note_outputs(&mut report.outputs, &r.outputs);
+            report.steps.push(r);
+        }
+        report.sum();
+        if let Some(e) = failure {
+            return Err(e);
+        }
+    }
+    if let Some(dump_path) = &options.dump_drum {
+        let p = dump::dump_drum(session.machine(), dump_path)?;
+        note_outputs(&mut report.outputs, &[p.display().to_string()]);
+    }
+    Ok(())
+}
+
+fn note_outputs(all: &mut Vec<String>, new: &[String]) {
+    for o in new {
+        if !all.contains(o) {
+            all.push(o.clone());
+        }
+    }
+}

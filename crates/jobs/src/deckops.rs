@@ -1,0 +1,116 @@
+//! Card-deck steps: `join` and `split` (SIMH's `CARDDECK`, MACHINE.md §5.6).
+//!
+//! * `deck = { join = ["a.dck", "b.txt"], into = "c.dck" }` writes the cards of a, b, … in order.
+//! * `deck = { split = "src.dck", count = N, into = ["f1", "f2"] }` puts the first N cards in f1
+//!   and the rest in f2; a negative N puts the last |N| cards in f2. `last = N` is `count = -N`.
+//! * `deck = { split = "src.dck", by = "5cd" | "pat", into = ["f1", "f2"] }` moves the 5-words-
+//!   per-card load cards (5cd) or the availability cards (pat) to f2.
+//!
+//! As in SIMH, an empty second file is not written (and an old one at that place is removed).
+
+use crate::error::JobError;
+use crate::files;
+use crate::paths::{Paths, Source};
+use crate::schema::{DeckOp, IntoFiles, PathText, SplitBy};
+use cards::Deck;
+use std::path::PathBuf;
+use toml::Spanned;
+
+/// Perform a deck step; returns the files written.
+pub fn run(
+    src: &Source,
+    paths: &mut Paths,
+    op: &Spanned<DeckOp>,
+) -> Result<Vec<PathBuf>, JobError> {
+    let span = op.span();
+    let op = op.get_ref();
+    match (&op.join, &op.split) {
+        (Some(inputs), None) => {
+            no_split_keys(src, op, span)?;
+            join(src, paths, inputs, &op.into)
+        }
+        (None, Some(input)) => split(src, paths, op, input),
+        _ => Err(src.error(
+            span,
+            "a deck step needs exactly one of `join = [...]` or `split = \"...\"`",
+        )),
+    }
+}
+
+fn no_split_keys(src: &Source, op: &DeckOp, span: std::ops::Range<usize>) -> Result<(), JobError> {
+    if op.count.is_some() || op.last.is_some() || op.by.is_some() {
+        return Err(src.error(
+            span,
+            "`count`, `last` and `by` belong to `split`, not `join`",
+        ));
+    }
+    Ok(())
+}
+
+/// Read one input deck named in the job.
+pub fn read_input(src: &Source, paths: &Paths, text: &PathText) -> Result<Deck, JobError> {
+    let path = paths.input(src, text)?;
+    files::read_deck(&path, &src.at(text.span()))
+}
+
+fn join(
+    src: &Source,
+    paths: &mut Paths,
+    inputs: &[PathText],
+    into: &Spanned<IntoFiles>,
+) -> Result<Vec<PathBuf>, JobError> {
+    let out = match into.get_ref() {
+        IntoFiles::One(name) => Spanned::new(into.span(), name.clone()),
+        IntoFiles::Many(v) if v.len() == 1 => v[0].clone(),
+        IntoFiles::Many(_) => {
+            return Err(src.error(into.span(), "`join` writes one file: `into = \"name\"`"))
+        }
+    };
+    let decks = inputs
+        .iter()
+        .map(|t| read_input(src, paths, t))
+        .collect::<Result<Vec<_>, _>>()?;
+    let joined = cards::join(&decks);
+    let path = paths.output(src, &out)?;
+    files::write_atomic(&path, joined.to_text().as_bytes())?;
+    Ok(vec![path])
+}
+
+fn split(
+    src: &Source,
+    paths: &mut Paths,
+    op: &DeckOp,
+    input: &PathText,
+) -> Result<Vec<PathBuf>, JobError> {
+    let outs = match op.into.get_ref() {
+        IntoFiles::Many(v) if v.len() == 2 => v.clone(),
+        _ => {
+            return Err(src.error(
+                op.into.span(),
+                "`split` writes two files: `into = [\"first\", \"second\"]`",
+            ))
+        }
+    };
+    let deck = read_input(src, paths, input)?;
+    let (first, second) =
+        match (op.count, op.last, op.by) {
+            (Some(n), None, None) => cards::split_count(&deck, n),
+            (None, Some(n), None) => cards::split_count(&deck, -(n.min(i64::MAX as u64) as i64)),
+            (None, None, Some(SplitBy::FiveCd)) => cards::split_5cd(&deck),
+            (None, None, Some(SplitBy::Pat)) => cards::split_pat(&deck),
+            _ => return Err(src.error(
+                input.span(),
+                "`split` needs exactly one of `count = N`, `last = N` or `by = \"5cd\" | \"pat\"`",
+            )),
+        };
+    let p1 = paths.output(src, &outs[0])?;
+    let p2 = paths.output(src, &outs[1])?;
+    files::write_atomic(&p1, first.to_text().as_bytes())?;
+    if second.cards.is_empty() {
+        files::remove_output(&p2)?;
+        Ok(vec![p1])
+    } else {
+        files::write_atomic(&p2, second.to_text().as_bytes())?;
+        Ok(vec![p1, p2])
+    }
+}

@@ -1,0 +1,485 @@
+//! The job file schema (TOML), as serde types.
+//!
+//! Values are checked while they are read (drum size, option names, wirings, words, addresses,
+//! stop kinds), so a bad value is reported by `toml` with the line and column of the value. File
+//! names keep their span ([`toml::Spanned`]) so a missing file can be reported at the line that
+//! names it. The meaning of every key is documented in `docs/jobs.md`.
+
+use biquinary::Word;
+use cards::Wiring;
+use serde::de::{self, Deserializer, Visitor};
+use serde::Deserialize;
+use std::fmt;
+use toml::Spanned;
+
+/// A path as written in the job file, with its place in the file.
+pub type PathText = Spanned<String>;
+
+/// The whole job file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JobFile {
+    /// The machine to build.
+    #[serde(default)]
+    pub machine: MachineSection,
+    /// Where `kit:` paths point.
+    #[serde(default)]
+    pub paths: PathsSection,
+    /// The steps, in order.
+    #[serde(default, rename = "step")]
+    pub steps: Vec<Step>,
+}
+
+/// `[machine]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MachineSection {
+    /// Drum size in words.
+    #[serde(default)]
+    pub drum: DrumSize,
+    /// Optional units.
+    #[serde(default)]
+    pub options: Vec<MachineOption>,
+}
+
+impl Default for MachineSection {
+    fn default() -> Self {
+        MachineSection {
+            drum: DrumSize(2000),
+            options: Vec::new(),
+        }
+    }
+}
+
+/// `[paths]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PathsSection {
+    /// The kit's `decks` folder, relative to the job file (used when `$IBM650_KIT` is not set).
+    pub kit: Option<PathText>,
+}
+
+/// One `[[step]]`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    /// Name shown in the report.
+    pub name: Option<String>,
+    /// A card-deck operation (a step with `deck` does nothing else).
+    pub deck: Option<Spanned<DeckOp>>,
+    /// Units to detach before anything else in this step.
+    #[serde(default)]
+    pub detach: Vec<Unit>,
+    /// Attach decks to the reader and/or set its wiring.
+    pub reader: Option<ReaderSpec>,
+    /// Attach a new punch file and/or set the punch's wiring and print flag.
+    pub punch: Option<PunchSpec>,
+    /// Attach a new (empty) printer file; it stays attached for later steps.
+    pub printer: Option<PathText>,
+    /// The console storage-entry switches (address 8000).
+    pub storage_entry: Option<WordValue>,
+    /// Programmed-stop switch: true = STOP (default), false = RUN.
+    pub programmed_stop: Option<bool>,
+    /// Overflow switch: true = STOP, false = SENSE (default).
+    pub overflow_stop: Option<bool>,
+    /// Distributor before the start.
+    pub distributor: Option<WordValue>,
+    /// Upper accumulator before the start.
+    pub upper: Option<WordValue>,
+    /// Lower accumulator before the start.
+    pub lower: Option<WordValue>,
+    /// Set the address register and press PROGRAM START.
+    pub start: Option<Address>,
+    /// Press PROGRAM START without setting the address register (`go = true`).
+    #[serde(default)]
+    pub go: bool,
+    /// What the step must end with.
+    pub expect: Option<Spanned<Expect>>,
+}
+
+/// `reader = { decks = [...], wiring = "..." }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReaderSpec {
+    /// Decks joined in order into the hopper (replacing what is there). Absent = keep the hopper.
+    pub decks: Option<Vec<PathText>>,
+    /// The reader's wiring (absent = unchanged; initially 8word).
+    pub wiring: Option<WiringName>,
+}
+
+/// `punch = { file = "...", wiring = "...", print = true }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PunchSpec {
+    /// A new, empty punch file (absent = keep the attached one).
+    pub file: Option<PathText>,
+    /// The punch's wiring (absent = unchanged; initially 8word).
+    pub wiring: Option<WiringName>,
+    /// List each punched card's print line on the printer file (absent = unchanged; initially
+    /// false).
+    pub print: Option<bool>,
+}
+
+/// A card-deck operation (MACHINE.md §5.6).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DeckOp {
+    /// `join = [a, b, ...]`, `into = "c"`.
+    pub join: Option<Vec<PathText>>,
+    /// `split = "src"` with `count`, `last` or `by`, `into = ["first", "second"]`.
+    pub split: Option<PathText>,
+    /// Split after `count` cards; negative: the last |count| cards go to the second file.
+    pub count: Option<i64>,
+    /// The last `last` cards go to the second file (same as `count = -last`).
+    pub last: Option<u64>,
+    /// Split by kind of card.
+    pub by: Option<SplitBy>,
+    /// The output file(s): one for `join`, two for `split`.
+    pub into: Spanned<IntoFiles>,
+}
+
+/// `into = "file"` or `into = ["first", "second"]`.
+#[derive(Debug)]
+pub enum IntoFiles {
+    /// One file.
+    One(String),
+    /// Several files.
+    Many(Vec<PathText>),
+}
+
+impl<'de> Deserialize<'de> for IntoFiles {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(IntoVisitor)
+    }
+}
+
+struct IntoVisitor;
+
+impl<'de> Visitor<'de> for IntoVisitor {
+    type Value = IntoFiles;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a file name or an array of file names")
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<IntoFiles, E> {
+        Ok(IntoFiles::One(v.to_string()))
+    }
+
+    fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<IntoFiles, A::Error> {
+        let mut v = Vec::new();
+        while let Some(p) = seq.next_element::<PathText>()? {
+            v.push(p);
+        }
+        Ok(IntoFiles::Many(v))
+    }
+}
+
+/// Split by kind of card.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SplitBy {
+    /// 5-words-per-card load cards go to the second file.
+    #[serde(rename = "5cd")]
+    FiveCd,
+    /// Availability (PAT) cards go to the second file.
+    Pat,
+}
+
+/// Units that can be detached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Unit {
+    /// The 533 read feed (the hopper is emptied).
+    Reader,
+    /// The 533 punch (the file is closed).
+    Punch,
+    /// The 407 printer file.
+    Printer,
+}
+
+/// `expect = { ... }`.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Expect {
+    /// The kind of stop.
+    pub stop: Option<StopName>,
+    /// The address in the stop message (the instruction's address, IC).
+    pub address: Option<Address>,
+    /// The address register after the stop.
+    pub ar: Option<Address>,
+    /// Upper accumulator.
+    pub upper: Option<WordValue>,
+    /// Lower accumulator.
+    pub lower: Option<WordValue>,
+    /// Distributor.
+    pub dist: Option<WordValue>,
+    /// Instructions executed in the step.
+    pub instructions: Option<u64>,
+    /// Word times of the step.
+    pub word_times: Option<u64>,
+}
+
+/// Drum size: 1000, 2000 or 4000 words.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DrumSize(pub u16);
+
+impl Default for DrumSize {
+    fn default() -> Self {
+        DrumSize(2000)
+    }
+}
+
+impl<'de> Deserialize<'de> for DrumSize {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let n = i64::deserialize(d)?;
+        match n {
+            1000 | 2000 | 4000 => Ok(DrumSize(n as u16)),
+            _ => Err(de::Error::custom(format!(
+                "drum = {n}: the drum holds 1000, 2000 or 4000 words"
+            ))),
+        }
+    }
+}
+
+/// An optional unit of the machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MachineOption {
+    /// The 653 storage unit: immediate-access storage, index registers, floating point.
+    StorageUnit,
+    /// Table lookup on equal (op 63).
+    TableLookupEqual,
+}
+
+impl<'de> Deserialize<'de> for MachineOption {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        match s.to_ascii_lowercase().as_str() {
+            "653" => Ok(MachineOption::StorageUnit),
+            "tle" => Ok(MachineOption::TableLookupEqual),
+            "652" => Err(de::Error::custom(
+                "option \"652\" (tape and RAMAC control unit) is not emulated",
+            )),
+            _ => Err(de::Error::custom(format!(
+                "unknown option {s:?} (known: \"653\", \"tle\")"
+            ))),
+        }
+    }
+}
+
+/// A wiring name (`8word`, `soap`, ...), checked when read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WiringName(pub Wiring);
+
+impl<'de> Deserialize<'de> for WiringName {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        s.parse::<Wiring>().map(WiringName).map_err(|_| {
+            de::Error::custom(format!(
+                "unknown wiring {s:?} (known: 8word, soap, soapa, supersoap, is, it, fortransit, ra, fds)"
+            ))
+        })
+    }
+}
+
+/// The stop kinds a job can expect.
+pub const STOP_NAMES: &[&str] = &[
+    "programmed",
+    "hopper-empty",
+    "address-error",
+    "overflow",
+    "validity",
+    "limit",
+    "halt",
+    "unknown-opcode",
+    "execution-error",
+    "io-error",
+];
+
+/// A stop kind, checked against [`STOP_NAMES`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StopName(pub String);
+
+impl<'de> Deserialize<'de> for StopName {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = String::deserialize(d)?;
+        if STOP_NAMES.contains(&s.as_str()) {
+            Ok(StopName(s))
+        } else {
+            Err(de::Error::custom(format!(
+                "unknown stop kind {s:?} (known: {})",
+                STOP_NAMES.join(", ")
+            )))
+        }
+    }
+}
+
+/// A 4-digit address, written as an integer (`1000`) or a string (`"0000"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Address(pub u16);
+
+impl<'de> Deserialize<'de> for Address {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(AddressVisitor)
+    }
+}
+
+struct AddressVisitor;
+
+impl Visitor<'_> for AddressVisitor {
+    type Value = Address;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("an address 0000..9999 (integer or string of digits)")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Address, E> {
+        if (0..=9999).contains(&v) {
+            Ok(Address(v as u16))
+        } else {
+            Err(E::custom(format!("address {v} is not in 0000..9999")))
+        }
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Address, E> {
+        self.visit_i64(v.min(i64::MAX as u64) as i64)
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Address, E> {
+        let t = v.trim();
+        if t.is_empty() || t.len() > 4 || !t.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(E::custom(format!(
+                "address {v:?} is not 1 to 4 digits (0000..9999)"
+            )));
+        }
+        Ok(Address(t.parse().map_err(E::custom)?))
+    }
+}
+
+/// A word, written as a string (`"7019519999"`, `"-0000000001"`, `"70 1951 9999"`, `"-0"`) or a
+/// small integer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WordValue(pub Word);
+
+impl<'de> Deserialize<'de> for WordValue {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(WordVisitor)
+    }
+}
+
+struct WordVisitor;
+
+impl Visitor<'_> for WordVisitor {
+    type Value = WordValue;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a word: up to 10 digits with an optional sign, as a string")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<WordValue, E> {
+        Word::from_i64(v)
+            .map(WordValue)
+            .ok_or_else(|| E::custom(format!("{v} does not fit in a 10-digit word")))
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<WordValue, E> {
+        Word::from_magnitude(false, v)
+            .map(WordValue)
+            .ok_or_else(|| E::custom(format!("{v} does not fit in a 10-digit word")))
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<WordValue, E> {
+        parse_word(v).map(WordValue).map_err(E::custom)
+    }
+}
+
+/// Parse a console word: an optional sign, up to 10 digits (blanks and `_` between digit groups
+/// allowed), or the SIMH form with a trailing sign.
+pub fn parse_word(text: &str) -> Result<Word, String> {
+    let compact: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace() && *c != '_')
+        .collect();
+    compact.parse::<Word>().map_err(|_| {
+        format!("{text:?} is not a word (up to 10 digits with an optional sign, e.g. \"7019519999\" or \"-0000000001\")")
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<JobFile, toml::de::Error> {
+        toml::from_str(text)
+    }
+
+    #[test]
+    fn minimal_schema_from_the_issue() {
+        let j = parse(
+            r#"
+[machine]
+drum = 2000
+options = ["653"]
+[[step]]
+name = "load SOAP II"
+reader = { decks = ["soapII.dck"], wiring = "8word" }
+storage_entry = "7019519999"
+start = 8000
+[[step]]
+name = "assemble"
+reader = { decks = ["src.txt"], wiring = "soap" }
+punch = { file = "deck_out.dck", wiring = "soap", print = true }
+printer = "print.txt"
+start = 1000
+expect = { stop = "hopper-empty", ar = "1951" }
+[[step]]
+deck = { split = "deck_out.dck", last = 10, into = ["body.dck", "res.dck"] }
+"#,
+        )
+        .unwrap();
+        assert_eq!(j.machine.drum, DrumSize(2000));
+        assert_eq!(j.machine.options, vec![MachineOption::StorageUnit]);
+        assert_eq!(j.steps.len(), 3);
+        assert_eq!(j.steps[0].start, Some(Address(8000)));
+        assert_eq!(
+            j.steps[0].storage_entry.unwrap().0.to_string(),
+            "7019519999+"
+        );
+        let e = j.steps[1].expect.as_ref().unwrap().get_ref();
+        assert_eq!(e.ar, Some(Address(1951)));
+        assert_eq!(e.stop.as_ref().unwrap().0, "hopper-empty");
+        assert_eq!(j.steps[2].deck.as_ref().unwrap().get_ref().last, Some(10));
+    }
+
+    #[test]
+    fn bad_values_are_reported_at_their_line() {
+        let e = parse("[[step]]\nreader = { wiring = \"9word\" }\n").unwrap_err();
+        assert!(e.message().contains("unknown wiring"), "{e}");
+        let span = e.span().unwrap();
+        assert!(span.start > 8, "{span:?}");
+        let e = parse("[machine]\ndrum = 3000\n").unwrap_err();
+        assert!(e.message().contains("1000, 2000 or 4000"));
+        let e = parse("[[step]]\nstrat = 1000\n").unwrap_err();
+        assert!(e.message().contains("strat"), "{e}");
+        let e = parse("[[step]]\nstart = 10000\n").unwrap_err();
+        assert!(e.message().contains("0000..9999"), "{e}");
+        let e = parse("[[step]]\nupper = \"12x\"\n").unwrap_err();
+        assert!(e.message().contains("not a word"), "{e}");
+        let e = parse("[[step]]\nexpect = { stop = \"crash\" }\n").unwrap_err();
+        assert!(e.message().contains("unknown stop kind"), "{e}");
+    }
+
+    #[test]
+    fn words() {
+        assert_eq!(
+            parse_word("70 1951 9999").unwrap().to_string(),
+            "7019519999+"
+        );
+        assert_eq!(parse_word("-0").unwrap(), Word::MINUS_ZERO);
+        assert_eq!(
+            parse_word("-01 0000 9999").unwrap().to_string(),
+            "0100009999-"
+        );
+        assert!(parse_word("123456789012").is_err());
+    }
+}

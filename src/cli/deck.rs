@@ -1,0 +1,152 @@
+//! `ibm650 deck list|join|split`: look at and rearrange card-deck files.
+//!
+//! * `deck list FILE [--wiring W]` — each card: number, the 80 columns, the words it carries
+//!   under the wiring (default 8word), load-card fields decoded.
+//! * `deck join A B ... --into C` — SIMH `carddeck join`.
+//! * `deck split SRC (--count N | --last N | --by 5cd|pat) --into F1 F2` — SIMH `carddeck split`
+//!   (an empty F2 is not written).
+//!
+//! A place for `deck disasm` (added later with the disassembler) is marked in [`DeckCommand`].
+
+use cards::{Deck, Wiring};
+use clap::{Args, Subcommand, ValueEnum};
+use jobs::{files, JobError, Location};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `ibm650 deck`.
+#[derive(Debug, Args)]
+pub struct DeckArgs {
+    /// The deck tool.
+    #[command(subcommand)]
+    pub command: DeckCommand,
+}
+
+/// The deck tools.
+#[derive(Debug, Subcommand)]
+pub enum DeckCommand {
+    /// Show each card: number, columns, the words under a wiring, load-card fields.
+    List {
+        /// The deck file.
+        file: PathBuf,
+        /// The 533 wiring (8word, soap, soapa, supersoap, is, it, fortransit, ra, fds).
+        #[arg(long, default_value = "8word", value_parser = parse_wiring)]
+        wiring: Wiring,
+    },
+    /// Join decks in order into one file.
+    Join {
+        /// The decks.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// The output file.
+        #[arg(long, value_name = "FILE")]
+        into: PathBuf,
+    },
+    /// Split a deck in two.
+    Split {
+        /// The deck to split.
+        file: PathBuf,
+        /// Split after N cards (negative: the last |N| cards go to the second file).
+        #[arg(long, allow_negative_numbers = true, conflicts_with_all = ["last", "by"])]
+        count: Option<i64>,
+        /// The last N cards go to the second file.
+        #[arg(long, conflicts_with = "by")]
+        last: Option<u64>,
+        /// Move 5-words-per-card load cards (5cd) or availability cards (pat) to the second file.
+        #[arg(long)]
+        by: Option<SplitKind>,
+        /// The two output files.
+        #[arg(long, num_args = 2, value_names = ["FIRST", "SECOND"], required = true)]
+        into: Vec<PathBuf>,
+    },
+    // ---- `deck disasm FILE` goes here (added with the disassembler).
+}
+
+/// What `split --by` moves.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum SplitKind {
+    /// 5-words-per-card load cards.
+    #[value(name = "5cd")]
+    FiveCd,
+    /// Availability cards.
+    Pat,
+}
+
+fn parse_wiring(s: &str) -> Result<Wiring, String> {
+    s.parse::<Wiring>().map_err(|_| {
+        format!("unknown wiring {s:?} (known: 8word, soap, soapa, supersoap, is, it, fortransit, ra, fds)")
+    })
+}
+
+/// Run a deck tool; returns the exit code.
+pub fn run(args: &DeckArgs) -> i32 {
+    let result = match &args.command {
+        DeckCommand::List { file, wiring } => list(file, *wiring),
+        DeckCommand::Join { files, into } => join(files, into),
+        DeckCommand::Split {
+            file,
+            count,
+            last,
+            by,
+            into,
+        } => split(file, *count, *last, *by, into),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            super::report_error(&e);
+            e.exit_code()
+        }
+    }
+}
+
+fn read(path: &Path) -> Result<Deck, JobError> {
+    files::read_deck(path, &Location::file(path))
+}
+
+fn list(path: &Path, wiring: Wiring) -> Result<(), JobError> {
+    let deck = read(path)?;
+    let mut out = String::new();
+    for (i, card) in deck.cards.iter().enumerate() {
+        out.push_str(&cards::describe_card(i + 1, card, wiring));
+        if !out.ends_with('\n') {
+            out.push('\n');
+        }
+    }
+    super::print_stdout(&out);
+    Ok(())
+}
+
+fn join(inputs: &[PathBuf], into: &Path) -> Result<(), JobError> {
+    let decks = inputs
+        .iter()
+        .map(|p| read(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    files::write_atomic(into, cards::join(&decks).to_text().as_bytes())
+}
+
+fn split(
+    path: &Path,
+    count: Option<i64>,
+    last: Option<u64>,
+    by: Option<SplitKind>,
+    into: &[PathBuf],
+) -> Result<(), JobError> {
+    let deck = read(path)?;
+    let (first, second) = match (count, last, by) {
+        (Some(n), None, None) => cards::split_count(&deck, n),
+        (None, Some(n), None) => cards::split_count(&deck, -(n.min(i64::MAX as u64) as i64)),
+        (None, None, Some(SplitKind::FiveCd)) => cards::split_5cd(&deck),
+        (None, None, Some(SplitKind::Pat)) => cards::split_pat(&deck),
+        _ => {
+            return Err(JobError::Usage(
+                "deck split needs one of --count N, --last N or --by 5cd|pat".into(),
+            ))
+        }
+    };
+    files::write_atomic(&into[0], first.to_text().as_bytes())?;
+    if second.cards.is_empty() {
+        files::remove_output(&into[1])
+    } else {
+        files::write_atomic(&into[1], second.to_text().as_bytes())
+    }
+}

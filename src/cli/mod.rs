@@ -1,0 +1,62 @@
+//! Command-line parsing (clap derive) and dispatch to one module per subcommand.
+//!
+//! Exit codes: 0 success; 1 a job ran but failed (an `expect` that does not hold, the instruction
+//! limit); 2 bad usage or bad input (job file, deck, wiring, missing file).
+//!
+//! To add a subcommand: add a module here (`src/cli/NAME.rs`) with an `Args` type and a
+//! `fn run(args) -> i32`, and a variant in [`Command`] at the marked place.
+
+use clap::{Parser, Subcommand};
+
+pub mod deck;
+pub mod run;
+// Subcommands added later by other parts of the project (one module each):
+// pub mod soap;        // `ibm650 soap ...`       — SOAP II on the host (crates/soap)
+// pub mod mac;         // `ibm650 mac ...`        — the MAC-like compiler (crates/mac)
+// pub mod trajectory;  // `ibm650 trajectory ...` — the 1961 trajectory study (crates/harness)
+
+/// IBM 650 emulator, SOAP II assembler, MAC-like compiler and the 1961 trajectory study.
+#[derive(Debug, Parser)]
+#[command(name = "ibm650", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a job file: steps at the console of an emulated 650 (docs/jobs.md).
+    Run(run::RunArgs),
+    /// Card-deck tools: list, join, split.
+    Deck(deck::DeckArgs),
+    // ---- later subcommands go here, e.g.:
+    // /// Assemble SOAP II source on the host.
+    // Soap(soap::SoapArgs),
+    // /// Compile a MAC-like program.
+    // Mac(mac::MacArgs),
+    // /// Run the trajectory study.
+    // Trajectory(trajectory::TrajectoryArgs),
+}
+
+/// Parse the command line and run; returns the exit code.
+pub fn main() -> i32 {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Run(args) => run::run(&args),
+        Command::Deck(args) => deck::run(&args),
+    }
+}
+
+/// Print an error the way every subcommand does.
+pub fn report_error(e: &dyn std::fmt::Display) {
+    eprintln!("ibm650: error: {e}");
+}
+
+/// Write to standard output; a closed pipe (e.g. `| head`) is not an error.
+pub fn print_stdout(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+}

@@ -1,0 +1,64 @@
+//! `ibm650 run JOB.toml [--out DIR] [--json] [--max-instructions N] [--no-timing]
+//! [--dump-drum FILE.dck]`: run a job file with the `jobs` crate and print the report.
+
+use clap::Args;
+use std::path::PathBuf;
+
+/// Arguments of `ibm650 run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The job file (TOML).
+    pub job: PathBuf,
+    /// Write outputs into this folder instead of beside the job file.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Stop the job after this many instructions in all (a runaway program).
+    #[arg(long, value_name = "N", default_value_t = jobs::DEFAULT_MAX_INSTRUCTIONS)]
+    pub max_instructions: u64,
+    /// Run without the drum timing model (SIMH FAST: one word time per instruction).
+    #[arg(long)]
+    pub no_timing: bool,
+    /// At the end of the job, punch the drum as a load deck that reloads to the same state.
+    #[arg(long, value_name = "FILE.dck")]
+    pub dump_drum: Option<PathBuf>,
+}
+
+/// Run the job; returns the exit code.
+pub fn run(args: &RunArgs) -> i32 {
+    let options = jobs::RunOptions {
+        out_dir: args.out.clone(),
+        max_instructions: args.max_instructions,
+        timing: !args.no_timing,
+        dump_drum: args.dump_drum.clone(),
+    };
+    match jobs::run_job(&args.job, &options) {
+        Ok(report) => {
+            print_report(&report, None, args.json);
+            0
+        }
+        Err(failure) => {
+            let message = failure.error.to_string();
+            if !failure.report.steps.is_empty() || args.json {
+                print_report(&failure.report, Some(&message), args.json);
+            }
+            super::report_error(&message);
+            failure.error.exit_code()
+        }
+    }
+}
+
+fn print_report(report: &jobs::JobReport, error: Option<&str>, json: bool) {
+    if !json {
+        super::print_stdout(&report.to_text());
+        return;
+    }
+    let mut v = serde_json::to_value(report).unwrap_or(serde_json::Value::Null);
+    if let (Some(e), Some(obj)) = (error, v.as_object_mut()) {
+        obj.insert("error".into(), serde_json::Value::String(e.to_string()));
+    }
+    let text = serde_json::to_string_pretty(&v).unwrap_or_else(|_| report.to_json());
+    super::print_stdout(&format!("{text}\n"));
+}
