@@ -43,6 +43,17 @@ impl Deck {
         Ok(Deck { cards })
     }
 
+    /// The cards a 533 reader gets from a deck file attached to it: [`Deck::parse`], except that
+    /// an empty file (zero bytes) gives one blank card, as SIMH's reader does (SOAP.md §2.1). `CARDDECK` operations use
+    /// [`Deck::parse`].
+    pub fn parse_for_reader(bytes: &[u8]) -> Result<Deck, DeckError> {
+        let mut deck = Deck::parse(bytes)?;
+        if deck.cards.is_empty() && bytes.is_empty() {
+            deck.cards.push(Card::BLANK);
+        }
+        Ok(deck)
+    }
+
     /// The deck as SIMH writes a punch file: one LF-terminated line per card.
     pub fn to_text(&self) -> String {
         let mut s = String::with_capacity(self.cards.len() * 81);
@@ -172,6 +183,11 @@ mod tests {
         assert_eq!(Deck::parse(b"").unwrap().len(), 0);
         assert_eq!(Deck::parse(b"\n").unwrap().len(), 1);
         assert_eq!(Deck::parse(b"\n\n").unwrap().len(), 2);
+        assert_eq!(
+            Deck::parse_for_reader(b"").unwrap().cards,
+            vec![Card::BLANK]
+        );
+        assert_eq!(Deck::parse_for_reader(b"x\n").unwrap().len(), 1);
     }
 
     #[test]
