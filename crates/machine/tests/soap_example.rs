@@ -104,3 +104,45 @@ fn soap2_example1_stages_match_simh() {
     let total = expected["total"]["wordtimes"].as_u64().unwrap();
     assert_eq!(m.counters().word_times, total);
 }
+
+#[test]
+fn soap2_assembles_itself_like_simh() {
+    let expected = kit::require!("soap2_build_from_source/expected_steps.json");
+    let expected: Value =
+        serde_json::from_str(&std::fs::read_to_string(expected).unwrap()).unwrap();
+    let Some(condensed) = deck("soap2_build_from_source/input/soap/soapII_condensed_card.dck")
+    else {
+        return;
+    };
+    let Some(source) = deck("soap2_build_from_source/input/soap/soap_src.txt") else {
+        return;
+    };
+    let out = |f: &str| {
+        std::fs::read(kit::file(&format!("soap2_build_from_source/output/{f}")).unwrap()).unwrap()
+    };
+    let mut m = Machine::new(Config::default());
+    let mut cards = condensed.cards;
+    cards.extend(source.cards);
+    m.load_reader(cards, Wiring::Soap);
+    m.set_punch(Wiring::Soap);
+    m.console.storage_entry = Word::instruction(70, 1951, 1951);
+    m.set_ar(8000);
+    let t = std::time::Instant::now();
+    let r = m.go(u64::MAX);
+    let wall = t.elapsed();
+    eprintln!(
+        "SOAP II self-assembly: {} instructions, {} word times, {:?} wall",
+        r.instructions, r.word_times, wall
+    );
+    check(&expected["steps"][1], &r);
+    let deck_out = Deck {
+        cards: m.take_punched(),
+    };
+    assert_eq!(deck_out.to_text().as_bytes(), out("deck_out.dck"));
+    let mut print = String::new();
+    for line in m.take_print_lines() {
+        print.push_str(&line);
+        print.push_str("\r\n");
+    }
+    assert_eq!(print.as_bytes(), out("print.txt"));
+}
