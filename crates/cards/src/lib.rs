@@ -7,6 +7,15 @@
 //!
 //! Specification: MACHINE.md §5 and SOAP.md §§2, 3, 12. No machine and no file I/O here: the
 //! caller reads and writes files, this crate takes bytes and returns values.
+//!
+//! What is checked against SIMH's own outputs in the kit (tests/kit_decks.rs): every punched
+//! deck round-trips byte for byte; the CARDDECK join of the SOAP build; the 8WORD punch cards
+//! and print lines of the example run; the SOAP punch cards and 407 listing lines of every
+//! SOAP II run in the kit (example 1, SOAP assembling itself, all soap-cases: generating,
+//! non-generating, comment, type 2, BYPASS, BLANK L/OP/D/I, availability cards); the SOAP read
+//! of every source card against the fields SOAP II echoed. The SUPERSOAP, IS, IT, FORTRANSIT,
+//! RA and FDS wirings follow MACHINE.md §5.4 but have no reference output in the kit; their
+//! print lines in particular are this crate's guesses (see each module).
 
 pub mod card;
 pub mod code026;
