@@ -304,7 +304,7 @@ fn soap_read_of_every_case_matches_the_echo() {
         for (i, (r, o)) in read.iter().zip(&echoed).enumerate() {
             let e = soap::read(o, false);
             let ctx = format!("{c} output card {}", i + 1);
-            let alf = r.words[3].field(10, 5).unwrap() == 616566;
+            let alf = r.words[3].field(10, 5).unwrap() == 617366;
             assert_eq!(r.words[..2], e[..2], "{ctx}");
             if !(alf && r.words[2].is_zero()) {
                 assert_eq!(r.words[2], e[2], "{ctx}");
