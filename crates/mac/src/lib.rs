@@ -1,1 +1,111 @@
-//! placeholder
+//! # mac — a MAC-like algebraic language for the IBM 650
+//!
+//! In the spirit of MAC (Laning, Hankins and Werner, MIT Instrumentation Laboratory, 1957):
+//! source on cards in the three-line E/M/S notation or in one-line form, floating-point and
+//! integer variables, arrays, the usual operators, the elementary functions, READ/PUNCH, and an
+//! INTEGRATE block that advances a system of ODEs by Gill's Runge–Kutta method. The compiler
+//! emits SOAP II symbolic cards; the project's SOAP assembler turns them into a load deck.
+//! The language reference is `docs/mac.md`.
+//!
+//! Passes: [`card`] (cards, E/M/S merge) → [`lexer`] → [`parser`] (statements, Pratt
+//! expressions, block structure) → [`names`] (declarations, labels, layout) → [`gen`] with
+//! [`expr`] and [`gill`] (checks and code) → [`soap`] card images.
+
+pub mod ast;
+pub mod card;
+pub mod diag;
+pub mod emit;
+pub mod expr;
+pub mod gen;
+pub mod gill;
+pub mod lexer;
+pub mod names;
+pub mod parser;
+pub mod runtime;
+pub mod soap;
+pub mod word;
+
+pub use diag::{Diagnostic, Pos};
+
+/// A compiled program.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Compiled {
+    /// The SOAP II source: card images, one per line, LF-terminated.
+    pub soap: String,
+    /// A listing: each source statement followed by the SOAP cards compiled from it.
+    pub listing: String,
+    /// Where to start the loaded program ([`runtime::PROGRAM_ENTRY`]).
+    pub entry: u16,
+    /// First drum word of the program's data block (data ends at 1399).
+    pub data_first: u16,
+    /// Number of distinct SOAP symbols used (SOAP II holds 400).
+    pub symbols: usize,
+}
+
+/// Parse a source into its block structure (for tests and tools); diagnostics on error.
+pub fn parse(source: &str, file_name: &str) -> Result<Vec<ast::Node>, Vec<Diagnostic>> {
+    let mut sink = diag::Sink::new(file_name);
+    let lines = card::logical_lines(source, &mut sink);
+    let stmts = parser::parse_lines(&lines, &mut sink);
+    let nodes = parser::structure(stmts, &mut sink);
+    if sink.has_errors() {
+        Err(sink.finish())
+    } else {
+        Ok(nodes)
+    }
+}
+
+/// Compile MAC source text to SOAP II source.
+pub fn compile(source: &str, file_name: &str) -> Result<Compiled, Vec<Diagnostic>> {
+    let mut sink = diag::Sink::new(file_name);
+    let lines = card::logical_lines(source, &mut sink);
+    let stmts = parser::parse_lines(&lines, &mut sink);
+    let nodes = parser::structure(stmts, &mut sink);
+    let names = names::Names::collect(&nodes, &mut sink);
+    let mut g = gen::Gen::new(&names, &mut sink);
+    g.program(&nodes);
+    let out = g.finish(file_name);
+    if sink.has_errors() {
+        return Err(sink.finish());
+    }
+    let images: Vec<String> = out
+        .cards
+        .iter()
+        .map(|c| soap::image(c, out.regions))
+        .collect();
+    let mut soap_text = images.join("\n");
+    soap_text.push('\n');
+    Ok(Compiled {
+        listing: listing(source, &out, &images),
+        soap: soap_text,
+        entry: runtime::PROGRAM_ENTRY,
+        data_first: out.data_first,
+        symbols: gen::symbols(&out.cards).len(),
+    })
+}
+
+/// Source cards interleaved with the SOAP cards compiled from them.
+fn listing(source: &str, out: &gen::Output, images: &[String]) -> String {
+    let mut by_card: std::collections::BTreeMap<usize, Vec<&str>> = Default::default();
+    let mut other = Vec::new();
+    for (c, img) in out.cards.iter().zip(images) {
+        match c {
+            soap::Card::Ins(ins) if ins.card > 0 => {
+                by_card.entry(ins.card).or_default().push(&img[40..])
+            }
+            _ => other.push(&img[40..]),
+        }
+    }
+    let mut s = String::new();
+    for (k, line) in source.lines().enumerate() {
+        s += &format!("{:4}  {}\n", k + 1, line.trim_end());
+        for img in by_card.get(&(k + 1)).into_iter().flatten() {
+            s += &format!("          {img}\n");
+        }
+    }
+    s += "\n      header, stop, constants:\n";
+    for img in other {
+        s += &format!("          {img}\n");
+    }
+    s
+}

@@ -1,0 +1,15 @@
+fn main() {
+    let p = std::env::args().nth(1).unwrap();
+    let src = std::fs::read_to_string(&p).unwrap();
+    match mac::compile(&src, &p) {
+        Ok(c) => {
+            print!("{}", c.soap);
+            eprintln!("symbols {}", c.symbols);
+        }
+        Err(ds) => {
+            for d in ds {
+                println!("{d}");
+            }
+        }
+    }
+}
