@@ -1,0 +1,57 @@
+//! Speed of the emulator on the countdown loop `RAU N; loop: SU one; NZU loop; HLT` held on the
+//! drum (optimum-placed, as SOAP would), with timing on and off. Prints emulated instructions per
+//! second and the simulated time. Run with `cargo bench -p machine --bench countdown`; set
+//! `COUNTDOWN_N` to change N (default 10,000,000 passes ≈ 20 M instructions).
+
+use biquinary::Word;
+use machine::{Config, Machine, StopKind};
+use std::time::Instant;
+
+fn program(n: u64) -> Machine {
+    let mut m = Machine::new(Config {
+        timing: true,
+        ..Config::default()
+    });
+    let w = |op, da, ia| Word::instruction(op, da, ia);
+    // 0000 RAU 0100 → 0007; loop: 0007 SU 0057 → 0013; 0013 NZU 0007 → 0016; 0016 HLT.
+    // Operands at the instruction's own drum position, next instructions where the drum will be:
+    // one revolution (50 word times) per pass.
+    m.write(0, w(60, 100, 7));
+    m.write(7, w(11, 57, 13));
+    m.write(13, w(44, 7, 16));
+    m.write(16, w(1, 0, 0));
+    m.write(100, Word::from_magnitude(false, n).unwrap());
+    m.write(57, Word::from_i64(1).unwrap());
+    m.set_ar(0);
+    m
+}
+
+fn run(n: u64, timing: bool) {
+    let mut m = program(n);
+    let mut c = m.config();
+    c.timing = timing;
+    m.set_config(c);
+    let t = Instant::now();
+    let r = m.go(u64::MAX);
+    let secs = t.elapsed().as_secs_f64();
+    assert_eq!(r.stop.kind, StopKind::Programmed);
+    assert_eq!(r.instructions, 2 * n + 2);
+    println!(
+        "countdown N={n} timing={}: {} instructions in {:.3} s = {:.1} M instructions/s; {} word times = {:.1} s of 650 time",
+        if timing { "on " } else { "off" },
+        r.instructions,
+        secs,
+        r.instructions as f64 / secs / 1e6,
+        r.word_times,
+        r.simulated_ms() / 1000.0
+    );
+}
+
+fn main() {
+    let n = std::env::var("COUNTDOWN_N")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000_000);
+    run(n, true);
+    run(n, false);
+}
