@@ -8,30 +8,47 @@
 
 use crate::arith::Arith;
 
-/// Knots (M, C_D0) of the zero-lift drag curve that reproduces Table V (MODEL.md): 0.26 below
-/// the first knot, linear between knots, constant beyond the last.
-pub const CD0_RECONSTRUCTED_KNOTS: [(f64, f64); 4] = [
+/// Knots (M, C_D0) of the zero-lift drag curve that reproduces Table V: 0.26 below the first
+/// knot, linear between knots, constant beyond the last. Refitted (docs/reproduction.md,
+/// `examples/fit_cd0.rs`) under the 4-digit radian tilt angles; the first knot is M = 0.75.
+pub const CD0_KNOTS: [(f64, f64); 4] = [
+    (0.75, 0.26),
+    (1.56083, 1.24922),
+    (2.68824, 0.92005),
+    (8.9992, 0.82977),
+];
+
+/// The knots of `../shared/spec/MODEL.md`, fitted under exact-degree tilt angles.
+pub const CD0_KNOTS_MODEL_MD: [(f64, f64); 4] = [
     (0.75008, 0.26),
     (1.56054, 1.24952),
     (2.68656, 0.92022),
     (8.34639, 0.83815),
 ];
 
-/// C_D0(M) of the reconstructed model (piecewise linear through [`CD0_RECONSTRUCTED_KNOTS`]).
+/// C_D0(M) of the reconstructed model with the default knots [`CD0_KNOTS`].
 pub fn cd0_reconstructed<A: Arith>(m: A) -> A {
-    let k = &CD0_RECONSTRUCTED_KNOTS;
+    cd0_piecewise(m, &CD0_KNOTS)
+}
+
+/// C_D0(M) piecewise linear through `knots` (sorted by M): the first value below the first knot,
+/// the last value beyond the last knot. An empty slice gives 0.
+pub fn cd0_piecewise<A: Arith>(m: A, knots: &[(f64, f64)]) -> A {
+    let Some(&(m_first, c_first)) = knots.first() else {
+        return A::zero();
+    };
     let mf = m.to_f64();
-    if mf < k[0].0 {
-        return A::from_f64(k[0].1);
+    if mf < m_first {
+        return A::from_f64(c_first);
     }
-    for w in k.windows(2) {
+    for w in knots.windows(2) {
         let ((m0, c0), (m1, c1)) = (w[0], w[1]);
         if mf < m1 {
             let slope = (c1 - c0) / (m1 - m0);
             return A::from_f64(c0) + (m - A::from_f64(m0)) * A::from_f64(slope);
         }
     }
-    A::from_f64(k[k.len() - 1].1)
+    A::from_f64(knots[knots.len() - 1].1)
 }
 
 /// One straight line `a + b·M` valid from `from` (inclusive) up to the next segment.
@@ -146,12 +163,16 @@ mod tests {
     fn reconstructed_curve_passes_through_knots() {
         assert_eq!(rec(0.0), 0.26);
         assert_eq!(rec(0.75), 0.26);
-        for (m, c) in CD0_RECONSTRUCTED_KNOTS {
+        for (m, c) in CD0_KNOTS {
             assert!((rec(m) - c).abs() < 1e-12, "knot {m}");
         }
-        assert_eq!(rec(20.0), 0.83815);
-        let mid = rec((1.56054 + 2.68656) / 2.0);
-        assert!((mid - (1.24952 + 0.92022) / 2.0).abs() < 1e-12);
+        assert_eq!(rec(20.0), 0.82977);
+        let mid = rec((1.56083 + 2.68824) / 2.0);
+        assert!((mid - (1.24922 + 0.92005) / 2.0).abs() < 1e-12);
+        let old = |m: f64| cd0_piecewise(F64(m), &CD0_KNOTS_MODEL_MD).0;
+        assert_eq!(old(0.75), 0.26);
+        assert!((old(1.56054) - 1.24952).abs() < 1e-12);
+        assert_eq!(cd0_piecewise(F64(1.0), &[]).0, 0.0);
     }
 
     #[test]

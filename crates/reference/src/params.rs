@@ -10,9 +10,10 @@ use std::str::FromStr;
 /// Which set of rules the model follows where the thesis text and its Table V disagree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum Model {
-    /// The rules measured on Table V (`../shared/spec/MODEL.md`): C_D0 from the fitted
-    /// piecewise-linear curve (0.26 below M = 0.75) and the drag constant K = 1.27e-5 (half of
-    /// ρ0·g0/(W_i/A) rounded to three digits). Reproduces Table V to about 1e-4.
+    /// The rules measured on Table V (`../shared/spec/MODEL.md`, plus the 4-digit radian tilt
+    /// angles found here): C_D0 from a fitted piecewise-linear curve (0.26 below M = 0.75), the
+    /// drag constant K = 1.27e-5 (half of ρ0·g0/(W_i/A) rounded to three digits), tilt rate and
+    /// Um in radians to 4 digits. Reproduces Table V to medians of 1e-7 to 3e-6.
     #[default]
     Reconstructed,
     /// The text alone: Table I's zero-lift drag curve and equation (8) as written,
@@ -158,6 +159,10 @@ pub struct Params {
     /// `None`: the model's default (reconstructed: 4, i.e. DU/DT = 0.03491 rad/s and
     /// Um = 0.3491 for 20°; as-printed: exact). `Some(0)`: exact.
     pub radian_digits: Option<u32>,
+    /// Knots (M, C_D0) of the reconstructed zero-lift drag curve (default
+    /// [`CD0_KNOTS`](crate::aerodynamics::CD0_KNOTS); MODEL.md's are
+    /// [`CD0_KNOTS_MODEL_MD`](crate::aerodynamics::CD0_KNOTS_MODEL_MD)). Unused as-printed.
+    pub cd0_knots: Vec<(f64, f64)>,
 }
 
 impl Params {
@@ -183,6 +188,7 @@ impl Params {
             h_gravity: 4.0,
             deg_per_rad: 57.295779,
             radian_digits: None,
+            cd0_knots: crate::aerodynamics::CD0_KNOTS.to_vec(),
         }
     }
 
@@ -252,6 +258,18 @@ impl Params {
         if self.tv < 0.0 {
             return Err(ParamsError::new("tv", self.tv, "must be >= 0"));
         }
+        let knots_ok = self
+            .cd0_knots
+            .iter()
+            .all(|(m, c)| m.is_finite() && c.is_finite())
+            && self.cd0_knots.windows(2).all(|w| w[0].0 < w[1].0);
+        if !knots_ok || self.cd0_knots.is_empty() {
+            return Err(ParamsError::new(
+                "cd0_knots",
+                self.cd0_knots.len() as f64,
+                "must be non-empty, finite, with increasing M",
+            ));
+        }
         let f = self.burnout_fraction;
         if !(f > 0.0 && f < 1.0) {
             return Err(ParamsError::new("burnout_fraction", f, "must be in (0, 1)"));
@@ -272,6 +290,14 @@ impl Params {
             ));
         }
         Ok(())
+    }
+
+    /// These parameters with the rules of `../shared/spec/MODEL.md` as written: exact-degree
+    /// tilt angles and MODEL.md's C_D0 knots (what this crate's first version computed).
+    pub fn model_md_as_written(mut self) -> Params {
+        self.radian_digits = Some(0);
+        self.cd0_knots = crate::aerodynamics::CD0_KNOTS_MODEL_MD.to_vec();
+        self
     }
 
     /// Significant digits of the radian tilt rate and Um under `model` (0: exact).
@@ -398,6 +424,10 @@ mod tests {
         let mut p = Case::A.params();
         p.tv = f64::NAN;
         assert!(p.validate().is_err());
+        let mut p = Case::A.params();
+        p.cd0_knots = vec![(1.0, 0.3), (0.9, 0.4)];
+        assert!(p.validate().is_err());
+        assert_eq!(Case::A.params().model_md_as_written().validate(), Ok(()));
     }
 
     #[test]

@@ -12,7 +12,7 @@
 //!   lift 0, and the row printed at that T carries the star of Table V;
 //! - a row holds V, Y, X, E, V_D, V_G at its T but γ from the start of its interval.
 
-use crate::aerodynamics::{cd0_reconstructed, cd0_table_i, cdc_table_ii, lift_drag};
+use crate::aerodynamics::{cd0_piecewise, cd0_table_i, cdc_table_ii, lift_drag};
 use crate::arith::Arith;
 use crate::atmosphere::{density_ratio, speed_of_sound};
 use crate::gill::{gill_step, rk4_step, GillCoefficients};
@@ -293,7 +293,7 @@ impl<'p, A: Arith> Program<'p, A> {
         let qd = k.k * v * v * density_ratio(y) * k.tu / (k.tu - self.t);
         let mach = v / speed_of_sound(y);
         let cd0 = match self.model {
-            Model::Reconstructed => cd0_reconstructed(mach),
+            Model::Reconstructed => cd0_piecewise(mach, &self.p.cd0_knots),
             Model::AsPrinted => cd0_table_i(mach),
         };
         if self.phase != Phase::Tilt {

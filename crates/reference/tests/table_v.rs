@@ -144,7 +144,7 @@ fn below_mach_0_75_the_model_is_at_the_8_digit_level() {
 #[test]
 fn four_digit_radians_beat_exact_degrees_in_gamma() {
     // Evidence for the 4-digit radian tilt rate and Um (0.03491 rad/s, Um = 0.3491 ...): with
-    // exact degrees (MODEL.md as written) γ is worse in every case, by 3 to 12 times.
+    // exact degrees γ is worse in every case, by far.
     let golden = load_table_v().unwrap();
     for case in Case::ALL {
         let gamma_median = |digits: Option<u32>| {
@@ -159,5 +159,81 @@ fn four_digit_radians_beat_exact_degrees_in_gamma() {
             exact > 2.5 * four,
             "case {case}: exact {exact:.1e}, 4 digits {four:.1e}"
         );
+    }
+}
+
+#[test]
+fn near_the_8_digit_limit_away_from_burnout() {
+    // Regression guard for the refitted model: medians at most 5e-6 (γ 1e-6), and every
+    // unflagged value within 3e-5 away from the burnout row (a separate, unexplained
+    // computation) and below 263,000 ft (the top density layer, where the program's drag is
+    // lower than Table VI's formula gives: D's row T = 132 is off by 1.5e-4 in V_D).
+    let golden = load_table_v().unwrap();
+    let mut worst = (0.0, String::new());
+    for case in Case::ALL {
+        let p = case.params();
+        let traj = run::<F64>(&p, Model::Reconstructed);
+        let low = |t: f64| traj.row_at(t).is_some_and(|r| r.y < 263_000.0);
+        let c = compare_case(case, &golden, &traj);
+        for q in &c.quantities {
+            let Some(med) = q.median else { continue };
+            let limit = if q.quantity == Quantity::Gamma {
+                1e-6
+            } else {
+                5e-6
+            };
+            assert!(med <= limit, "case {case} {}: median {med:.2e}", q.quantity);
+            for pt in q.points.iter().filter(|pt| pt.t < p.tb() && low(pt.t)) {
+                if pt.rel_err > worst.0 {
+                    worst = (pt.rel_err, format!("case {case} {} T={}", q.quantity, pt.t));
+                }
+            }
+        }
+    }
+    eprintln!(
+        "largest error away from burnout: {:.2e} ({})",
+        worst.0, worst.1
+    );
+    assert!(worst.0 <= 3e-5, "{worst:?}");
+}
+
+#[test]
+fn refitted_knots_beat_model_md_knots() {
+    // Under the same 4-digit radian tilt angles, MODEL.md's knots (fitted under exact degrees)
+    // leave γ 10 to 100 times worse than the refitted ones.
+    let golden = load_table_v().unwrap();
+    for case in Case::ALL {
+        let gamma_median = |p: &reference::Params| {
+            let c = compare_case(case, &golden, &run::<F64>(p, Model::Reconstructed));
+            c.quantity(Quantity::Gamma).unwrap().median.unwrap()
+        };
+        let new = gamma_median(&case.params());
+        let mut old = case.params();
+        old.cd0_knots = reference::aerodynamics::CD0_KNOTS_MODEL_MD.to_vec();
+        let old = gamma_median(&old);
+        assert!(
+            old > 10.0 * new,
+            "case {case}: MODEL.md knots {old:.1e}, refit {new:.1e}"
+        );
+    }
+}
+
+#[test]
+fn model_md_as_written_still_meets_the_issue_thresholds() {
+    // MODEL.md's rules as written (exact degrees, its knots) remain available and acceptable.
+    let golden = load_table_v().unwrap();
+    for case in Case::ALL {
+        let p = case.params().model_md_as_written();
+        let c = compare_case(case, &golden, &run::<F64>(&p, Model::Reconstructed));
+        for q in &c.quantities {
+            if let (Some(med), Some(max)) = (q.median, q.max) {
+                assert!(
+                    med <= MEDIAN_LIMIT && max <= MAX_LIMIT,
+                    "case {case} {}",
+                    q.quantity
+                );
+            }
+        }
+        assert_eq!(c.star_model, c.star_golden);
     }
 }
