@@ -49,6 +49,14 @@ pub(crate) struct Soap<'o> {
     pub card_no: u32,
     pub line: usize,
     pub out: Assembly,
+    /// Optimizer: symbol words placed in advance (the word is reserved at the start).
+    pub pins: std::collections::HashMap<u64, i64>,
+    /// Optimizer: every symbolic D/I reference as (symbol word, optimum position aimed at).
+    pub refs: Vec<(u64, i64)>,
+    /// Optimizer: the deck re-initialises or reloads availability (BOP, load cards), so pins are unsafe.
+    pub frees_words: bool,
+    /// Optimizer: drum words made available by BLA (never safe to pin).
+    pub freed: Vec<i64>,
 }
 
 /// Which address field.
@@ -93,6 +101,10 @@ impl<'o> Soap<'o> {
             card_no: 0,
             line: 0,
             out: Assembly::default(),
+            pins: std::collections::HashMap::new(),
+            refs: Vec::new(),
+            frees_words: false,
+            freed: Vec::new(),
         }
     }
 
@@ -106,8 +118,18 @@ impl<'o> Soap<'o> {
     }
 
     /// Runs SOAP over a whole source deck.
-    pub fn run(mut self, source: &str) -> Assembly {
+    pub fn run(self, source: &str) -> Assembly {
+        self.run_detailed(source).0
+    }
+
+    /// Runs SOAP and also returns what the optimizer needs: the references, the drum words
+    /// still free at the end, and whether the deck frees words.
+    pub fn run_detailed(mut self, source: &str) -> (Assembly, Vec<(u64, i64)>, Vec<bool>, bool) {
         self.initialise();
+        let pins: Vec<i64> = self.pins.values().copied().collect();
+        for a in pins {
+            self.tables.reserve(a);
+        }
         for image in split_cards(source) {
             self.line = image.line;
             if let Err(h) = self.card(&image) {
@@ -116,7 +138,28 @@ impl<'o> Soap<'o> {
                 break;
             }
         }
-        self.finish()
+        let mut free: Vec<bool> = (0..2000).map(|a| self.tables.is_free(a)).collect();
+        for &a in &self.freed {
+            free[a as usize] = false;
+        }
+        let refs = std::mem::take(&mut self.refs);
+        let frees = self.frees_words;
+        (self.finish(), refs, free, frees)
+    }
+
+    /// A word for a symbol met for the first time: its pin, or the search from `p`.
+    fn place(&mut self, w: u64, p: i64, column: usize) -> Result<i64, Halt> {
+        match self.pins.get(&w) {
+            Some(&a) => Ok(a),
+            None => self.search(p, column),
+        }
+    }
+
+    /// Records a symbolic reference for the optimizer.
+    fn note_ref(&mut self, field: &[u8; 5], p: i64) {
+        if let AddrField::Symbol(w) = classify(field, self.heading) {
+            self.refs.push((w, p));
+        }
     }
 
     fn finish(mut self) -> Assembly {
@@ -185,6 +228,7 @@ impl<'o> Soap<'o> {
 
     /// An availability (load) card read back (§11).
     fn load_availability(&mut self, image: &CardImage) {
+        self.frees_words = true;
         let words = eight_words(image);
         let p = ((words[0].0 / 10_000) % 10_000) as usize;
         let upper: Vec<char> = image
@@ -321,7 +365,7 @@ impl<'o> Soap<'o> {
             Resolved::Blank => return Ok((self.opreg, false, false)),
             Resolved::Error => return Ok((0, true, false)),
             Resolved::New(w) => {
-                let a = self.search(0, col::L)?;
+                let a = self.place(w, 0, col::L)?;
                 self.define(w, a, Origin::Location);
                 self.opreg = a;
                 return Ok((a, false, false));
@@ -367,7 +411,7 @@ impl<'o> Soap<'o> {
                 }
             }
             Resolved::New(w) => {
-                let a = self.search(p_d, col::D)?;
+                let a = self.place(w, p_d, col::D)?;
                 self.define(w, a, Origin::Optimum);
                 Step {
                     value: Some(a),
@@ -433,7 +477,7 @@ impl<'o> Soap<'o> {
                 Some(a)
             }
             Resolved::New(w) => {
-                let a = self.search(p_i, col::I)?;
+                let a = self.place(w, p_i, col::I)?;
                 self.define(w, a, Origin::Optimum);
                 Some(a)
             }
@@ -487,6 +531,7 @@ impl<'o> Soap<'o> {
         let base_l = self.opreg;
         let p_d = (base_l + t.d_delta(base_l)).rem_euclid(50);
         let (d, d_tag) = self.field(card, Which::D, mode)?;
+        self.note_ref(&card.d, p_d);
         let step = self.data_step(d, d_tag, p_d)?;
         match step.value {
             Some(v) => {
@@ -504,6 +549,9 @@ impl<'o> Soap<'o> {
         let p_i = t
             .i_delta(base, stored_d)
             .map(|delta| (base + delta).rem_euclid(50));
+        if let Some(p) = p_i {
+            self.note_ref(&card.i, p);
+        }
         match self.instr_step(i, i_tag, p_i, d == Resolved::Blank)? {
             Some(v) => {
                 self.w = self.w / 10_000 * 10_000 + v as u64;

@@ -53,7 +53,6 @@ impl Tables {
     }
 
     /// True if drum word `a` (0–1999) is free.
-    #[cfg(test)]
     pub fn is_free(&self, a: i64) -> bool {
         let (k, b) = slot_of(a);
         k < AVAIL_WORDS && self.avail[k][b] != 0
@@ -88,24 +87,39 @@ impl Tables {
         }
     }
 
+    /// The slots (word, digit) the walk of §8.4 visits for n + 1 consecutive words from `a`.
+    pub fn walk_slots(a: i64, n: i64) -> impl Iterator<Item = (usize, usize)> {
+        let (mut k, mut b) = slot_of(a);
+        (0..=n).map(move |i| {
+            let here = (k, b);
+            if i < n {
+                if k < 196 {
+                    k += 4;
+                } else if b < 9 {
+                    k -= 196;
+                    b += 1;
+                } else {
+                    k -= 195;
+                    b = 0;
+                }
+            }
+            here
+        })
+    }
+
+    /// The drum words (0–1999) a walk touches.
+    pub fn walk_addresses(a: i64, n: i64) -> Vec<i64> {
+        Self::walk_slots(a, n)
+            .filter(|&(k, _)| k < AVAIL_WORDS)
+            .map(|(k, b)| address_of(k, b))
+            .collect()
+    }
+
     /// The walk of §8.4: sets n + 1 consecutive slots from address `a` to `value`
     /// (0 = reserve, 1 = free).
     pub fn walk(&mut self, a: i64, n: i64, value: u8) {
-        let (mut k, mut b) = slot_of(a);
-        for i in 0..=n {
+        for (k, b) in Self::walk_slots(a, n) {
             self.set_slot(k, b, value);
-            if i == n {
-                break;
-            }
-            if k < 196 {
-                k += 4;
-            } else if b < 9 {
-                k -= 196;
-                b += 1;
-            } else {
-                k -= 195;
-                b = 0;
-            }
         }
     }
 

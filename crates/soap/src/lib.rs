@@ -24,6 +24,7 @@ mod disasm;
 mod fields;
 mod listing;
 mod optable;
+mod optimizer;
 mod output;
 mod pseudo;
 mod reloc;
@@ -40,6 +41,22 @@ pub use symbols::{Origin, Symbol};
 pub struct Options {
     /// The source file name used in diagnostics (may be empty).
     pub file_name: String,
+    /// Placement strategy: SOAP II's own (default, byte-identical) or the host's better one.
+    pub optimizer: Optimizer,
+}
+
+/// Placement strategy.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Optimizer {
+    /// Exactly SOAP II's placement: the deck is byte-identical to SOAP II's.
+    #[default]
+    Soap,
+    /// SOAP II's rules, but symbols first met in an address field may be placed in advance at the
+    /// drum position that minimises the word times lost over *all* their references (SOAP II only
+    /// sees the first). Accepted only when the total lost word times drop; the deck then differs
+    /// from SOAP II's (see docs/soap.md).
+    Better,
 }
 
 /// Severity of a diagnostic.
@@ -221,7 +238,8 @@ pub struct ListingEntry {
     pub d_optimum: Option<i64>,
     /// Optimum position of I (0–49) that SOAP aimed at.
     pub i_optimum: Option<i64>,
-    /// Word times lost on D versus the optimum (drum D of a symbolic op only; not for constants).
+    /// Word times lost on D versus the optimum: drum D of a symbolic op whose D is a timed operand
+    /// (data word or branch target; not NOP/HLT, shifts, index, I/O ops, constants).
     pub d_latency: Option<i64>,
     /// Word times lost on I versus the optimum (drum I of a symbolic op only; not for constants).
     pub i_latency: Option<i64>,
@@ -278,6 +296,15 @@ impl Assembly {
                 .any(|d| d.severity == Severity::Error)
     }
 
+    /// Total word times lost against SOAP's optimum positions, over all symbolic instructions
+    /// (each counted once): the listing's DLAT + ILAT.
+    pub fn lost_word_times(&self) -> i64 {
+        self.listing
+            .iter()
+            .map(|e| e.d_latency.unwrap_or(0) + e.i_latency.unwrap_or(0))
+            .sum()
+    }
+
     /// The whole assembly as pretty-printed JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
@@ -292,5 +319,8 @@ impl Assembly {
 
 /// Assembles a SOAP II source deck (text, one card per line).
 pub fn assemble(source: &str, opts: &Options) -> Assembly {
-    assembler::Soap::new(opts).run(source)
+    match opts.optimizer {
+        Optimizer::Soap => assembler::Soap::new(opts).run(source),
+        Optimizer::Better => optimizer::assemble_better(source, opts),
+    }
 }

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 
 use crate::assembler::Soap;
 use crate::fields::{class_of, Class, SourceCard};
+use crate::optable::d_is_timed;
 use crate::output::Flags;
 use crate::{Assembly, CardKind, ListingEntry};
 
@@ -38,11 +39,12 @@ impl ListingEntry {
         };
         // A numeric op (column 48 blank) is almost always a constant: its "addresses" are
         // data, so no latency is reported for it.
-        let constant = card.op[0] == b' ';
+        let constant = card.op[0] == b' ' || flags.blank_op;
         let lat = |v: i64, p: Option<i64>, blank: bool| {
             p.filter(|_| !blank && !constant)
                 .and_then(|p| latency(v, p))
         };
+        let d_timed = d_is_timed((word / 100_000_000) as u8);
         ListingEntry {
             card: Some(soap.card_no),
             line: soap.line,
@@ -55,7 +57,7 @@ impl ListingEntry {
             flags,
             d_optimum: d_opt,
             i_optimum: i_opt,
-            d_latency: lat(d, d_opt, flags.blank_d),
+            d_latency: lat(d, d_opt, flags.blank_d || !d_timed),
             i_latency: lat(i, i_opt, flags.blank_i),
         }
     }

@@ -191,6 +191,13 @@ pub fn mnemonic(code: u8) -> Option<&'static str> {
     MNEMONICS.iter().find(|(_, c)| *c == code).map(|(m, _)| *m)
 }
 
+/// True if the op's D address is a drum operand whose timing matters: the data word of a
+/// D-based op (not the band of an I/O op) or the target of a branch. False for NOP/HLT, shifts
+/// (D is a count), index-register ops (D is a value) and tape/disk ops.
+pub fn d_is_timed(code: u8) -> bool {
+    matches!(code, 2 | 8..=24 | 28 | 29 | 32..=34 | 37..=49 | 60..=69 | 84 | 90..=99)
+}
+
 /// The timing word used for an illegal (BLANK OP) operation.
 pub const ILLEGAL_TIMING: u64 = 5505050999;
 

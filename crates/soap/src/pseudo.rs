@@ -16,9 +16,17 @@ impl Soap<'_> {
             Pseudo::Alf => return self.alf(card),
             Pseudo::Bop => {
                 self.initialise();
+                self.frees_words = true;
             }
             Pseudo::Blr => self.block(card, 0, 0, p)?,
-            Pseudo::Bla => self.block(card, 0, 1, p)?,
+            Pseudo::Bla => {
+                let (d, i) = (numeric(&card.d), numeric(&card.i));
+                if i >= d {
+                    self.freed
+                        .extend(crate::avail::Tables::walk_addresses(d, i - d));
+                }
+                self.block(card, 0, 1, p)?;
+            }
             Pseudo::Rbr => self.block(card, self.ddiff, 0, p)?,
             Pseudo::Reg => {
                 if is_letter(card.d[0]) {

@@ -20,6 +20,7 @@ fn run(lines: &[String]) -> soap::Assembly {
         &s,
         &Options {
             file_name: "t.soap".into(),
+            ..Default::default()
         },
     )
 }

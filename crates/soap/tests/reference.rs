@@ -40,6 +40,7 @@ fn assemble_file(src: &Path) -> soap::Assembly {
     let text = String::from_utf8_lossy(&read(src)).into_owned();
     let opts = soap::Options {
         file_name: src.display().to_string(),
+        ..Default::default()
     };
     soap::assemble(&text, &opts)
 }

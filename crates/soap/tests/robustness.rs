@@ -71,6 +71,15 @@ fn random_decks_do_not_panic() {
         let _ = a.listing_text();
         let back = soap::disassemble(&a.deck_text()).expect("own decks disassemble");
         assert!(back.len() <= a.deck.len());
+        if r.next() % 10 == 0 {
+            let opts = soap::Options {
+                optimizer: soap::Optimizer::Better,
+                ..Default::default()
+            };
+            let b = soap::assemble(&src, &opts);
+            assert_eq!(b.deck.len(), a.deck.len());
+            assert!(b.lost_word_times() <= a.lost_word_times());
+        }
     }
 }
 
