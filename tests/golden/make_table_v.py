@@ -31,14 +31,14 @@ for r in rows:
                 flag='corrected'; ocr=f[len('OCR-fixed('):-1]
             elif f.startswith('suspect('):
                 flag='suspect'
-                note={'Y':'off the error trend of its neighbours by 5e-5; 190264.9 (a 6 read as 5) would sit on it',
+                note={'Y':'off the error trend of its neighbours by 5e-5; the model (docs/reproduction.md) gives 190264.98: probably 190264.9 (a 6 read as 5); B V(86) is reconstructed from it',
                       'gamma':'0.32 deg off the trend of rows 100-124 and off the model (about 21.87)'}[q]
             elif f.startswith('final-row'):
                 flag='final-row'; note='burnout-row gamma; not reproduced by the model (MODEL.md, open research)'
             elif f.startswith('blank'):
                 flag='inferred'; val='0'; note='blank in the table; the model gives exactly 0'
             elif f.startswith('8th digit lost'):
-                flag='suspect'; ocr='86.04007'; note='8th digit lost in the OCR (value uncertain by 1e-7 relative)'
+                flag='suspect'; ocr='86.04007'; note='an 8th digit is lost in the OCR; the model (docs/reproduction.md) gives 86.0400072: probably 86.040007'
             elif f.startswith('recon(V,Y)'):
                 pass
             else:

@@ -1,15 +1,23 @@
 //! Compare the native reference model (f64) with the golden Table V and print Markdown: the
-//! summary table of the reconstructed model, the flagged values, and the as-printed summary.
+//! summary table of the reconstructed model, the flagged values, and the summaries of MODEL.md
+//! as written and of the as-printed model.
 //!
 //! `cargo run -p reference --example table_v_report [-- --rows]`
 
 use reference::compare::summary_table;
 use reference::{compare_case, load_table_v, run, Case, CaseComparison, GoldenValue, Model, F64};
 
-fn compare_all(golden: &[GoldenValue], model: Model) -> Vec<CaseComparison> {
+fn compare_all(golden: &[GoldenValue], model: Model, model_md: bool) -> Vec<CaseComparison> {
     Case::ALL
         .iter()
-        .map(|&c| compare_case(c, golden, &run::<F64>(&c.params(), model)))
+        .map(|&c| {
+            let p = if model_md {
+                c.params().model_md_as_written()
+            } else {
+                c.params()
+            };
+            compare_case(c, golden, &run::<F64>(&p, model))
+        })
         .collect()
 }
 
@@ -44,7 +52,7 @@ fn main() {
             std::process::exit(1);
         }
     };
-    let rec = compare_all(&golden, Model::Reconstructed);
+    let rec = compare_all(&golden, Model::Reconstructed, false);
     println!("### Reconstructed model, f64, unflagged values\n");
     print!("{}", summary_table(&rec));
     println!("\nTilt-end (star) rows, golden vs model:");
@@ -62,6 +70,8 @@ fn main() {
         println!("\n### Every unflagged value\n");
         print_values(&rec, false);
     }
+    println!("\n### MODEL.md as written (exact-degree tilt, MODEL.md's knots), f64\n");
+    print!("{}", summary_table(&compare_all(&golden, Model::Reconstructed, true)));
     println!("\n### As-printed model, f64, unflagged values\n");
-    print!("{}", summary_table(&compare_all(&golden, Model::AsPrinted)));
+    print!("{}", summary_table(&compare_all(&golden, Model::AsPrinted, false)));
 }
