@@ -71,7 +71,7 @@ fn random_decks_do_not_panic() {
         let _ = a.listing_text();
         let back = soap::disassemble(&a.deck_text()).expect("own decks disassemble");
         assert!(back.len() <= a.deck.len());
-        if r.next() % 10 == 0 {
+        if r.next() % 10 == 3 {
             let opts = soap::Options {
                 optimizer: soap::Optimizer::Better,
                 ..Default::default()
