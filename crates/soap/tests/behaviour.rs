@@ -505,3 +505,67 @@ fn equ_value_lookup_halts_when_the_table_is_full() {
     assert!(a.halt.is_none());
     assert_eq!(a.print[400].len(), 45);
 }
+
+#[test]
+fn blank_i_keeps_the_chain_on_the_data_word() {
+    // errors_ops: `rau 0600 q0003` at 0009 -> BLANK I, I digits 0000; OPREG := ORBAL is skipped, so
+    // the next blank location is the D equivalent (0600).
+    let a = run(&[
+        card(" 0009", "rau", " 0600", "q0003"),
+        card("", "hlt", " 0000", " 0000"),
+    ]);
+    assert!(a.listing[0].flags.blank_i);
+    assert_eq!(word_at(&a, 0), (9, 60, 600, 0));
+    assert!(a.print[0].ends_with("0009    60  0600       BLANK I"));
+    assert_eq!(word_at(&a, 1).0, 600);
+    assert!(a
+        .diagnostics
+        .iter()
+        .any(|d| d.column == 57 && d.severity == Severity::Error));
+}
+
+#[test]
+fn negative_regional_address_is_an_error() {
+    // region A at origin 0000: a0000 = 0 + 0 - 1 = -1.
+    let a = run(&[
+        card("", "reg", "a0000", " 0000"),
+        card(" 0100", "rau", "a0000", " 0200"),
+    ]);
+    assert!(a.listing[1].flags.blank_d);
+    assert!(a.diagnostics.iter().any(|d| d.message.contains("negative")));
+}
+
+#[test]
+fn bypass_of_a_bad_regional_value() {
+    let a = run(&[card("", "syn", "bd2", "q0001")]);
+    assert_eq!(a.listing[0].kind, CardKind::Bypass);
+    assert!(a.print[0].ends_with("BYPASS"));
+    assert_eq!(a.print[0].len(), 55);
+    assert!(a
+        .diagnostics
+        .iter()
+        .any(|d| d.column == 57 && d.message.contains("BYPASS")));
+}
+
+#[test]
+fn halts_are_explained() {
+    let a = run(&[
+        card("", "blr", " 0000", " 1999"),
+        card("x", "hlt", " 0000", " 0000"),
+    ]);
+    let h = a.halt.clone().unwrap();
+    assert_eq!(h.kind.stop_code(), Some(222));
+    assert!(h.kind.simh_stop().unwrap().contains("STOP  0222"));
+    assert!(h.kind.message().contains("0222"));
+    let listing = a.listing_text();
+    assert!(listing.contains("HALT at card 0002"));
+}
+
+#[test]
+fn type2_before_rel_warns() {
+    let a = run(&[format!("{:40}2  0005rau 0010  0020", "")]);
+    assert!(a
+        .diagnostics
+        .iter()
+        .any(|d| d.severity == Severity::Warning && d.message.contains("REL")));
+}
