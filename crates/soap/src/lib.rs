@@ -100,6 +100,9 @@ impl std::fmt::Display for Diagnostic {
         } else {
             &self.file
         };
+        if self.line == 0 {
+            return write!(f, "{file}: {sev}: {}", self.message);
+        }
         write!(
             f,
             "{file}:{}:{}: {sev}: card {:04}: {}",
