@@ -242,7 +242,8 @@ impl<'a> Gen<'a> {
                 time, step, steps, ..
             } => self.integrate(head.card, time, step, steps.as_ref(), body),
             StmtKind::Subroutine((name, _)) => self.subroutine(name, body),
-            _ => self.nodes(body),
+            // A block head that did not parse: its body is not compiled (no cascade).
+            _ => {}
         }
     }
 
@@ -292,6 +293,18 @@ impl<'a> Gen<'a> {
         }
         if !t.subs.is_empty() {
             return self.store_element(t, &a.value);
+        }
+        if let Some(g) = &self.gill_vars {
+            if g.vars.contains(&t.name) {
+                self.sink.error(
+                    t.pos,
+                    format!(
+                        "{} is integrated here; the body may only give its derivative D {}",
+                        t.name, t.name
+                    ),
+                );
+                return;
+            }
         }
         let Some((addr, ty)) = self.scalar(&t.name, t.pos) else {
             return;

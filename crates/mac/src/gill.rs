@@ -214,6 +214,9 @@ impl Gen<'_> {
             return;
         };
         let Some(k) = info.vars.iter().position(|v| *v == t.name) else {
+            if info.rejected.contains(&t.name) {
+                return;
+            }
             self.sink.error(
                 t.pos,
                 format!(

@@ -40,6 +40,8 @@ pub struct GillInfo {
     pub f: i64,
     /// Gill accumulator (q) vector.
     pub q: i64,
+    /// Listed names that were rejected (already reported; their D statements are ignored).
+    pub rejected: Vec<String>,
 }
 
 /// Where a statement number lives: the main program (None) or a subroutine.
@@ -111,7 +113,7 @@ impl Names {
         for node in nodes {
             match node {
                 Node::Simple(s) => self.simple(s, ctx, sink, pad),
-                Node::Block { head, body, .. } => {
+                Node::Block { head, body, end } => {
                     self.define_label(head, ctx, sink);
                     let mut inner = ctx.clone();
                     if let StmtKind::Subroutine((name, pos)) = &head.kind {
@@ -123,6 +125,9 @@ impl Names {
                         inner = Some(name.clone());
                     }
                     self.walk(body, &inner, depth + 1, sink, pad);
+                    if let Some(end) = end {
+                        self.define_label(end, &inner, sink);
+                    }
                 }
             }
         }
@@ -244,10 +249,13 @@ impl Names {
         sink: &mut Sink,
     ) {
         let mut list = Vec::new();
+        let mut rejected = Vec::new();
         for (k, (v, pos)) in vars.iter().enumerate() {
             if !check_name(v, *pos, sink) {
+                rejected.push(v.clone());
                 continue;
             }
+            let before = sink.count();
             if self.integers.contains_key(v) || self.arrays.contains_key(v) {
                 sink.error(
                     *pos,
@@ -269,6 +277,9 @@ impl Names {
                 self.state.insert(v.clone(), (card, k));
                 list.push(v.clone());
             }
+            if sink.count() > before && !list.contains(v) {
+                rejected.push(v.clone());
+            }
             let _ = k;
         }
         // Re-number state indices densely in list order.
@@ -281,6 +292,7 @@ impl Names {
             y: *next,
             f: *next + n,
             q: *next + 2 * n,
+            rejected,
         };
         *next += 3 * n;
         self.gill.insert(card, info);

@@ -1,0 +1,84 @@
+//! The E/M/S merge: the three-line form and the one-line form are the same program.
+
+fn soap(src: &str) -> String {
+    mac::compile(src, "t.mac")
+        .unwrap_or_else(|d| panic!("{d:#?}"))
+        .soap
+        .lines()
+        .skip(1) // the file-name comment is the same anyway
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn merged(src: &str) -> Vec<String> {
+    let mut sink = mac::diag::Sink::new("t.mac");
+    let lines = mac::card::logical_lines(src, &mut sink);
+    assert!(!sink.has_errors(), "{:#?}", sink.finish());
+    lines.iter().map(|l| l.text().trim().to_string()).collect()
+}
+
+#[test]
+fn three_line_and_one_line_forms_compile_alike() {
+    let three = concat!(
+        "      INTEGER I\n",
+        "      ARRAY A(5)\n",
+        "E           2         3\n",
+        "M      Y = A   + (X+1)  / B\n",
+        "S           I\n",
+    );
+    let one = concat!(
+        "      INTEGER I\n",
+        "      ARRAY A(5)\n",
+        "      Y = A$I**2 + (X+1)**3 / B\n",
+    );
+    assert_eq!(soap(three), soap(one));
+}
+
+#[test]
+fn exponent_over_the_last_character_of_a_name() {
+    assert_eq!(merged("E        2\nM  Y = VEL\n"), vec!["Y = VEL**2"]);
+    assert_eq!(merged("E       2\nM  Y = VEL\n"), vec!["Y = VEL**2"]);
+}
+
+#[test]
+fn compound_exponents_and_subscripts_are_parenthesised() {
+    assert_eq!(
+        merged("E       N-1\nM  Y = X    + B\nS              I,J\n"),
+        vec!["Y = X**(N-1)    + B$(I,J)"]
+    );
+    assert_eq!(merged("M  Y = B\nS       (I,J)\n"), vec!["Y = B$(I,J)"]);
+    assert_eq!(merged("E       (N+1)\nM  Y = X\n"), vec!["Y = X**(N+1)"]);
+}
+
+#[test]
+fn exponent_of_a_parenthesis_and_a_number() {
+    assert_eq!(
+        merged("E           2\nM  Y = (A+B)\n"),
+        vec!["Y = (A+B)**2"]
+    );
+    assert_eq!(merged("E        N\nM  Y = 10\n"), vec!["Y = 10**N"]);
+}
+
+#[test]
+fn subscripted_name_with_exponent_takes_subscript_first() {
+    assert_eq!(
+        merged("E       2\nM  Y = A\nS       K\n"),
+        vec!["Y = A$K**2"]
+    );
+}
+
+#[test]
+fn m_card_alone_and_comment_cards() {
+    assert_eq!(
+        merged("C heading\nM  Y = 1\nC between\n  Z = 2\n"),
+        vec!["Y = 1", "Z = 2"]
+    );
+}
+
+#[test]
+fn a_group_is_one_statement_with_several_assignments() {
+    assert_eq!(
+        merged("E       2      2\nM  R = X , S = Y\n"),
+        vec!["R = X**2 , S = Y**2"]
+    );
+}
