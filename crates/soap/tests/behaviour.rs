@@ -569,3 +569,21 @@ fn type2_before_rel_warns() {
         .iter()
         .any(|d| d.severity == Severity::Warning && d.message.contains("REL")));
 }
+
+#[test]
+fn pseudo_op_on_a_type2_card_is_an_illegal_instruction() {
+    // SOAP.md §6.1/§10: `2 0005 blr 0010 0020` reserves 0105; `2 0007 equ abc` defines ABC as
+    // a D symbol.
+    let a = run(&[
+        card("", "rel", " 0100", " 0010"),
+        format!("{:40}2  0005blr 0010  0020", ""),
+        format!("{:40}2  0007equabc", ""),
+        card("", "pat", "", ""),
+    ]);
+    assert_eq!(a.listing[1].kind, CardKind::Relocatable);
+    assert!(symbol(&a, "ABC").is_some());
+    // position 5, word 20: 0105 (digit 2) reserved
+    assert!(a.deck[4 + 5].starts_with("000005045E110"));
+    // position 7, word 28: 0107 (digit 2) reserved
+    assert!(a.deck[4 + 7].starts_with("000007045G110"));
+}
