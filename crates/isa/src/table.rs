@@ -317,708 +317,97 @@ const W: u8 = 2;
 const N: u8 = 0;
 
 /// The table, indexed by op code; `None` for the undefined op codes 12, 13 and 62.
+#[rustfmt::skip]
 pub static OPS: [Option<OpInfo>; 100] = {
     use IndexReg::{A, B, C};
     let mut t: [Option<OpInfo>; 100] = [None; 100];
-    t[0] = e(
-        0,
-        "NOOP",
-        "NOP",
-        Basic,
-        ALL,
-        N,
-        Tm::Fixed(0),
-        F::NoOperation,
-    );
+    t[0] = e(0, "NOOP", "NOP", Basic, ALL, N, Tm::Fixed(0), F::NoOperation);
     t[1] = e(1, "STOP", "HLT", Basic, ALL, N, Tm::Fixed(0), F::Stop);
-    t[2] = e(
-        2,
-        "FASN",
-        "UFA",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatAdd,
-        F::FloatAdd(AddKind::Unnormalized),
-    );
+    t[2] = e(2, "FASN", "UFA", StorageUnit, DRXI, R, Tm::FloatAdd, F::FloatAdd(AddKind::Unnormalized));
     t[3] = e(3, "RCT", "RTC", ControlUnit, T, N, Tm::Fixed(5), NI);
     t[4] = e(4, "RT", "RTN", ControlUnit, T, N, Tm::Fixed(5), NI);
     t[5] = e(5, "RAT", "RTA", ControlUnit, T, N, Tm::Fixed(5), NI);
     t[6] = e(6, "WT", "WTN", ControlUnit, T, N, Tm::Fixed(5), NI);
     t[7] = e(7, "WAT", "WTA", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[8] = e(
-        8,
-        "LBB",
-        "LIB",
-        StorageUnit,
-        D,
-        N,
-        Tm::IasTransfer,
-        F::IasLoad { block: true },
-    );
-    t[9] = e(
-        9,
-        "LB",
-        "LDI",
-        StorageUnit,
-        D,
-        N,
-        Tm::IasTransfer,
-        F::IasLoad { block: false },
-    );
-    t[10] = e(
-        10,
-        "AU",
-        "AUP",
-        Basic,
-        DRXI,
-        R,
-        Tm::AddUpper,
-        ad(true, false, false),
-    );
-    t[11] = e(
-        11,
-        "SU",
-        "SUP",
-        Basic,
-        DRXI,
-        R,
-        Tm::AddUpper,
-        ad(true, true, false),
-    );
-    t[14] = e(
-        14,
-        "DIV",
-        "DIV",
-        Basic,
-        DRXI,
-        R,
-        Tm::Divide,
-        F::Divide { reset_upper: false },
-    );
-    t[15] = e(
-        15,
-        "AL",
-        "ALO",
-        Basic,
-        DRXI,
-        R,
-        Tm::AddLower,
-        ad(false, false, false),
-    );
-    t[16] = e(
-        16,
-        "SL",
-        "SLO",
-        Basic,
-        DRXI,
-        R,
-        Tm::AddLower,
-        ad(false, true, false),
-    );
-    t[17] = e(
-        17,
-        "AABL",
-        "AML",
-        Basic,
-        DRXI,
-        R,
-        Tm::AddLower,
-        ad(false, false, true),
-    );
-    t[18] = e(
-        18,
-        "SABL",
-        "SML",
-        Basic,
-        DRXI,
-        R,
-        Tm::AddLower,
-        ad(false, true, true),
-    );
+    t[8] = e(8, "LBB", "LIB", StorageUnit, D, N, Tm::IasTransfer, F::IasLoad { block: true });
+    t[9] = e(9, "LB", "LDI", StorageUnit, D, N, Tm::IasTransfer, F::IasLoad { block: false });
+    t[10] = e(10, "AU", "AUP", Basic, DRXI, R, Tm::AddUpper, ad(true, false, false));
+    t[11] = e(11, "SU", "SUP", Basic, DRXI, R, Tm::AddUpper, ad(true, true, false));
+    t[14] = e(14, "DIV", "DIV", Basic, DRXI, R, Tm::Divide, F::Divide { reset_upper: false });
+    t[15] = e(15, "AL", "ALO", Basic, DRXI, R, Tm::AddLower, ad(false, false, false));
+    t[16] = e(16, "SL", "SLO", Basic, DRXI, R, Tm::AddLower, ad(false, true, false));
+    t[17] = e(17, "AABL", "AML", Basic, DRXI, R, Tm::AddLower, ad(false, false, true));
+    t[18] = e(18, "SABL", "SML", Basic, DRXI, R, Tm::AddLower, ad(false, true, true));
     t[19] = e(19, "MULT", "MPY", Basic, DRXI, R, Tm::Multiply, F::Multiply);
-    t[20] = e(
-        20,
-        "STL",
-        "STL",
-        Basic,
-        DI,
-        W,
-        Tm::PlusEven(5),
-        F::StoreLower,
-    );
-    t[21] = e(
-        21,
-        "STU",
-        "STU",
-        Basic,
-        DI,
-        W,
-        Tm::PlusOdd(5),
-        F::StoreUpper,
-    );
-    t[22] = e(
-        22,
-        "STDA",
-        "SDA",
-        Basic,
-        DI,
-        W,
-        Tm::PlusOdd(4),
-        F::StoreDataAddress,
-    );
-    t[23] = e(
-        23,
-        "STIA",
-        "SIA",
-        Basic,
-        DI,
-        W,
-        Tm::PlusOdd(4),
-        F::StoreInstructionAddress,
-    );
-    t[24] = e(
-        24,
-        "STD",
-        "STD",
-        Basic,
-        DI,
-        W,
-        Tm::Fixed(4),
-        F::StoreDistributor,
-    );
+    t[20] = e(20, "STL", "STL", Basic, DI, W, Tm::PlusEven(5), F::StoreLower);
+    t[21] = e(21, "STU", "STU", Basic, DI, W, Tm::PlusOdd(5), F::StoreUpper);
+    t[22] = e(22, "STDA", "SDA", Basic, DI, W, Tm::PlusOdd(4), F::StoreDataAddress);
+    t[23] = e(23, "STIA", "SIA", Basic, DI, W, Tm::PlusOdd(4), F::StoreInstructionAddress);
+    t[24] = e(24, "STD", "STD", Basic, DI, W, Tm::Fixed(4), F::StoreDistributor);
     t[25] = e(25, "BNTS", "NTS", ControlUnit, DRXI, N, Tm::Branch, NI);
     t[26] = e(26, "BIN", "BIN", ControlUnit, D, N, Tm::None, NI);
-    t[27] = e(
-        27,
-        "SET",
-        "SET",
-        StorageUnit,
-        I,
-        N,
-        Tm::Fixed(3),
-        F::SetRing,
-    );
-    t[28] = e(
-        28,
-        "STBB",
-        "SIB",
-        StorageUnit,
-        D,
-        N,
-        Tm::IasTransfer,
-        F::IasStore { block: true },
-    );
-    t[29] = e(
-        29,
-        "STB",
-        "STI",
-        StorageUnit,
-        D,
-        N,
-        Tm::IasTransfer,
-        F::IasStore { block: false },
-    );
+    t[27] = e(27, "SET", "SET", StorageUnit, I, N, Tm::Fixed(3), F::SetRing);
+    t[28] = e(28, "STBB", "SIB", StorageUnit, D, N, Tm::IasTransfer, F::IasStore { block: true });
+    t[29] = e(29, "STB", "STI", StorageUnit, D, N, Tm::IasTransfer, F::IasStore { block: false });
     t[30] = e(30, "SRT", "SRT", Basic, ALL, N, Tm::Shift(3), F::ShiftRight);
-    t[31] = e(
-        31,
-        "SRD",
-        "SRD",
-        Basic,
-        ALL,
-        N,
-        Tm::Shift(4),
-        F::ShiftRightRound,
-    );
-    t[32] = e(
-        32,
-        "FA",
-        "FAD",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatAdd,
-        F::FloatAdd(AddKind::Add),
-    );
-    t[33] = e(
-        33,
-        "FS",
-        "FSB",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatAdd,
-        F::FloatAdd(AddKind::Subtract),
-    );
-    t[34] = e(
-        34,
-        "FD",
-        "FDV",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatDivide,
-        F::FloatDivide,
-    );
+    t[31] = e(31, "SRD", "SRD", Basic, ALL, N, Tm::Shift(4), F::ShiftRightRound);
+    t[32] = e(32, "FA", "FAD", StorageUnit, DRXI, R, Tm::FloatAdd, F::FloatAdd(AddKind::Add));
+    t[33] = e(33, "FS", "FSB", StorageUnit, DRXI, R, Tm::FloatAdd, F::FloatAdd(AddKind::Subtract));
+    t[34] = e(34, "FD", "FDV", StorageUnit, DRXI, R, Tm::FloatDivide, F::FloatDivide);
     t[35] = e(35, "SLT", "SLT", Basic, ALL, N, Tm::Shift(3), F::ShiftLeft);
-    t[36] = e(
-        36,
-        "SCT",
-        "SCT",
-        Basic,
-        ALL,
-        N,
-        Tm::ShiftCount,
-        F::ShiftLeftCount,
-    );
-    t[37] = e(
-        37,
-        "FAAB",
-        "FAM",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatAdd,
-        F::FloatAdd(AddKind::AddAbsolute),
-    );
-    t[38] = e(
-        38,
-        "FSAB",
-        "FSM",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatAdd,
-        F::FloatAdd(AddKind::SubtractAbsolute),
-    );
-    t[39] = e(
-        39,
-        "FM",
-        "FMP",
-        StorageUnit,
-        DRXI,
-        R,
-        Tm::FloatMultiply,
-        F::FloatMultiply,
-    );
-    t[40] = e(
-        40,
-        "BNZA",
-        "NZA",
-        StorageUnit,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchIndexNonZero(A),
-    );
-    t[41] = e(
-        41,
-        "BMNA",
-        "BMA",
-        StorageUnit,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchIndexMinus(A),
-    );
-    t[42] = e(
-        42,
-        "BNZB",
-        "NZB",
-        StorageUnit,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchIndexNonZero(B),
-    );
-    t[43] = e(
-        43,
-        "BMNB",
-        "BMB",
-        StorageUnit,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchIndexMinus(B),
-    );
-    t[44] = e(
-        44,
-        "BRNZU",
-        "NZU",
-        Basic,
-        DRXI,
-        N,
-        Tm::BranchOdd,
-        F::BranchUpperNonZero,
-    );
-    t[45] = e(
-        45,
-        "BRNZ",
-        "NZE",
-        Basic,
-        DRXI,
-        N,
-        Tm::BranchEven,
-        F::BranchNonZero,
-    );
-    t[46] = e(
-        46,
-        "BRMIN",
-        "BMI",
-        Basic,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchMinus,
-    );
-    t[47] = e(
-        47,
-        "BROV",
-        "BOV",
-        Basic,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchOverflow,
-    );
-    t[48] = e(
-        48,
-        "BNZC",
-        "NZC",
-        StorageUnit,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchIndexNonZero(C),
-    );
-    t[49] = e(
-        49,
-        "BMNC",
-        "BMC",
-        StorageUnit,
-        DRXI,
-        N,
-        Tm::Branch,
-        F::BranchIndexMinus(C),
-    );
-    t[50] = e(
-        50,
-        "AA",
-        "AXA",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixa(A, false),
-    );
-    t[51] = e(
-        51,
-        "SA",
-        "SXA",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixa(A, true),
-    );
-    t[52] = e(
-        52,
-        "AB",
-        "AXB",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixa(B, false),
-    );
-    t[53] = e(
-        53,
-        "SB",
-        "SXB",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixa(B, true),
-    );
+    t[36] = e(36, "SCT", "SCT", Basic, ALL, N, Tm::ShiftCount, F::ShiftLeftCount);
+    t[37] = e(37, "FAAB", "FAM", StorageUnit, DRXI, R, Tm::FloatAdd, F::FloatAdd(AddKind::AddAbsolute));
+    t[38] = e(38, "FSAB", "FSM", StorageUnit, DRXI, R, Tm::FloatAdd, F::FloatAdd(AddKind::SubtractAbsolute));
+    t[39] = e(39, "FM", "FMP", StorageUnit, DRXI, R, Tm::FloatMultiply, F::FloatMultiply);
+    t[40] = e(40, "BNZA", "NZA", StorageUnit, DRXI, N, Tm::Branch, F::BranchIndexNonZero(A));
+    t[41] = e(41, "BMNA", "BMA", StorageUnit, DRXI, N, Tm::Branch, F::BranchIndexMinus(A));
+    t[42] = e(42, "BNZB", "NZB", StorageUnit, DRXI, N, Tm::Branch, F::BranchIndexNonZero(B));
+    t[43] = e(43, "BMNB", "BMB", StorageUnit, DRXI, N, Tm::Branch, F::BranchIndexMinus(B));
+    t[44] = e(44, "BRNZU", "NZU", Basic, DRXI, N, Tm::BranchOdd, F::BranchUpperNonZero);
+    t[45] = e(45, "BRNZ", "NZE", Basic, DRXI, N, Tm::BranchEven, F::BranchNonZero);
+    t[46] = e(46, "BRMIN", "BMI", Basic, DRXI, N, Tm::Branch, F::BranchMinus);
+    t[47] = e(47, "BROV", "BOV", Basic, DRXI, N, Tm::Branch, F::BranchOverflow);
+    t[48] = e(48, "BNZC", "NZC", StorageUnit, DRXI, N, Tm::Branch, F::BranchIndexNonZero(C));
+    t[49] = e(49, "BMNC", "BMC", StorageUnit, DRXI, N, Tm::Branch, F::BranchIndexMinus(C));
+    t[50] = e(50, "AA", "AXA", StorageUnit, DRI, N, Tm::Fixed(3), ixa(A, false));
+    t[51] = e(51, "SA", "SXA", StorageUnit, DRI, N, Tm::Fixed(3), ixa(A, true));
+    t[52] = e(52, "AB", "AXB", StorageUnit, DRI, N, Tm::Fixed(3), ixa(B, false));
+    t[53] = e(53, "SB", "SXB", StorageUnit, DRI, N, Tm::Fixed(3), ixa(B, true));
     t[54] = e(54, "BRNEF", "NEF", ControlUnit, DRXI, N, Tm::Branch, NI);
     t[55] = e(55, "RWD", "RWD", ControlUnit, T, N, Tm::Fixed(5), NI);
     t[56] = e(56, "WTM", "WTM", ControlUnit, T, N, Tm::Fixed(5), NI);
     t[57] = e(57, "BSP", "BST", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[58] = e(
-        58,
-        "AC",
-        "AXC",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixa(C, false),
-    );
-    t[59] = e(
-        59,
-        "SC",
-        "SXC",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixa(C, true),
-    );
-    t[60] = e(
-        60,
-        "RAU",
-        "RAU",
-        Basic,
-        DRXI,
-        R,
-        Tm::PlusEven(5),
-        ra(true, false, false),
-    );
-    t[61] = e(
-        61,
-        "RSU",
-        "RSU",
-        Basic,
-        DRXI,
-        R,
-        Tm::PlusEven(5),
-        ra(true, true, false),
-    );
-    t[63] = e(
-        63,
-        "TLE",
-        "TLE",
-        TableLookupEqual,
-        DI,
-        N,
-        Tm::TableLookup,
-        F::TableLookup { equal: true },
-    );
-    t[64] = e(
-        64,
-        "DIVRU",
-        "DVR",
-        Basic,
-        DRXI,
-        R,
-        Tm::Divide,
-        F::Divide { reset_upper: true },
-    );
-    t[65] = e(
-        65,
-        "RAL",
-        "RAL",
-        Basic,
-        DRXI,
-        R,
-        Tm::PlusOdd(5),
-        ra(false, false, false),
-    );
-    t[66] = e(
-        66,
-        "RSL",
-        "RSL",
-        Basic,
-        DRXI,
-        R,
-        Tm::PlusOdd(5),
-        ra(false, true, false),
-    );
-    t[67] = e(
-        67,
-        "RAABL",
-        "RAM",
-        Basic,
-        DRXI,
-        R,
-        Tm::PlusOdd(5),
-        ra(false, false, true),
-    );
-    t[68] = e(
-        68,
-        "RSABL",
-        "RSM",
-        Basic,
-        DRXI,
-        R,
-        Tm::PlusOdd(5),
-        ra(false, true, true),
-    );
-    t[69] = e(
-        69,
-        "LD",
-        "LDD",
-        Basic,
-        DRXI,
-        R,
-        Tm::Fixed(4),
-        F::LoadDistributor,
-    );
-    t[70] = e(
-        70,
-        "RD",
-        "RD1",
-        Basic,
-        DI,
-        N,
-        Tm::CardRead,
-        F::CardRead { sync: 1 },
-    );
-    t[71] = e(
-        71,
-        "PCH",
-        "WR1",
-        Basic,
-        DI,
-        N,
-        Tm::CardPunch,
-        F::CardPunch { sync: 1 },
-    );
-    t[72] = e(
-        72,
-        "RC1",
-        "RC1",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardRead,
-        F::CardRead { sync: 1 },
-    );
-    t[73] = e(
-        73,
-        "RD2",
-        "RD2",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardRead,
-        F::CardRead { sync: 2 },
-    );
-    t[74] = e(
-        74,
-        "WR2",
-        "WR2",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardPunch,
-        F::CardPunch { sync: 2 },
-    );
-    t[75] = e(
-        75,
-        "RC2",
-        "RC2",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardRead,
-        F::CardRead { sync: 2 },
-    );
-    t[76] = e(
-        76,
-        "RDPRT",
-        "RD3",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardRead,
-        F::CardRead { sync: 3 },
-    );
-    t[77] = e(
-        77,
-        "PRT",
-        "WR3",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardPunch,
-        F::CardPunch { sync: 3 },
-    );
-    t[78] = e(
-        78,
-        "RCPRT",
-        "RC3",
-        StorageUnit,
-        DI,
-        N,
-        Tm::CardRead,
-        F::CardRead { sync: 3 },
-    );
+    t[58] = e(58, "AC", "AXC", StorageUnit, DRI, N, Tm::Fixed(3), ixa(C, false));
+    t[59] = e(59, "SC", "SXC", StorageUnit, DRI, N, Tm::Fixed(3), ixa(C, true));
+    t[60] = e(60, "RAU", "RAU", Basic, DRXI, R, Tm::PlusEven(5), ra(true, false, false));
+    t[61] = e(61, "RSU", "RSU", Basic, DRXI, R, Tm::PlusEven(5), ra(true, true, false));
+    t[63] = e(63, "TLE", "TLE", TableLookupEqual, DI, N, Tm::TableLookup, F::TableLookup { equal: true });
+    t[64] = e(64, "DIVRU", "DVR", Basic, DRXI, R, Tm::Divide, F::Divide { reset_upper: true });
+    t[65] = e(65, "RAL", "RAL", Basic, DRXI, R, Tm::PlusOdd(5), ra(false, false, false));
+    t[66] = e(66, "RSL", "RSL", Basic, DRXI, R, Tm::PlusOdd(5), ra(false, true, false));
+    t[67] = e(67, "RAABL", "RAM", Basic, DRXI, R, Tm::PlusOdd(5), ra(false, false, true));
+    t[68] = e(68, "RSABL", "RSM", Basic, DRXI, R, Tm::PlusOdd(5), ra(false, true, true));
+    t[69] = e(69, "LD", "LDD", Basic, DRXI, R, Tm::Fixed(4), F::LoadDistributor);
+    t[70] = e(70, "RD", "RD1", Basic, DI, N, Tm::CardRead, F::CardRead { sync: 1 });
+    t[71] = e(71, "PCH", "WR1", Basic, DI, N, Tm::CardPunch, F::CardPunch { sync: 1 });
+    t[72] = e(72, "RC1", "RC1", StorageUnit, DI, N, Tm::CardRead, F::CardRead { sync: 1 });
+    t[73] = e(73, "RD2", "RD2", StorageUnit, DI, N, Tm::CardRead, F::CardRead { sync: 2 });
+    t[74] = e(74, "WR2", "WR2", StorageUnit, DI, N, Tm::CardPunch, F::CardPunch { sync: 2 });
+    t[75] = e(75, "RC2", "RC2", StorageUnit, DI, N, Tm::CardRead, F::CardRead { sync: 2 });
+    t[76] = e(76, "RDPRT", "RD3", StorageUnit, DI, N, Tm::CardRead, F::CardRead { sync: 3 });
+    t[77] = e(77, "PRT", "WR3", StorageUnit, DI, N, Tm::CardPunch, F::CardPunch { sync: 3 });
+    t[78] = e(78, "RCPRT", "RC3", StorageUnit, DI, N, Tm::CardRead, F::CardRead { sync: 3 });
     t[79] = e(79, "RPY", "RPY", ControlUnit, D, N, Tm::None, NI);
-    t[80] = e(
-        80,
-        "RAA",
-        "RAA",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixl(A, false),
-    );
-    t[81] = e(
-        81,
-        "RSA",
-        "RSA",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixl(A, true),
-    );
-    t[82] = e(
-        82,
-        "RAB",
-        "RAB",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixl(B, false),
-    );
-    t[83] = e(
-        83,
-        "RSB",
-        "RSB",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixl(B, true),
-    );
-    t[84] = e(
-        84,
-        "TLU",
-        "TLU",
-        Basic,
-        DI,
-        N,
-        Tm::TableLookup,
-        F::TableLookup { equal: false },
-    );
+    t[80] = e(80, "RAA", "RAA", StorageUnit, DRI, N, Tm::Fixed(3), ixl(A, false));
+    t[81] = e(81, "RSA", "RSA", StorageUnit, DRI, N, Tm::Fixed(3), ixl(A, true));
+    t[82] = e(82, "RAB", "RAB", StorageUnit, DRI, N, Tm::Fixed(3), ixl(B, false));
+    t[83] = e(83, "RSB", "RSB", StorageUnit, DRI, N, Tm::Fixed(3), ixl(B, true));
+    t[84] = e(84, "TLU", "TLU", Basic, DI, N, Tm::TableLookup, F::TableLookup { equal: false });
     t[85] = e(85, "SDS", "SDS", ControlAndStorage, I9, N, Tm::Fixed(5), NI);
     t[86] = e(86, "RDS", "RDS", ControlAndStorage, I9, N, Tm::Fixed(5), NI);
     t[87] = e(87, "WDS", "WDS", ControlAndStorage, I9, N, Tm::Fixed(5), NI);
-    t[88] = e(
-        88,
-        "RAC",
-        "RAC",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixl(C, false),
-    );
-    t[89] = e(
-        89,
-        "RSC",
-        "RSC",
-        StorageUnit,
-        DRI,
-        N,
-        Tm::Fixed(3),
-        ixl(C, true),
-    );
+    t[88] = e(88, "RAC", "RAC", StorageUnit, DRI, N, Tm::Fixed(3), ixl(C, false));
+    t[89] = e(89, "RSC", "RSC", StorageUnit, DRI, N, Tm::Fixed(3), ixl(C, true));
     t[90] = e(90, "BRD10", "BDO", Basic, DRXI, N, Tm::Branch, bd(10));
     t[91] = e(91, "BRD1", "BD1", Basic, DRXI, N, Tm::Branch, bd(1));
     t[92] = e(92, "BRD2", "BD2", Basic, DRXI, N, Tm::Branch, bd(2));

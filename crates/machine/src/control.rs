@@ -8,6 +8,10 @@ use crate::{Machine, RunReport};
 use biquinary::Word;
 use isa::{AddrClass, Family, Fields, OpInfo, OptionNeeded};
 
+/// Non-drum addresses an instruction can be fetched from (8000–8003, 8005–8007, IAS).
+const EXECUTABLE: AddrClass =
+    AddrClass(AddrClass::REGISTER.0 | AddrClass::INDEX.0 | AddrClass::IAS.0);
+
 /// An instruction ready to execute: its table row, developed addresses, the iteration and drum
 /// position at which it executes, and its operand (for R ops).
 #[derive(Clone, Copy, Debug)]
@@ -230,11 +234,7 @@ impl Machine {
             } else {
                 ready
             }
-        } else if ar <= 8003 && ar >= 8000
-            || self
-                .class_of(ar)
-                .intersects(AddrClass::INDEX.or(AddrClass::IAS))
-        {
+        } else if self.class_of(ar).intersects(EXECUTABLE) {
             ready
         } else {
             self.counters.failed_fetches += 1;

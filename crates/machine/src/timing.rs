@@ -84,8 +84,10 @@ mod tests {
 
     #[test]
     fn align_waits_modulo_fifty() {
-        let mut t = Timing::default();
-        t.now = 1000;
+        let mut t = Timing {
+            now: 1000,
+            ..Timing::default()
+        };
         t.start_go();
         assert_eq!(t.position(1001), 1);
         assert_eq!(t.align(1001, 0), 1050);
