@@ -18,13 +18,45 @@ use crate::adder::{
 use crate::{Digit, InvalidDigit, Word};
 
 /// The 20-digit accumulator.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, Default)]
+///
+/// Equality, hashing and `Debug` look at the digits and the sign only.
+#[derive(Clone, Copy)]
 pub struct Accumulator {
     /// Upper half digits, units first.
     pub(crate) upper: [Digit; 10],
     /// Lower half digits, units first.
     pub(crate) lower: [Digit; 10],
     pub(crate) negative: bool,
+    /// All 20 digits are known to be valid codes: set when [`Accumulator::from_halves`] found
+    /// them valid and by every operation (which only ever writes valid codes); `false` only
+    /// means "not known", and [`Accumulator::check`] then examines every digit.
+    pub(crate) valid: bool,
+}
+
+impl PartialEq for Accumulator {
+    fn eq(&self, other: &Self) -> bool {
+        (self.upper, self.lower, self.negative) == (other.upper, other.lower, other.negative)
+    }
+}
+
+impl Eq for Accumulator {}
+
+impl Default for Accumulator {
+    fn default() -> Self {
+        Accumulator::ZERO
+    }
+}
+
+impl std::hash::Hash for Accumulator {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        (self.upper, self.lower, self.negative).hash(state);
+    }
+}
+
+impl std::fmt::Debug for Accumulator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Accumulator({} {})", self.upper(), self.lower())
+    }
 }
 
 /// What an add/subtract did, for the overflow indicator and for timing.
@@ -84,6 +116,7 @@ impl Accumulator {
         upper: [Digit::ZERO; 10],
         lower: [Digit::ZERO; 10],
         negative: false,
+        valid: true,
     };
 
     /// An accumulator from two halves' digits and one sign (the halves' own signs are ignored).
@@ -92,6 +125,7 @@ impl Accumulator {
             upper: *upper.digits(),
             lower: *lower.digits(),
             negative,
+            valid: upper.is_valid() && lower.is_valid(),
         }
     }
 
@@ -127,7 +161,7 @@ impl Accumulator {
     /// Validity-check all 20 digits (positions 1..=20; 11..=20 are the upper half).
     #[inline]
     pub fn check(&self) -> Result<(), InvalidDigit> {
-        if all_valid10(&self.upper) && all_valid10(&self.lower) {
+        if self.valid || (all_valid10(&self.upper) && all_valid10(&self.lower)) {
             return Ok(());
         }
         Err(self.invalid_position())

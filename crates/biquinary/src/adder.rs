@@ -59,14 +59,16 @@ const fn is_valid_code(c: u8) -> bool {
     VALUE_OF_CODE[c as usize] != 0xFF
 }
 
-/// Entry layout of [`ADD`]/[`SUB`]: bits 0–6 sum code (no carry in), bit 7 generate, bit 8
-/// propagate (the sum is 9, so a carry in passes through).
-const GENERATE: u16 = 1 << 7;
-const PROPAGATE: u16 = 1 << 8;
+/// Entry layout of [`ADD`]/[`SUB`]: bits 0–6 the sum code without carry in, bits 7–13 the sum
+/// code with a carry in, bit 14 "generate" (carries by itself), bit 15 "propagate" (the sum
+/// without carry is 9, so a carry in passes through).
+const GENERATE: u16 = 1 << 14;
+const PROPAGATE: u16 = 1 << 15;
 
 const fn entry(a: u8, b: u8) -> u16 {
     let (s, c) = add_lines(a, b, 0);
-    let mut e = s as u16;
+    let (s1, _) = add_lines(a, b, 1);
+    let mut e = s as u16 | (s1 as u16) << 7;
     if c != 0 {
         e |= GENERATE;
     }
@@ -142,44 +144,117 @@ pub(crate) type Digits = [Digit; 10];
 /// Ten zero digits.
 pub(crate) const ZEROS: Digits = [Digit::ZERO; 10];
 
-/// Ten digits through one table with a carry in; returns the digits and the carry out.
+/// The codes of ten digits.
 #[inline(always)]
-fn serial(table: &[u16; 1 << 14], a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
-    let mut sum = [0u8; 10];
-    let mut generate = 0u32;
-    let mut propagate = 0u32;
-    for i in 0..10 {
-        let e = table[((a[i].code() as usize) << 7) | b[i].code() as usize];
-        sum[i] = e as u8 & 0x7F;
-        generate |= (((e & GENERATE) >> 7) as u32) << i;
-        propagate |= (((e & PROPAGATE) >> 8) as u32) << i;
+fn codes(a: &Digits) -> [u8; 10] {
+    a.map(Digit::code)
+}
+
+/// The ten codes in the low 80 bits of a u128 (position 1 in the low byte).
+#[inline(always)]
+fn lanes(a: &Digits) -> u128 {
+    let (lo, hi) = pack(a);
+    lo as u128 | (hi as u128) << 64
+}
+
+/// Ten digits from the low 80 bits of a u128 (stored whole, as an 8- and a 2-byte write).
+#[inline(always)]
+fn unlanes(x: u128) -> Digits {
+    let o = x.to_le_bytes();
+    let d = Digit::from_code;
+    [
+        d(o[0]),
+        d(o[1]),
+        d(o[2]),
+        d(o[3]),
+        d(o[4]),
+        d(o[5]),
+        d(o[6]),
+        d(o[7]),
+        d(o[8]),
+        d(o[9]),
+    ]
+}
+
+/// Number of significant positions of `b` (0 when b is zero): above them b's digits are 0.
+#[inline(always)]
+fn significant(b: u128) -> usize {
+    let x = b ^ ZERO_LANES;
+    (128 - x.leading_zeros() as usize).div_ceil(8)
+}
+
+/// The ten zero codes as lanes.
+const ZERO_LANES: u128 = 0x0505_0505_0505_0505_0505;
+
+/// Ten digits through one table with a carry in; returns the digits and the carry out.
+///
+/// Positions where b is significant go through the lookahead; above them b is 0 (its table
+/// column is the 0 code), so a carry that is `neutral` (no carry for ADD, "no borrow" for SUB)
+/// leaves a's digits as they are, and any other carry ripples only as far as it travels. The
+/// result is the same as running all ten positions. Digits are handled in registers and stored
+/// whole (byte stores followed by wide loads would stall the store forwarding).
+#[inline(always)]
+fn serial(
+    table: &[u16; 1 << 14],
+    a: &Digits,
+    b: &Digits,
+    carry_in: bool,
+    neutral: bool,
+) -> (Digits, bool) {
+    let (ac, bc) = (lanes(a), lanes(b));
+    let n = significant(bc);
+    // The first n entries, 16 bits each: positions 1–8 in `low`, 9–10 in `high`.
+    let (mut low, mut high) = (0u128, 0u32);
+    let (mut generate, mut propagate) = (0u32, 0u32);
+    for i in 0..n {
+        let ca = (ac >> (8 * i)) as usize & 0x7F;
+        let cb = (bc >> (8 * i)) as usize & 0x7F;
+        let e = table[ca << 7 | cb];
+        if i < 8 {
+            low |= (e as u128) << (16 * i);
+        } else {
+            high |= (e as u32) << (16 * (i - 8));
+        }
+        generate |= ((e >> 14) as u32 & 1) << i;
+        propagate |= ((e >> 15) as u32) << i;
     }
-    // Carry-lookahead: bit i of `carries` is the carry INTO position i (bit 10 = carry out).
+    // Carry-lookahead: bit i of `carries` is the carry INTO position i.
     let either = generate | propagate;
     let carries = (either + generate + carry_in as u32) ^ either ^ generate;
-    let mut out = ZEROS;
-    for i in 0..10 {
-        let s = sum[i];
-        out[i] = Digit::from_code(if carries >> i & 1 != 0 {
-            SUCC[s as usize]
+    let mut out = ac;
+    for i in 0..n {
+        let e = if i < 8 {
+            (low >> (16 * i)) as u16
         } else {
-            s
-        });
+            (high >> (16 * (i - 8))) as u16
+        };
+        let code = (e >> (7 * (carries >> i & 1))) as u8 & 0x7F;
+        out = (out & !(0xFF << (8 * i))) | (code as u128) << (8 * i);
     }
-    (out, carries >> 10 & 1 != 0)
+    let mut carry = carries >> n & 1 != 0;
+    let mut i = n;
+    while i < 10 && carry != neutral {
+        let ca = (ac >> (8 * i)) as usize & 0x7F;
+        let e = table[ca << 7 | CODES[0] as usize];
+        let code = (e >> (7 * carry as u16)) as u8 & 0x7F;
+        out = (out & !(0xFF << (8 * i))) | (code as u128) << (8 * i);
+        carry = e & GENERATE != 0 || (carry && e & PROPAGATE != 0);
+        i += 1;
+    }
+    (unlanes(out), carry)
 }
 
 /// a + b + carry_in over ten positions: (sum mod 10^10, carry out).
 #[inline]
 pub(crate) fn add10(a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
-    serial(&ADD, a, b, carry_in)
+    serial(&ADD, a, b, carry_in, false)
 }
 
 /// a − b − borrow_in over ten positions by complement addition: (difference mod 10^10,
 /// `true` when NO borrow left the top, i.e. a ≥ b + borrow_in).
 #[inline]
 pub(crate) fn sub10(a: &Digits, b: &Digits, borrow_in: bool) -> (Digits, bool) {
-    serial(&SUB, a, b, !borrow_in)
+    serial(&SUB, a, b, !borrow_in, true)
 }
 
 /// Nine's complement of every digit.
@@ -211,15 +286,9 @@ pub(crate) fn increment10(a: &Digits, carry: bool) -> (Digits, bool) {
 #[inline]
 pub(crate) fn add_digit(a: Digit, b: Digit, carry: bool) -> (Digit, bool) {
     let e = ADD[((a.code() as usize) << 7) | b.code() as usize];
-    let s = e as u8 & 0x7F;
-    if carry {
-        (
-            Digit::from_code(SUCC[s as usize]),
-            e & (GENERATE | PROPAGATE) != 0,
-        )
-    } else {
-        (Digit::from_code(s), e & GENERATE != 0)
-    }
+    let s = (e >> (7 * carry as u16)) as u8 & 0x7F;
+    let out = e & GENERATE != 0 || (carry && e & PROPAGATE != 0);
+    (Digit::from_code(s), out)
 }
 
 /// The digit one above `d` (9 gives 0).
@@ -237,11 +306,11 @@ pub(crate) fn pred_digit(d: Digit) -> (Digit, bool) {
 /// The ten codes as one u64 (positions 1–8) and one u16 (positions 9–10).
 #[inline(always)]
 fn pack(a: &Digits) -> (u64, u16) {
-    let mut lo = 0u64;
-    for (i, d) in a.iter().take(8).enumerate() {
-        lo |= (d.code() as u64) << (8 * i);
-    }
-    (lo, a[8].code() as u16 | (a[9].code() as u16) << 8)
+    let b = codes(a);
+    (
+        u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]),
+        u16::from_le_bytes([b[8], b[9]]),
+    )
 }
 
 const ZERO_PACKED: (u64, u16) = (0x0505_0505_0505_0505, 0x0505);
@@ -268,7 +337,7 @@ fn bad_bytes(x: u64, ones: u64) -> u64 {
 #[inline(always)]
 pub(crate) fn all_valid10(a: &Digits) -> bool {
     let (lo, hi) = pack(a);
-    bad_bytes(lo, 0x0101_0101_0101_0101) | bad_bytes(hi as u64, 0x0101) == 0
+    (bad_bytes(lo, 0x0101_0101_0101_0101) | bad_bytes(hi as u64, 0x0101)) == 0
 }
 
 /// The highest invalid position (1..=10) and its code, if any.

@@ -157,6 +157,7 @@ pub(crate) fn add(
         upper: with_characteristic(m, c),
         lower: ZEROS,
         negative,
+        valid: true,
     };
     Ok(out)
 }

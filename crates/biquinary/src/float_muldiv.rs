@@ -70,6 +70,7 @@ fn round_and_normalise(acc: &mut Accumulator, mut c: i32, negative: bool, out: &
             upper: with_characteristic(m, c),
             lower: ZEROS,
             negative,
+            valid: true,
         }
     };
 }

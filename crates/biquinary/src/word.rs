@@ -27,7 +27,11 @@ pub enum ParseWordError {
 }
 
 /// One word of storage: 10 digits and a sign. `-0` is distinct from `+0`.
+///
+/// Laid out as 16 bytes aligned to 8 (digits at offset 0) so that a copy is two 8-byte moves and
+/// the arithmetic's 8- and 2-byte reads of the digits are served straight from those stores.
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(C, align(8))]
 pub struct Word {
     /// `digits[i]` is digit position `i + 1` (units first).
     digits: [Digit; 10],
