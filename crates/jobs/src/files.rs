@@ -1,7 +1,9 @@
 //! Reading decks and writing output files.
 //!
 //! Outputs are written whole or not at all: the bytes go to a temporary file in the same folder,
-//! which is then renamed over the target. Inputs are only ever read.
+//! which is then renamed over the target, so a reader (or a later step) sees the old file or the
+//! new one, never a part. (No fsync: this guards against our own errors and interruptions, not
+//! against power loss.) Inputs are only ever read.
 
 use crate::error::{JobError, Location};
 use cards::Deck;
@@ -50,7 +52,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), JobError> {
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(bytes)?;
-        f.sync_all()?;
         std::fs::rename(&tmp, path)
     })();
     if result.is_err() {

@@ -69,7 +69,13 @@ pub fn load_job(path: &Path) -> Result<(Source, JobFile), JobError> {
     };
     let job: JobFile = toml::from_str(&src.text).map_err(|e| {
         let offset = e.span().map_or(0, |s| s.start);
-        JobError::job_at(path, &src.text, offset, e.message().trim().to_string())
+        let message: Vec<&str> = e
+            .message()
+            .lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty())
+            .collect();
+        JobError::job_at(path, &src.text, offset, message.join(": "))
     })?;
     Ok((src, job))
 }
