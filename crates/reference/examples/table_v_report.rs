@@ -5,7 +5,9 @@
 //! `cargo run -p reference --example table_v_report [-- --rows]`
 
 use reference::compare::summary_table;
-use reference::{compare_case, load_table_v, run, Case, CaseComparison, GoldenValue, Model, F64};
+use reference::{
+    compare_case, load_table_v, run, Case, CaseComparison, Decimal653, GoldenValue, Model, F64,
+};
 
 fn compare_all(golden: &[GoldenValue], model: Model, model_md: bool) -> Vec<CaseComparison> {
     Case::ALL
@@ -70,8 +72,26 @@ fn main() {
         println!("\n### Every unflagged value\n");
         print_values(&rec, false);
     }
+    println!("\n### Reconstructed model, 8-digit 653 decimal arithmetic, unflagged values\n");
+    let dec: Vec<CaseComparison> = Case::ALL
+        .iter()
+        .map(|&c| {
+            compare_case(
+                c,
+                &golden,
+                &run::<Decimal653>(&c.params(), Model::Reconstructed),
+            )
+        })
+        .collect();
+    print!("{}", summary_table(&dec));
     println!("\n### MODEL.md as written (exact-degree tilt, MODEL.md's knots), f64\n");
-    print!("{}", summary_table(&compare_all(&golden, Model::Reconstructed, true)));
+    print!(
+        "{}",
+        summary_table(&compare_all(&golden, Model::Reconstructed, true))
+    );
     println!("\n### As-printed model, f64, unflagged values\n");
-    print!("{}", summary_table(&compare_all(&golden, Model::AsPrinted, false)));
+    print!(
+        "{}",
+        summary_table(&compare_all(&golden, Model::AsPrinted, false))
+    );
 }

@@ -25,6 +25,7 @@ pub mod trajectory;
 
 pub use arith::{Arith, F64};
 pub use compare::{compare_case, CaseComparison, Point, QuantityComparison};
+pub use decimal::Decimal653;
 pub use golden::{load_table_v, parse_table_v, Flag, GoldenError, GoldenValue, Quantity};
 pub use params::{Case, Model, Params, ParamsError};
 pub use trajectory::{run, run_with, try_run, try_run_with, Integrator, Phase, Row, Trajectory};

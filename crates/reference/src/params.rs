@@ -152,8 +152,9 @@ pub struct Params {
     pub h_tilt: f64,
     /// Gravity-turn step, s (Chapter 5: 4).
     pub h_gravity: f64,
-    /// Degrees per radian as the program printed γ (57.295779: this is what makes vertical
-    /// flight print as 89.999999 in 8 digits).
+    /// Degrees per radian as the program printed γ (57.29578, 180/π to 8 digits: with π/2 in 8
+    /// digits this makes vertical flight print as 89.999999 on the 653; MODEL.md's 57.295779
+    /// would print 89.999998).
     pub deg_per_rad: f64,
     /// Significant digits of the tilt rate and of Um as the program held them, in radians.
     /// `None`: the model's default (reconstructed: 4, i.e. DU/DT = 0.03491 rad/s and
@@ -186,7 +187,7 @@ impl Params {
             vertical_long_from: 4.0,
             h_tilt: 1.0,
             h_gravity: 4.0,
-            deg_per_rad: 57.295779,
+            deg_per_rad: 57.29578,
             radian_digits: None,
             cd0_knots: crate::aerodynamics::CD0_KNOTS.to_vec(),
         }
