@@ -190,7 +190,7 @@ impl Machine {
     }
 
     /// SIMH's GO.
-    pub(crate) fn run(&mut self, limit: u64) -> RunReport {
+    pub(crate) fn run(&mut self, limit: u64, word_limit: u64) -> RunReport {
         self.timing.start_go();
         if let Some((ar, ia)) = self.resume.take() {
             if ar == self.ar {
@@ -200,7 +200,9 @@ impl Machine {
         let start = self.counters;
         let t0 = self.timing.now;
         let stop = loop {
-            if self.counters.instructions - start.instructions >= limit {
+            if self.counters.instructions - start.instructions >= limit
+                || self.timing.ready - 1 - t0 >= word_limit
+            {
                 self.timing.now = self.timing.ready - 1;
                 break Stop {
                     kind: StopKind::Limit,

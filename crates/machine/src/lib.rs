@@ -390,7 +390,15 @@ impl Machine {
     /// of a programmed stop if AR was not changed) until a stop or until `limit` instructions
     /// have been executed in this GO.
     pub fn go(&mut self, limit: u64) -> RunReport {
-        self.run(limit)
+        self.run(limit, u64::MAX)
+    }
+
+    /// GO with a limit on instructions and one on word times (SIMH's `RUNLIMIT`, which counts
+    /// word times in its REALTIME mode). Checked between instructions: the machine stops with
+    /// [`StopKind::Limit`] before the next fetch once either is reached (the instruction that
+    /// crosses the word-time limit completes).
+    pub fn go_limited(&mut self, instructions: u64, word_times: u64) -> RunReport {
+        self.run(instructions, word_times)
     }
 
     /// Cumulative counters.

@@ -1030,3 +1030,15 @@ fn more_reads_punches_and_loads() {
         assert_eq!(r.stop.ic, 50, "BD{k}");
     }
 }
+
+#[test]
+fn word_time_limit() {
+    let mut m = Machine::new(basic());
+    m.write(5, ins(0, 0, 5));
+    m.set_ar(5);
+    let r = m.go_limited(u64::MAX, 1000);
+    assert_eq!(r.stop.kind, StopKind::Limit);
+    // NOPs at 0005 run at word times 5, 55, …, 955, 1005: the limit is checked between
+    // instructions, so the one that crosses it completes
+    assert_eq!((r.instructions, r.word_times), (21, 1005));
+}
