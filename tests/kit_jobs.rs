@@ -106,3 +106,62 @@ fn text_report_names_each_stop_and_the_total() {
         "total: 15894 instructions (15895 with failed fetches), 5373166 word times, 515.8 s simulated"
     );
 }
+
+#[test]
+fn no_timing_gives_the_same_cards_and_instruction_counts() {
+    let want = expected("soap2_example1");
+    kit::require!("soap2_example1/expected_steps.json");
+    let want = want.unwrap();
+    let out = Scratch::new("no-timing");
+    let o = ibm650(&[
+        &"run",
+        &job("soap2_example1.toml"),
+        &"--json",
+        &"--no-timing",
+        &"--out",
+        &out.path,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let got: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for (g, w) in got["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(want["steps"].as_array().unwrap())
+    {
+        assert_eq!(g["instructions"], w["instructions"]);
+        assert_eq!(g["stop"]["kind"], w["stop"]["kind"]);
+    }
+    for f in ["deck_out.dck", "print.txt", "deck_out_run.dck"] {
+        let reference =
+            std::fs::read(kit::file(&format!("soap2_example1/output/{f}")).unwrap()).unwrap();
+        assert!(std::fs::read(out.join(f)).unwrap() == reference, "{f}");
+    }
+}
+
+/// Acceptance: the SOAP II self-assembly job takes under 0.1 s wall (the whole `ibm650` process:
+/// start-up, reading the kit decks, 403 419 instructions, writing three files). The best of up
+/// to five runs counts, so a momentarily busy machine does not fail the test.
+#[test]
+fn self_assembly_job_under_a_tenth_of_a_second() {
+    kit::require!("soap2_build_from_source/expected_steps.json");
+    let out = Scratch::new("wall");
+    let mut best = std::time::Duration::MAX;
+    for _ in 0..5 {
+        let t = std::time::Instant::now();
+        let o = ibm650(&[
+            &"run",
+            &job("soap2_build_from_source.toml"),
+            &"--out",
+            &out.path,
+        ]);
+        let wall = t.elapsed();
+        assert!(o.status.success(), "{}", stderr(&o));
+        best = best.min(wall);
+        if best.as_secs_f64() < 0.1 {
+            break;
+        }
+    }
+    eprintln!("SOAP II self-assembly job: best {best:?} wall");
+    assert!(best.as_secs_f64() < 0.1, "best wall time {best:?}");
+}
