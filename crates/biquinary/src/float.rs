@@ -9,6 +9,8 @@
 
 use crate::{Accumulator, InvalidDigit, Word};
 
+pub use crate::float8::{Float8, FloatError, ParseFloat8Error};
+
 /// The floating add family.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum AddKind {

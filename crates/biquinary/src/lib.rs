@@ -9,6 +9,7 @@
 
 mod adder;
 pub mod digit;
+mod float8;
 mod float_add;
 mod float_muldiv;
 mod muldiv;
@@ -21,3 +22,4 @@ pub mod accumulator;
 pub mod float;
 
 pub use accumulator::{Accumulator, AddOutcome, CountOutcome, DivOutcome, DivideError, MulOutcome};
+pub use float::{Float8, FloatError, ParseFloat8Error};
