@@ -133,7 +133,8 @@ impl JobReport {
 fn step_line(step: &StepReport) -> String {
     let head = format!("step {} {}:", step.step, step.name);
     match &step.stop {
-        None => format!("{head} {}", step.action),
+        None if step.outputs.is_empty() => format!("{head} {}", step.action),
+        None => format!("{head} {}, wrote {}", step.action, step.outputs.join(", ")),
         Some(stop) => {
             let instr = stop
                 .instruction
