@@ -79,8 +79,23 @@ impl Emitter {
         self.cards().push(Card::Comment(text.to_string()));
     }
 
-    /// Emit an instruction.
+    /// Emit an instruction. A `rau t` right after `stu t` (t a scratch word, no label in
+    /// between) is dropped: the upper accumulator already holds t and the lower is zero
+    /// whenever compiled code holds a floating value.
     pub fn emit(&mut self, op: &str, d: Addr, dtag: Option<char>, i: Addr, remark: &str) {
+        if op == "rau" && dtag.is_none() && i == Addr::Blank && self.pending().is_none() {
+            if let Some(Card::Ins(prev)) = self.cards().last() {
+                let scratch = matches!(d, Addr::Temp(_));
+                if scratch
+                    && prev.op == "stu"
+                    && prev.d == d
+                    && prev.dtag.is_none()
+                    && prev.i == Addr::Blank
+                {
+                    return;
+                }
+            }
+        }
         let loc = self.pending().take().unwrap_or(Addr::Blank);
         let card = self.card;
         self.cards().push(Card::Ins(Ins {

@@ -81,7 +81,11 @@ impl Gen<'_> {
             ExprKind::Neg(x) => {
                 let x = self.lower(x)?;
                 let ty = x.ty;
-                Some(boxed(Lk::Neg(Box::new(x)), ty))
+                Some(match x.k {
+                    Lk::Int(n) => boxed(Lk::Int(-n), ty),
+                    Lk::Flt(w) => boxed(Lk::Flt(w.negate()), ty),
+                    k => boxed(Lk::Neg(Box::new(Lx { k, ty })), ty),
+                })
             }
             ExprKind::Bin(op, a, b) => self.binary(*op, a, b),
         }

@@ -328,6 +328,17 @@ impl<'a> Gen<'a> {
     }
 
     fn store_element(&mut self, t: &Target, value: &Expr) {
+        if constant_subscripts(&t.subs) {
+            let Some((addr, tag)) = self.element_address(&t.name, &t.subs, t.pos) else {
+                return;
+            };
+            let Some(v) = self.value(value, Ty::Float, "an array element") else {
+                return;
+            };
+            self.gen_float(&v);
+            self.e.op_tagged("stu", addr, tag);
+            return;
+        }
         let Some(v) = self.value(value, Ty::Float, "an array element") else {
             return;
         };
@@ -448,6 +459,14 @@ impl<'a> Gen<'a> {
         self.e.call(Routine::RdNew);
         for t in items {
             self.scratch_next = 0;
+            if !t.subs.is_empty() && constant_subscripts(&t.subs) {
+                let Some((addr, tag)) = self.element_address(&t.name, &t.subs, t.pos) else {
+                    continue;
+                };
+                self.e.call(Routine::RdVal);
+                self.e.op_tagged("stu", addr, tag);
+                continue;
+            }
             self.e.call(Routine::RdVal);
             if !t.subs.is_empty() {
                 let tmp = self.scratch();
@@ -563,6 +582,11 @@ fn data_cards(names: &Names, consts: &[Word]) -> Vec<Card> {
         }
     }
     cards
+}
+
+/// Whether every subscript is an integer literal (the element address needs no code).
+fn constant_subscripts(subs: &[Expr]) -> bool {
+    subs.iter().all(|s| matches!(s.kind, ExprKind::Int(_)))
 }
 
 fn word_card(loc: Addr, w: Word, remark: &str) -> Card {

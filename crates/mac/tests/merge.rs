@@ -82,3 +82,37 @@ fn a_group_is_one_statement_with_several_assignments() {
         vec!["R = X**2 , S = Y**2"]
     );
 }
+
+/// The three-line examples of docs/mac.md read as the document says.
+#[test]
+fn examples_in_the_language_reference() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/mac.md"))
+        .expect("docs/mac.md");
+    let cases = [
+        (
+            "E        2      N-1\nM   Y = X  + 2*Z      + A  + (P+Q)\nS                        I,J\n",
+            "Y = X**2  + 2*Z**(N-1)      + A$(I,J)  + (P+Q)",
+        ),
+        ("E         2      -1\nM   Y = -X  + A/B   *C\n", "Y = -X**2  + A/B**(-1)   *C"),
+        (
+            "M   Y = A  + M     + A\nS        I    I,J     I+1\n",
+            "Y = A$I  + M$(I,J)     + A$(I+1)",
+        ),
+        (
+            "E          2    2    2\nM     IF  X  + Y  >  R  GO TO 50\n",
+            "IF  X**2  + Y**2  >  R**2  GO TO 50",
+        ),
+        (
+            "E                   2    2\nM        V = SQRT(VX  + VY )\n",
+            "V = SQRT(VX**2  + VY**2 )",
+        ),
+        (
+            "E               3      2\nM        P = 2*X  - 3*X  + 0.5*X - 7\n",
+            "P = 2*X**3  - 3*X**2  + 0.5*X - 7",
+        ),
+    ];
+    for (cards, one_line) in cases {
+        assert!(doc.contains(cards.trim_end()), "not in the doc: {cards}");
+        assert_eq!(merged(cards), vec![one_line.to_string()], "{cards}");
+    }
+}
