@@ -139,7 +139,7 @@ fn runaway_program_is_stopped_by_the_limit() {
     assert_eq!(o.status.code(), Some(1));
     let e = error_line(&o);
     assert!(
-        e.contains("step 1 (loop): stopped after 5000 instructions")
+        e.contains("job.toml:1:1: step 1 (loop): stopped after 5000 instructions")
             && e.contains("--max-instructions")
             && e.contains("looping"),
         "{e}"
@@ -159,4 +159,29 @@ fn kit_paths_are_read_only() {
     let o = run_job(&s, "[[step]]\nprinter = \"kit:print.txt\"\n", &[]);
     assert_eq!(o.status.code(), Some(2));
     assert!(error_line(&o).contains("job.toml:2:11: \"kit:print.txt\": kit files are read-only"));
+}
+
+#[test]
+fn step_shape_errors_name_the_step() {
+    let s = Scratch::new("shape");
+    let o = run_job(
+        &s,
+        "[[step]]\nstart = 1000\n\n[[step]]\nstart = 1000\ngo = true\n",
+        &[],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(error_line(&o).contains("job.toml:4:1: a step has both `start` and `go`"));
+    let o = run_job(
+        &s,
+        "[[step]]\ndeck = { join = [\"a\"], into = \"b\" }\nstart = 1000\n",
+        &[],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        error_line(&o).contains("job.toml:2:8: a step with `deck` does only the deck operation")
+    );
+    let o = run_job(&s, "[[step]]\nexpect = { stop = \"halt\" }\n", &[]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(error_line(&o).contains("job.toml:2:10: `expect` needs a step that runs the machine"));
+    assert!(s.files_in("out").is_empty());
 }

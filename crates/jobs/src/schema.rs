@@ -27,7 +27,7 @@ pub struct JobFile {
     pub paths: PathsSection,
     /// The steps, in order.
     #[serde(default, rename = "step")]
-    pub steps: Vec<Step>,
+    pub steps: Vec<Spanned<Step>>,
 }
 
 /// `[machine]`.
@@ -408,15 +408,14 @@ pub fn parse_word(text: &str) -> Result<Word, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Location;
+    use std::path::Path;
 
     fn parse(text: &str) -> Result<JobFile, toml::de::Error> {
         toml::from_str(text)
     }
 
-    #[test]
-    fn minimal_schema_from_the_issue() {
-        let j = parse(
-            r#"
+    const TEXT: &str = r#"
 [machine]
 drum = 2000
 options = ["653"]
@@ -434,21 +433,23 @@ start = 1000
 expect = { stop = "hopper-empty", ar = "1951" }
 [[step]]
 deck = { split = "deck_out.dck", last = 10, into = ["body.dck", "res.dck"] }
-"#,
-        )
-        .unwrap();
+"#;
+
+    #[test]
+    fn minimal_schema_from_the_issue() {
+        let j = parse(TEXT).unwrap();
         assert_eq!(j.machine.drum, DrumSize(2000));
         assert_eq!(j.machine.options, vec![MachineOption::StorageUnit]);
         assert_eq!(j.steps.len(), 3);
-        assert_eq!(j.steps[0].start, Some(Address(8000)));
-        assert_eq!(
-            j.steps[0].storage_entry.unwrap().0.to_string(),
-            "7019519999+"
-        );
-        let e = j.steps[1].expect.as_ref().unwrap().get_ref();
+        let third = Location::at_offset(Path::new("j"), TEXT, j.steps[2].span().start);
+        assert_eq!(third.line, 17, "{third}");
+        let steps: Vec<&Step> = j.steps.iter().map(|s| s.get_ref()).collect();
+        assert_eq!(steps[0].start, Some(Address(8000)));
+        assert_eq!(steps[0].storage_entry.unwrap().0.to_string(), "7019519999+");
+        let e = steps[1].expect.as_ref().unwrap().get_ref();
         assert_eq!(e.ar, Some(Address(1951)));
         assert_eq!(e.stop.as_ref().unwrap().0, "hopper-empty");
-        assert_eq!(j.steps[2].deck.as_ref().unwrap().get_ref().last, Some(10));
+        assert_eq!(steps[2].deck.as_ref().unwrap().get_ref().last, Some(10));
     }
 
     #[test]

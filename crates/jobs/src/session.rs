@@ -10,7 +10,7 @@
 //! attached), and check `expect`.
 
 use crate::deckops;
-use crate::error::{JobError, Location};
+use crate::error::JobError;
 use crate::files;
 use crate::paths::{Paths, Source};
 use crate::report::{self, Registers, StepReport, StopReport};
@@ -77,8 +77,9 @@ pub fn preflight(src: &Source, paths: &Paths, job: &JobFile) -> Result<(), JobEr
         }
         deckops::read_input(src, paths, t).map(|_| ())
     };
-    for step in &job.steps {
-        check_shape(src, step)?;
+    for spanned in &job.steps {
+        let step = spanned.get_ref();
+        check_shape(src, step, spanned.span())?;
         if let Some(op) = &step.deck {
             let op = op.get_ref();
             for t in op.join.iter().flatten().chain(op.split.iter()) {
@@ -108,7 +109,7 @@ fn normal(s: &str) -> String {
 }
 
 /// A deck step does nothing else; `expect` needs a run.
-fn check_shape(src: &Source, step: &Step) -> Result<(), JobError> {
+fn check_shape(src: &Source, step: &Step, span: std::ops::Range<usize>) -> Result<(), JobError> {
     if let Some(op) = &step.deck {
         let busy = step.reader.is_some()
             || step.punch.is_some()
@@ -139,10 +140,7 @@ fn check_shape(src: &Source, step: &Step) -> Result<(), JobError> {
         }
     }
     if step.start.is_some() && step.go {
-        return Err(JobError::Job {
-            at: Location::file(&src.file),
-            message: "a step has both `start` and `go`; use one".into(),
-        });
+        return Err(src.error(span, "a step has both `start` and `go`; use one"));
     }
     Ok(())
 }
@@ -187,8 +185,9 @@ impl Session {
         src: &Source,
         paths: &mut Paths,
         number: usize,
-        step: &Step,
+        spanned: &Spanned<Step>,
     ) -> Result<StepReport, Box<StepFailure>> {
+        let step = spanned.get_ref();
         let name = step
             .name
             .clone()
@@ -229,7 +228,7 @@ impl Session {
         r.outputs = self.write_files()?;
         let Some(run) = run else { return Ok(r) };
         self.fill_run(&mut r, &run);
-        if let Err(error) = self.check(src, number, step, &r, &run) {
+        if let Err(error) = self.check(src, number, spanned, &r, &run) {
             return Err(Box::new(StepFailure {
                 report: Some(Box::new(r)),
                 error,
@@ -377,10 +376,11 @@ impl Session {
         &self,
         src: &Source,
         number: usize,
-        step: &Step,
+        spanned: &Spanned<Step>,
         r: &StepReport,
         run: &RunReport,
     ) -> Result<(), JobError> {
+        let step = spanned.get_ref();
         let kind = stop_name(run);
         let expects_limit = step
             .expect
@@ -389,7 +389,7 @@ impl Session {
             .is_some_and(|s| s.0 == "limit");
         let at = match &step.expect {
             Some(e) => src.at(e.span()),
-            None => Location::file(&src.file),
+            None => src.at(spanned.span()),
         };
         if kind == "limit" && !expects_limit {
             return Err(JobError::Limit {
