@@ -57,6 +57,10 @@ pub(crate) struct Soap<'o> {
     pub frees_words: bool,
     /// Optimizer: drum words made available by BLA (never safe to pin).
     pub freed: Vec<i64>,
+    /// Drum-full flag (set when the operator continued after stop 0222).
+    pub drum_full: bool,
+    /// Stop 0111 still armed (it stops once, then is disarmed until BOP).
+    pub sym_stop_armed: bool,
 }
 
 /// Which address field.
@@ -74,11 +78,20 @@ pub(crate) enum Mode {
 }
 
 /// Result of one address step.
+#[derive(Debug, Clone, Copy)]
 pub(crate) struct Step {
     /// The value stored in the word (None = BLANK error).
     value: Option<i64>,
     /// The equivalent used as the next base.
     equiv: i64,
+}
+
+impl Step {
+    /// A failed step (BLANK D).
+    const FAILED: Step = Step {
+        value: None,
+        equiv: 0,
+    };
 }
 
 impl<'o> Soap<'o> {
@@ -105,6 +118,8 @@ impl<'o> Soap<'o> {
             refs: Vec::new(),
             frees_words: false,
             freed: Vec::new(),
+            drum_full: false,
+            sym_stop_armed: true,
         }
     }
 
@@ -115,6 +130,39 @@ impl<'o> Soap<'o> {
         self.symbols.clear();
         self.tables.free_all();
         self.regions.clear();
+        self.drum_full = false;
+        self.sym_stop_armed = true;
+    }
+
+    /// A programmed stop: ends the assembly, or (operator continues) is recorded and SOAP goes on.
+    pub fn stop(&mut self, kind: HaltKind, column: usize) -> Result<(), Halt> {
+        let h = self.halt(kind, column);
+        if !self.opts.continue_after_halt {
+            return Err(h);
+        }
+        let msg = format!(
+            "{} (operator pressed GO: SOAP II continues)",
+            h.kind.message()
+        );
+        self.diag(Severity::Error, column, msg);
+        self.out.stops.push(h);
+        Ok(())
+    }
+
+    /// A new symbol met with 400 stored: stop 0111 (once until BOP if continued); the field is
+    /// then an error.
+    pub fn symbol_table_full(&mut self, column: usize) -> Result<(), Halt> {
+        if self.sym_stop_armed {
+            self.stop(HaltKind::SymbolTableFull, column)?;
+            self.sym_stop_armed = false;
+        } else {
+            self.diag(
+                Severity::Error,
+                column,
+                "symbol table full (400 symbols): field not assembled".into(),
+            );
+        }
+        Ok(())
     }
 
     /// Runs SOAP over a whole source deck.
@@ -148,9 +196,9 @@ impl<'o> Soap<'o> {
     }
 
     /// A word for a symbol met for the first time: its pin, or the search from `p`.
-    fn place(&mut self, w: u64, p: i64, column: usize) -> Result<i64, Halt> {
+    fn place(&mut self, w: u64, p: i64, column: usize) -> Result<Option<i64>, Halt> {
         match self.pins.get(&w) {
-            Some(&a) => Ok(a),
+            Some(&a) => Ok(Some(a)),
             None => self.search(p, column),
         }
     }
@@ -318,7 +366,10 @@ impl<'o> Soap<'o> {
             AddrField::Regional { letter, n } => Ok(self.regional(letter, n, column)),
             AddrField::Symbol(w) => match self.symbols.get(w) {
                 Some(v) => Ok(Resolved::Value(v)),
-                None if self.symbols.is_full() => Err(self.halt(HaltKind::SymbolTableFull, column)),
+                None if self.symbols.is_full() => {
+                    self.symbol_table_full(column)?;
+                    Ok(Resolved::Error)
+                }
                 None => Ok(Resolved::New(w)),
             },
         }
@@ -347,11 +398,18 @@ impl<'o> Soap<'o> {
         }
     }
 
-    /// The search from position `p`, halting SOAP when the drum is packed.
-    pub fn search(&mut self, p: i64, column: usize) -> Result<i64, Halt> {
-        self.tables
-            .find_and_reserve(p)
-            .ok_or_else(|| self.halt(HaltKind::DrumPacked, column))
+    /// The search from position `p`: stop 0222 when the drum is packed; `None` (the field is an
+    /// error) once the operator has continued from it, until BLA or BOP.
+    pub fn search(&mut self, p: i64, column: usize) -> Result<Option<i64>, Halt> {
+        if self.drum_full {
+            return Ok(None);
+        }
+        let found = self.tables.find_and_reserve(p);
+        if found.is_none() {
+            self.stop(HaltKind::DrumPacked, column)?;
+            self.drum_full = true;
+        }
+        Ok(found)
     }
 
     fn define(&mut self, w: u64, v: i64, origin: Origin) {
@@ -362,10 +420,12 @@ impl<'o> Soap<'o> {
     pub(crate) fn location_of(&mut self, card: &SourceCard) -> Result<(i64, bool, bool), Halt> {
         let r = self.resolve(&card.l, col::L)?;
         let v = match r {
-            Resolved::Blank => return Ok((self.opreg, false, false)),
+            Resolved::Blank => return Ok((self.opreg, self.drum_full, false)),
             Resolved::Error => return Ok((0, true, false)),
             Resolved::New(w) => {
-                let a = self.place(w, 0, col::L)?;
+                let Some(a) = self.place(w, 0, col::L)? else {
+                    return Ok((0, true, false));
+                };
                 self.define(w, a, Origin::Location);
                 self.opreg = a;
                 return Ok((a, false, false));
@@ -402,26 +462,27 @@ impl<'o> Soap<'o> {
     /// The data-address step (§7.4) for a resolved D.
     pub(crate) fn data_step(&mut self, r: Resolved, tag: i64, p_d: i64) -> Result<Step, Halt> {
         Ok(match r {
-            Resolved::Blank => {
-                let a = self.search(p_d, col::D)?;
-                self.orbal = a;
-                Step {
-                    value: Some(a),
-                    equiv: a,
+            Resolved::Blank => match self.search(p_d, col::D)? {
+                Some(a) => {
+                    self.orbal = a;
+                    Step {
+                        value: Some(a),
+                        equiv: a,
+                    }
                 }
-            }
-            Resolved::New(w) => {
-                let a = self.place(w, p_d, col::D)?;
-                self.define(w, a, Origin::Optimum);
-                Step {
-                    value: Some(a),
-                    equiv: a,
-                }
-            }
-            Resolved::Error => Step {
-                value: None,
-                equiv: 0,
+                None => Step::FAILED,
             },
+            Resolved::New(w) => match self.place(w, p_d, col::D)? {
+                Some(a) => {
+                    self.define(w, a, Origin::Optimum);
+                    Step {
+                        value: Some(a),
+                        equiv: a,
+                    }
+                }
+                None => Step::FAILED,
+            },
+            Resolved::Error => Step::FAILED,
             Resolved::Value(v) => match class_of(v) {
                 Class::Drum => {
                     let d = (v + 2000 * tag).rem_euclid(10000);
@@ -470,16 +531,20 @@ impl<'o> Soap<'o> {
             None => 0,
         };
         Ok(match r {
-            Resolved::Blank if d_blank => Some(self.orbal),
+            Resolved::Blank if d_blank => (!self.drum_full).then_some(self.orbal),
             Resolved::Blank => {
                 let a = self.search(p_i, col::I)?;
-                self.orbal = a;
-                Some(a)
+                if let Some(a) = a {
+                    self.orbal = a;
+                }
+                a
             }
             Resolved::New(w) => {
                 let a = self.place(w, p_i, col::I)?;
-                self.define(w, a, Origin::Optimum);
-                Some(a)
+                if let Some(a) = a {
+                    self.define(w, a, Origin::Optimum);
+                }
+                a
             }
             Resolved::Error => None,
             Resolved::Value(v) => Some(match class_of(v) {

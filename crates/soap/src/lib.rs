@@ -43,6 +43,12 @@ pub struct Options {
     pub file_name: String,
     /// Placement strategy: SOAP II's own (default, byte-identical) or the host's better one.
     pub optimizer: Optimizer,
+    /// Behave as if the operator pressed GO after programmed stops 0111 (symbol table full) and
+    /// 0222 (drum packed), as SOAP II allows (SOAP.md §13): the field becomes an error (BLANK
+    /// L/D/I, BYPASS) and assembly goes on; stop 0111 is not repeated until BOP, and after 0222
+    /// every search fails until BLA or BOP. Default (false) is `run_soap.ini`'s behaviour: the
+    /// assembly ends at the stop.
+    pub continue_after_halt: bool,
 }
 
 /// Placement strategy.
@@ -259,6 +265,8 @@ pub struct Assembly {
     pub print: Vec<String>,
     /// SOAP II's halt, if it stopped (the outputs then end with the previous card).
     pub halt: Option<Halt>,
+    /// Programmed stops the operator continued from ([`Options::continue_after_halt`]).
+    pub stops: Vec<Halt>,
     /// Errors, warnings and notes.
     pub diagnostics: Vec<Diagnostic>,
     /// The symbol table at the end (in order of entry).

@@ -20,6 +20,7 @@ impl Soap<'_> {
             }
             Pseudo::Blr => self.block(card, 0, 0, p)?,
             Pseudo::Bla => {
+                self.drum_full = false;
                 let (d, i) = (numeric(&card.d), numeric(&card.i));
                 if i >= d {
                     self.freed
@@ -103,13 +104,12 @@ impl Soap<'_> {
             _ => self.equ_value(card)?,
         };
         let Some(value) = value else {
-            let print = output::print_bypass(&Echo::of(card, false));
-            self.emit_non_generating(card, print, CardKind::Bypass);
-            return Ok(());
+            return self.bypass(card);
         };
         let w = symbol_word(&card.d, self.heading);
         if self.symbols.get(w).is_none() && self.symbols.is_full() {
-            return Err(self.halt(HaltKind::SymbolTableFull, col::D));
+            self.symbol_table_full(col::D)?;
+            return self.bypass(card);
         }
         let origin = match p {
             Pseudo::Equ => Origin::Equ,
@@ -129,6 +129,13 @@ impl Soap<'_> {
             self.tables.reserve(value);
         }
         self.emit_pseudo(card);
+        Ok(())
+    }
+
+    /// Punches and prints a bypassed EQU/SYN/REQ.
+    fn bypass(&mut self, card: &SourceCard) -> Result<(), Halt> {
+        let print = output::print_bypass(&Echo::of(card, false));
+        self.emit_non_generating(card, print, CardKind::Bypass);
         Ok(())
     }
 
@@ -152,7 +159,8 @@ impl Soap<'_> {
             AddrField::Symbol(w) => {
                 let v = self.symbols.get(w);
                 if v.is_none() && self.symbols.is_full() {
-                    return Err(self.halt(HaltKind::SymbolTableFull, col::I));
+                    self.symbol_table_full(col::I)?;
+                    return Ok(None);
                 }
                 if v.is_none() {
                     self.diag(

@@ -587,3 +587,61 @@ fn pseudo_op_on_a_type2_card_is_an_illegal_instruction() {
     // position 7, word 28: 0107 (digit 2) reserved
     assert!(a.deck[4 + 7].starts_with("000007045G110"));
 }
+
+fn run_continuing(lines: &[String]) -> soap::Assembly {
+    let mut s = lines.join("\n");
+    s.push('\n');
+    assemble(
+        &s,
+        &Options {
+            continue_after_halt: true,
+            ..Default::default()
+        },
+    )
+}
+
+#[test]
+fn operator_continues_after_drum_packed() {
+    // SOAP.md §13: after GO the drum-full flag makes this and every later search fail (BLANK
+    // D/I), a blank location becomes BLANK L, until BLA clears the flag.
+    let a = run_continuing(&[
+        card("", "blr", " 0000", " 1996"),
+        card("a", "rau", "b", ""),
+        card("", "alo", "c", ""),
+        card("", "stl", "d", ""),
+        card("", "bla", " 0100", " 0100"),
+        card("e", "hlt", " 0000", " 0000"),
+    ]);
+    assert!(a.halt.is_none());
+    assert_eq!(a.stops.len(), 1);
+    assert_eq!(a.stops[0].kind, HaltKind::DrumPacked);
+    assert_eq!(a.stops[0].card, 3);
+    let f = a.listing[2].flags;
+    assert!(!f.blank_l && f.blank_d && f.blank_i);
+    assert_eq!(a.listing[2].location, Some(1999));
+    let f = a.listing[3].flags;
+    assert!(f.blank_l && f.blank_d && f.blank_i);
+    assert!(a.print[3].ends_with("BLANK L"));
+    assert_eq!(word_at(&a, 5).0, 100);
+    assert!(symbol(&a, "C").is_none());
+}
+
+#[test]
+fn operator_continues_after_symbol_table_full() {
+    // SOAP.md §13: the field is treated as an error; later overflows do not stop again until BOP.
+    let mut lines: Vec<String> = (0..400)
+        .map(|n| card("", "equ", &format!("y{n:04}"), " 0001"))
+        .collect();
+    lines.push(card("za", "rau", "zb", "zc"));
+    lines.push(card("", "equ", "zz", " 0005"));
+    lines.push(card("", "bop", "", ""));
+    lines.push(card("start", "rau", "x", ""));
+    let a = run_continuing(&lines);
+    assert!(a.halt.is_none());
+    assert_eq!(a.stops.len(), 1);
+    assert_eq!(a.stops[0].kind, HaltKind::SymbolTableFull);
+    let f = a.listing[400].flags;
+    assert!(f.blank_l && f.blank_d && f.blank_i);
+    assert_eq!(a.listing[401].kind, CardKind::Bypass);
+    assert_eq!(word_at(&a, 403), (0, 60, 3, 7));
+}
