@@ -1,9 +1,9 @@
-//! Prints the host listing of a SOAP source: `cargo run -p soap --example listing -- SRC [--better]`.
+//! Prints the host listing of a SOAP source: `cargo run -p soap --example listing -- SRC [--better] [--continue]`.
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(path) = args.first() else {
-        eprintln!("usage: listing SRC [--better]");
+        eprintln!("usage: listing SRC [--better] [--continue]");
         std::process::exit(2);
     };
     let src = std::fs::read_to_string(path).unwrap_or_else(|e| {
@@ -18,6 +18,7 @@ fn main() {
     let opts = soap::Options {
         file_name: path.clone(),
         optimizer,
+        continue_after_halt: args.iter().any(|a| a == "--continue"),
     };
     print!("{}", soap::assemble(&src, &opts).listing_text());
 }
