@@ -1,1 +1,119 @@
-//! placeholder
+//! # harness — the 1961 trajectory study, run three ways and compared
+//!
+//! `ibm650 trajectory` is the project's main job: the Jayne–Wilkinson trajectory program
+//! written in the MAC-like language (`programs/trajectory.mac`) is compiled ([`mac`]),
+//! assembled ([`soap`]) and run on the emulated IBM 650 with the data deck of Table V's four
+//! cases (`programs/table_v.dck`); the punched cards are read back and compared three ways —
+//! with the native reference in 8-digit decimal, with the native reference in f64, and with
+//! the thesis's Table V.
+//!
+//! ```
+//! use harness::{Engine, Options, Format};
+//! let opts = Options { engine: Engine::NativeF64, ..Options::default() };
+//! let report = harness::run(&opts).unwrap();
+//! assert_eq!(report.runs.len(), 4);
+//! assert!(report.render(Format::Table).contains("Case A"));
+//! ```
+//!
+//! Modules: [`options`] (what to run), [`engine`] (native and emulated computation),
+//! [`emulator`] (build and run the 650 program), [`deck`] (card formats), [`decimal`] (the
+//! 8-digit stand-in arithmetic), [`agree`] (trajectory vs trajectory), [`report`] (rendering,
+//! the docs section), [`limits`] (the acceptance thresholds).
+
+pub mod agree;
+pub mod decimal;
+pub mod deck;
+pub mod emulator;
+pub mod engine;
+pub mod limits;
+pub mod options;
+pub mod report;
+
+use std::path::PathBuf;
+
+pub use agree::{agreement, Agreement, QuantityAgreement};
+pub use engine::{Computed, Inputs, SimTime};
+pub use options::{CaseSelection, Engine, Format, Options};
+pub use report::{Report, RunReport};
+
+/// Why a run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Parameters that do not describe a computable trajectory.
+    #[error("bad trajectory parameters: {0}")]
+    Params(#[from] reference::ParamsError),
+    /// The golden Table V could not be loaded.
+    #[error("golden Table V: {0}")]
+    Golden(#[from] reference::GoldenError),
+    /// `programs/trajectory.mac` did not compile.
+    #[error("programs/trajectory.mac does not compile:\n{0}")]
+    Compile(String),
+    /// The compiled program did not assemble.
+    #[error("the compiled trajectory program does not assemble:\n{0}")]
+    Assemble(String),
+    /// The emulated run failed (a stop other than the program's STOP, a runtime error).
+    #[error("emulator: {0}")]
+    Emulator(String),
+    /// A card could not be made or read.
+    #[error("cards: {0}")]
+    Deck(String),
+    /// The combination of options is not supported.
+    #[error("{0}")]
+    Unsupported(String),
+    /// Writing the --punch file failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The error.
+        source: std::io::Error,
+    },
+}
+
+/// The trajectories `opts` asks for.
+pub fn inputs(opts: &Options) -> Vec<Inputs> {
+    match opts.custom {
+        Some((n_i, tv, um_deg)) => vec![Inputs {
+            case: None,
+            n_i,
+            tv,
+            um_deg,
+        }],
+        None => opts.case.cases().into_iter().map(Inputs::of_case).collect(),
+    }
+}
+
+/// Run what `opts` asks: compute with the engine, compare with the other engines and Table V,
+/// write the punched deck if asked.
+pub fn run(opts: &Options) -> Result<Report, Error> {
+    let inputs = inputs(opts);
+    for i in &inputs {
+        i.params().validate()?;
+    }
+    let started = std::time::Instant::now();
+    let (computed, punched) = match opts.engine {
+        Engine::Emulator => {
+            let (c, d) = emulator::run(&inputs, opts.model)?;
+            (c, Some(d))
+        }
+        e => (engine::compute(e, &inputs, opts.model)?, None),
+    };
+    let wall = started.elapsed();
+    if let Some(path) = &opts.punch {
+        let deck = match punched {
+            Some(d) => d,
+            None => cards::Deck {
+                cards: computed
+                    .iter()
+                    .map(engine::cards_of)
+                    .collect::<Result<Vec<_>, _>>()?
+                    .concat(),
+            },
+        };
+        std::fs::write(path, deck.to_text()).map_err(|source| Error::Io {
+            path: path.clone(),
+            source,
+        })?;
+    }
+    report::build(opts, inputs, computed, wall)
+}

@@ -1,0 +1,192 @@
+//! The cards of the trajectory program: the data deck it reads and the cards it punches.
+//!
+//! Both use the runtime library's card format (`mac::runtime`): 8 words per card in columns
+//! 1–10, 11–20, …, 71–80, each a 653 floating word `mmmmmmmmcc` = ±0.mmmmmmmm × 10^(cc−50),
+//! minus as an 11-punch over the units column (the 8WORD wiring).
+//!
+//! **Data deck** (`programs/table_v.dck`): one card per trajectory, words n_i, Tv (s), Um
+//! (radians, as the program held it: 4 significant digits under the reconstructed model);
+//! a final card with n_i = 0 (a blank card) stops the program.
+//!
+//! **Punched deck**, per trajectory, in time order:
+//! - one *interval card* per integration interval: T, V, Y, X, γ (degrees, at the interval's
+//!   start), E, V_D, V_G — T > 0;
+//! - right after the card of the interval that ends the tilt phase (the star of Table V), a
+//!   *tilt-end card*: −1, T, U (rad), α (rad) at that T;
+//! - after the last interval, a *burnout card*: −2, T_b, V_b, Y_b, X_b, γ_b (degrees, at burnout
+//!   itself, not at the start of the last step), E_b, the number of interval cards.
+
+use biquinary::Word;
+use cards::{punch_card, read_card, Card, Deck, Wiring};
+
+use crate::Error;
+
+/// A 653 floating word for `x` (8-digit mantissa, rounded; zero is +0000000000).
+pub fn float_word(x: f64) -> Result<Word, Error> {
+    if !x.is_finite() {
+        return Err(Error::Deck(format!("{x} cannot be punched as a 653 floating word")));
+    }
+    if x == 0.0 {
+        return Ok(Word::from_magnitude(false, 0).expect("zero word"));
+    }
+    let s = format!("{:.7e}", x.abs());
+    let (mant, exp) = s.split_once('e').expect("exponent form");
+    let digits: String = mant.chars().filter(|c| c.is_ascii_digit()).collect();
+    let m: u64 = digits.parse().expect("mantissa digits");
+    let e: i64 = exp.parse::<i64>().expect("exponent") + 1; // 0.mmmmmmmm × 10^e
+    let c = e + 50;
+    if !(0..=99).contains(&c) {
+        return Err(Error::Deck(format!("{x} is outside the 653's range")));
+    }
+    Ok(Word::from_magnitude(x < 0.0, m * 100 + c as u64).expect("10-digit word"))
+}
+
+/// The value of a 653 floating word (unnormalised mantissas allowed; zero mantissa is 0).
+pub fn word_value(w: &Word) -> Result<f64, Error> {
+    let mag = w
+        .magnitude()
+        .map_err(|e| Error::Deck(format!("invalid digit in a punched word: {e}")))?;
+    let (m, c) = (mag / 100, (mag % 100) as i32);
+    let v = m as f64 * 10f64.powi(c - 58);
+    // exact decimal → nearest double: go through the decimal text
+    let v: f64 = format!("{m}e{}", c - 58).parse().unwrap_or(v);
+    Ok(if w.is_negative() { -v } else { v })
+}
+
+/// One card punched from up to 8 values (missing words +0).
+pub fn card_of(values: &[f64]) -> Result<Card, Error> {
+    let mut words = [Word::from_magnitude(false, 0).expect("zero"); 10];
+    for (k, &v) in values.iter().take(8).enumerate() {
+        words[k] = float_word(v)?;
+    }
+    punch_card(Wiring::EightWord, &words)
+        .card
+        .ok_or_else(|| Error::Deck("the 8WORD punch produced no card".into()))
+}
+
+/// The 8 values of a card read with the 8WORD rule.
+pub fn values_of(card: &Card) -> Result<[f64; 8], Error> {
+    let out = read_card(Wiring::EightWord, card);
+    let mut v = [0.0; 8];
+    for (k, w) in out.words.iter().take(8).enumerate() {
+        v[k] = word_value(w)?;
+    }
+    Ok(v)
+}
+
+/// The data deck for trajectories given as (n_i, Tv, Um in radians), with the stop card.
+pub fn data_deck(runs: &[(f64, f64, f64)]) -> Result<Deck, Error> {
+    let mut cards = Vec::new();
+    for &(ni, tv, um) in runs {
+        cards.push(card_of(&[ni, tv, um])?);
+    }
+    cards.push(Card::BLANK);
+    Ok(Deck { cards })
+}
+
+/// One decoded interval card.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IntervalCard {
+    /// T, V, Y, X, γ (deg), E, V_D, V_G.
+    pub values: [f64; 8],
+    /// A tilt-end card followed this card.
+    pub tilt_end: bool,
+}
+
+/// The cards of one trajectory, decoded.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct PunchedTrajectory {
+    /// The interval cards in order.
+    pub intervals: Vec<IntervalCard>,
+    /// The tilt-end card's (T, U, α), if one was punched.
+    pub tilt_end: Option<[f64; 3]>,
+    /// The burnout card's T, V, Y, X, γ_b, E, N.
+    pub burnout: [f64; 7],
+}
+
+/// Split a punched deck into trajectories (each ends with its burnout card).
+pub fn parse_punched(deck: &Deck) -> Result<Vec<PunchedTrajectory>, Error> {
+    let mut out = Vec::new();
+    let mut cur = PunchedTrajectory::default();
+    for (k, card) in deck.cards.iter().enumerate() {
+        let v = values_of(card)?;
+        let at = |msg: &str| Error::Deck(format!("punched card {}: {msg}", k + 1));
+        if v[0] > 0.0 {
+            cur.intervals.push(IntervalCard {
+                values: v,
+                tilt_end: false,
+            });
+        } else if v[0] == -1.0 {
+            let last = cur
+                .intervals
+                .last_mut()
+                .ok_or_else(|| at("tilt-end card before any interval card"))?;
+            last.tilt_end = true;
+            cur.tilt_end = Some([v[1], v[2], v[3]]);
+        } else if v[0] == -2.0 {
+            cur.burnout.copy_from_slice(&v[1..8]);
+            if cur.burnout[6] as usize != cur.intervals.len() {
+                return Err(at(&format!(
+                    "burnout card counts {} intervals, {} were punched",
+                    cur.burnout[6],
+                    cur.intervals.len()
+                )));
+            }
+            out.push(std::mem::take(&mut cur));
+        } else {
+            return Err(at(&format!("unknown card code {}", v[0])));
+        }
+    }
+    if !cur.intervals.is_empty() {
+        return Err(Error::Deck(
+            "the punched deck ends without a burnout card".into(),
+        ));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn float_words_round_trip() {
+        for x in [3.0, 1.0, 0.3491, 265.78352, -12.5, 1.27e-5, 187094520.0, 0.0] {
+            let w = float_word(x).unwrap();
+            assert_eq!(word_value(&w).unwrap(), x, "{x}");
+        }
+        assert_eq!(float_word(3.0).unwrap().magnitude().unwrap(), 3000000051);
+        assert_eq!(float_word(0.3491).unwrap().magnitude().unwrap(), 3491000050);
+        assert_eq!(word_value(&float_word(1.0 / 3.0).unwrap()).unwrap(), 0.33333333);
+        assert!(float_word(f64::NAN).is_err());
+        assert!(float_word(1e60).is_err());
+    }
+
+    #[test]
+    fn cards_round_trip_through_text() {
+        let c = card_of(&[3.0, -1.0, 0.3491]).unwrap();
+        let text = c.to_text();
+        assert!(text.starts_with("3000000051100000005"), "{text}");
+        let back = values_of(&Card::from_text(&text)).unwrap();
+        assert_eq!(back, [3.0, -1.0, 0.3491, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn punched_deck_structure() {
+        let cards = vec![
+            card_of(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]).unwrap(),
+            card_of(&[-1.0, 1.0, 0.1, 0.0]).unwrap(),
+            card_of(&[2.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]).unwrap(),
+            card_of(&[-2.0, 2.0, 2.0, 3.0, 4.0, 5.5, 6.0, 2.0]).unwrap(),
+        ];
+        let t = parse_punched(&Deck { cards: cards.clone() }).unwrap();
+        assert_eq!(t.len(), 1);
+        assert!(t[0].intervals[0].tilt_end);
+        assert!(!t[0].intervals[1].tilt_end);
+        assert_eq!(t[0].burnout[4], 5.5);
+        let bad = parse_punched(&Deck {
+            cards: cards[..3].to_vec(),
+        });
+        assert!(bad.is_err());
+    }
+}

@@ -1,0 +1,114 @@
+//! The emulator engine: `programs/trajectory.mac` compiled by `mac`, assembled by `soap`, loaded
+//! with the runtime library and run on the emulated 650 with the data deck; the punched cards
+//! are read back into rows.
+
+use cards::Deck;
+use reference::Model;
+
+use crate::deck;
+use crate::engine::{rows_of, Computed, Inputs, TRAJECTORY_MAC, TRAJECTORY_MAC_NAME};
+use crate::Error;
+
+/// The program, compiled and assembled.
+#[derive(Clone, Debug)]
+pub struct Build {
+    /// The compiler's output (SOAP source, listing).
+    pub compiled: mac::Compiled,
+    /// The assembler's 1-word load deck, one card image per line.
+    pub load_deck: String,
+}
+
+/// Compile and assemble `programs/trajectory.mac`.
+pub fn build() -> Result<Build, Error> {
+    let compiled = mac::compile(TRAJECTORY_MAC, TRAJECTORY_MAC_NAME).map_err(|d| {
+        Error::Compile(
+            d.iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join("\n"),
+        )
+    })?;
+    let opts = soap::Options {
+        file_name: format!("{TRAJECTORY_MAC_NAME} (SOAP)"),
+        ..Default::default()
+    };
+    let asm = soap::assemble(&compiled.soap, &opts);
+    if asm.has_errors() {
+        let mut msg: Vec<String> = asm
+            .diagnostics
+            .iter()
+            .filter(|d| d.severity == soap::Severity::Error)
+            .map(|d| d.to_string())
+            .collect();
+        if let Some(h) = &asm.halt {
+            msg.push(format!("SOAP II halted: {h:?}"));
+        }
+        return Err(Error::Assemble(msg.join("\n")));
+    }
+    Ok(Build {
+        load_deck: asm.deck_text(),
+        compiled,
+    })
+}
+
+/// The data deck for `inputs` under `model`.
+pub fn data_deck(inputs: &[Inputs], model: Model) -> Result<Deck, Error> {
+    let words: Vec<(f64, f64, f64)> = inputs.iter().map(|i| i.card_words(model)).collect();
+    deck::data_deck(&words)
+}
+
+/// Run `inputs` on the emulator; returns the trajectories and the punched deck.
+pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Error> {
+    if model != Model::Reconstructed {
+        return Err(Error::Unsupported(format!(
+            "the 650 program implements the reconstructed model only (asked: {model}); \
+             use --engine native or native-f64 for the as-printed model"
+        )));
+    }
+    let build = build()?;
+    let data = data_deck(inputs, model)?;
+    let (punched, sims) = execute(&build, &data, inputs.len())?;
+    let trajs = deck::parse_punched(&punched)?;
+    if trajs.len() != inputs.len() {
+        return Err(Error::Deck(format!(
+            "{} trajectories asked, {} punched",
+            inputs.len(),
+            trajs.len()
+        )));
+    }
+    let out = trajs
+        .iter()
+        .zip(inputs)
+        .enumerate()
+        .map(|(k, (p, i))| Computed {
+            trajectory: rows_of(p, i.tv),
+            gamma_burnout: Some(p.burnout[4]),
+            sim: sims.get(k).copied(),
+        })
+        .collect();
+    Ok((out, punched))
+}
+
+/// Load the library and the program, read `data`, run to the program's STOP; the punched deck
+/// and the time per trajectory.
+fn execute(
+    _build: &Build,
+    _data: &Deck,
+    _n: usize,
+) -> Result<(Deck, Vec<crate::engine::SimTime>), Error> {
+    Err(Error::Unsupported(
+        "the emulator engine needs the runtime library (crates/runtime, programs/lib/), \
+         which is not available yet; use --engine native or native-f64"
+            .into(),
+    ))
+}
+
+/// The data deck of Table V's four cases under the reconstructed model, as committed in
+/// `programs/table_v.dck` (a test checks that the file is this text).
+pub fn table_v_deck_text() -> Result<String, Error> {
+    let inputs: Vec<Inputs> = reference::Case::ALL
+        .iter()
+        .map(|&c| Inputs::of_case(c))
+        .collect();
+    Ok(data_deck(&inputs, Model::Reconstructed)?.to_text())
+}

@@ -1,0 +1,179 @@
+//! The three engines: the native reference (f64 and 8-digit decimal) and the emulated 650
+//! running `programs/trajectory.mac`.
+
+use std::time::Duration;
+
+use reference::{Case, Model, Params, Phase, Row, Trajectory, F64};
+use serde::Serialize;
+
+use crate::decimal::Dec8;
+use crate::deck::{self, PunchedTrajectory};
+use crate::{Engine, Error};
+
+/// The trajectory program's source, as committed.
+pub const TRAJECTORY_MAC: &str = include_str!("../../../programs/trajectory.mac");
+/// Its file name in messages.
+pub const TRAJECTORY_MAC_NAME: &str = "programs/trajectory.mac";
+/// The committed Table V data deck.
+pub const TABLE_V_DCK: &str = include_str!("../../../programs/table_v.dck");
+
+/// One trajectory to compute: a Table V case or custom inputs.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Inputs {
+    /// The Table V case, if it is one.
+    #[serde(serialize_with = "ser_case")]
+    pub case: Option<Case>,
+    /// Initial thrust-to-weight ratio.
+    pub n_i: f64,
+    /// Vertical flight time, s.
+    pub tv: f64,
+    /// Maximum tilt angle, degrees.
+    pub um_deg: f64,
+}
+
+fn ser_case<S: serde::Serializer>(c: &Option<Case>, s: S) -> Result<S::Ok, S::Error> {
+    match c {
+        Some(c) => s.serialize_str(&c.to_string()),
+        None => s.serialize_none(),
+    }
+}
+
+impl Inputs {
+    /// The inputs of a Table V case.
+    pub fn of_case(case: Case) -> Inputs {
+        let (n_i, tv, um_deg) = case.inputs();
+        Inputs {
+            case: Some(case),
+            n_i,
+            tv,
+            um_deg,
+        }
+    }
+
+    /// The reference parameters.
+    pub fn params(&self) -> Params {
+        Params::new(self.n_i, self.tv, self.um_deg)
+    }
+
+    /// The data card's words (n_i, Tv, Um in radians as the model holds it).
+    pub fn card_words(&self, model: Model) -> (f64, f64, f64) {
+        let (_, um) = self.params().tilt_radians(model);
+        (self.n_i, self.tv, crate::decimal::round8(um))
+    }
+}
+
+/// What the emulated 650 spent on one trajectory.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SimTime {
+    /// Instructions executed.
+    pub instructions: u64,
+    /// Word times (96 µs each).
+    pub word_times: u64,
+}
+
+impl SimTime {
+    /// Simulated 650 time.
+    pub fn duration(&self) -> Duration {
+        Duration::from_micros(self.word_times * 96)
+    }
+}
+
+/// A computed trajectory with what the engine reports beside the rows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Computed {
+    /// One row per interval.
+    pub trajectory: Trajectory,
+    /// γ at burnout itself (the burnout card), degrees, if the engine punches it.
+    pub gamma_burnout: Option<f64>,
+    /// Simulated 650 time (emulator only).
+    pub sim: Option<SimTime>,
+}
+
+/// Compute `inputs` natively (f64 or 8-digit decimal).
+pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, Error> {
+    let p = inputs.params();
+    let trajectory = if decimal {
+        reference::try_run::<Dec8>(&p, model)?
+    } else {
+        reference::try_run::<F64>(&p, model)?
+    };
+    Ok(Computed {
+        trajectory,
+        gamma_burnout: None,
+        sim: None,
+    })
+}
+
+/// Compute `inputs` with `engine`.
+pub fn compute(engine: Engine, inputs: &[Inputs], model: Model) -> Result<Vec<Computed>, Error> {
+    match engine {
+        Engine::Native => inputs.iter().map(|i| native(i, model, true)).collect(),
+        Engine::NativeF64 => inputs.iter().map(|i| native(i, model, false)).collect(),
+        Engine::Emulator => crate::emulator::run(inputs, model).map(|(c, _)| c),
+    }
+}
+
+/// The rows of a punched trajectory, as reference rows (phase inferred from Tv and the star).
+pub fn rows_of(p: &PunchedTrajectory, tv: f64) -> Trajectory {
+    let n = p.intervals.len();
+    let mut after_star = false;
+    let rows = p
+        .intervals
+        .iter()
+        .enumerate()
+        .map(|(k, c)| {
+            let [t, v, y, x, gamma_deg, e, v_d, v_g] = c.values;
+            let phase = if after_star {
+                Phase::GravityTurn
+            } else if t <= tv + 1e-9 {
+                Phase::Vertical
+            } else {
+                Phase::Tilt
+            };
+            after_star |= c.tilt_end;
+            Row {
+                t,
+                v,
+                y,
+                x,
+                gamma_deg,
+                e,
+                v_d,
+                v_g,
+                tilt_end: c.tilt_end,
+                burnout: k + 1 == n,
+                phase,
+            }
+        })
+        .collect();
+    Trajectory { rows }
+}
+
+/// The cards a trajectory punches (interval cards, tilt-end card, burnout card), for `--punch`
+/// with a native engine: what the 650 program punches, from the native values.
+pub fn cards_of(c: &Computed) -> Result<Vec<cards::Card>, Error> {
+    let mut out = Vec::new();
+    let rows = &c.trajectory.rows;
+    for r in rows {
+        out.push(deck::card_of(&[
+            r.t, r.v, r.y, r.x, r.gamma_deg, r.e, r.v_d, r.v_g,
+        ])?);
+        if r.tilt_end {
+            out.push(deck::card_of(&[-1.0, r.t])?);
+        }
+    }
+    if let Some(b) = rows.last() {
+        let g = c.gamma_burnout.unwrap_or(b.gamma_deg);
+        out.push(deck::card_of(&[
+            -2.0,
+            b.t,
+            b.v,
+            b.y,
+            b.x,
+            g,
+            b.e,
+            rows.len() as f64,
+        ])?);
+    }
+    Ok(out)
+}

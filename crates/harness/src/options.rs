@@ -1,0 +1,173 @@
+//! What to run: the case selection, the engine, the model variant and the output format.
+
+use std::fmt;
+use std::path::PathBuf;
+use std::str::FromStr;
+
+use reference::{Case, Model};
+
+/// Which Table V cases to run (ignored when a custom trajectory is given).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CaseSelection {
+    /// Cases A, B, C and D.
+    #[default]
+    All,
+    /// One case.
+    One(Case),
+}
+
+impl CaseSelection {
+    /// The selected cases in table order.
+    pub fn cases(self) -> Vec<Case> {
+        match self {
+            CaseSelection::All => Case::ALL.to_vec(),
+            CaseSelection::One(c) => vec![c],
+        }
+    }
+}
+
+impl FromStr for CaseSelection {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        if s.eq_ignore_ascii_case("all") {
+            return Ok(CaseSelection::All);
+        }
+        s.parse::<Case>()
+            .map(CaseSelection::One)
+            .map_err(|_| format!("unknown case {s:?} (expected A, B, C, D or all)"))
+    }
+}
+
+impl fmt::Display for CaseSelection {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CaseSelection::All => f.write_str("all"),
+            CaseSelection::One(c) => write!(f, "{c}"),
+        }
+    }
+}
+
+/// Which computation produces the trajectory under test.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum Engine {
+    /// `programs/trajectory.mac` compiled, assembled and run on the emulated 650.
+    #[default]
+    Emulator,
+    /// The native reference in 8-digit decimal arithmetic.
+    Native,
+    /// The native reference in host double precision.
+    NativeF64,
+}
+
+impl Engine {
+    /// The name used on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Engine::Emulator => "emulator",
+            Engine::Native => "native",
+            Engine::NativeF64 => "native-f64",
+        }
+    }
+
+    /// What the name means, for report headings.
+    pub fn description(self) -> &'static str {
+        match self {
+            Engine::Emulator => "trajectory.mac on the emulated IBM 650",
+            Engine::Native => "native reference, 8-digit decimal",
+            Engine::NativeF64 => "native reference, f64",
+        }
+    }
+}
+
+impl fmt::Display for Engine {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Engine {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "emulator" => Ok(Engine::Emulator),
+            "native" | "native-decimal" => Ok(Engine::Native),
+            "native-f64" => Ok(Engine::NativeF64),
+            _ => Err(format!(
+                "unknown engine {s:?} (expected emulator, native or native-f64)"
+            )),
+        }
+    }
+}
+
+/// How [`crate::Report::render`] writes the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Format {
+    /// A Table V-like text report with the comparisons.
+    #[default]
+    Table,
+    /// One CSV row per interval (`case,n_i,tv,um,t,v,y,x,gamma,e,v_d,v_g,tilt_end`).
+    Csv,
+    /// The whole report as JSON.
+    Json,
+}
+
+impl FromStr for Format {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "table" => Ok(Format::Table),
+            "csv" => Ok(Format::Csv),
+            "json" => Ok(Format::Json),
+            _ => Err(format!(
+                "unknown format {s:?} (expected table, csv or json)"
+            )),
+        }
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Format::Table => "table",
+            Format::Csv => "csv",
+            Format::Json => "json",
+        })
+    }
+}
+
+/// Everything `ibm650 trajectory` can be asked.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Options {
+    /// Table V cases to run (when `custom` is `None`).
+    pub case: CaseSelection,
+    /// A custom trajectory (n_i, Tv in s, Um in degrees) instead of the Table V cases.
+    pub custom: Option<(f64, f64, f64)>,
+    /// The engine under test.
+    pub engine: Engine,
+    /// The model variant.
+    pub model: Model,
+    /// The output format.
+    pub format: Format,
+    /// Keep the punched card deck (emulator) or the equivalent cards (native) in this file.
+    pub punch: Option<PathBuf>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_parse() {
+        assert_eq!("all".parse::<CaseSelection>(), Ok(CaseSelection::All));
+        assert_eq!("c".parse::<CaseSelection>(), Ok(CaseSelection::One(Case::C)));
+        assert!("E".parse::<CaseSelection>().is_err());
+        for e in [Engine::Emulator, Engine::Native, Engine::NativeF64] {
+            assert_eq!(e.name().parse::<Engine>(), Ok(e));
+        }
+        for f in [Format::Table, Format::Csv, Format::Json] {
+            assert_eq!(f.to_string().parse::<Format>(), Ok(f));
+        }
+        assert!("xml".parse::<Format>().is_err());
+        assert_eq!(CaseSelection::All.cases().len(), 4);
+    }
+}

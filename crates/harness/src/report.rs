@@ -1,0 +1,452 @@
+//! The report of a run: per trajectory the computed rows, the comparison with Table V and the
+//! agreement with the other engines; rendered as a Table V-like text report, CSV or JSON, and
+//! the comparison section of `docs/reproduction.md`.
+
+use std::fmt::Write as _;
+use std::time::Duration;
+
+use reference::compare::median;
+use reference::{compare_case, load_table_v, CaseComparison, Model, Quantity};
+use serde_json::{json, Value};
+
+use crate::agree::{agreement, digits, Agreement};
+use crate::engine::{native, Computed, Inputs};
+use crate::limits::*;
+use crate::{Engine, Error, Format, Options};
+
+/// One trajectory of a report.
+#[derive(Clone, Debug)]
+pub struct RunReport {
+    /// What was computed.
+    pub inputs: Inputs,
+    /// The engine's result.
+    pub computed: Computed,
+    /// The comparison with Table V (Table V cases only).
+    pub vs_table_v: Option<CaseComparison>,
+    /// Agreement with the other engines.
+    pub agreements: Vec<Agreement>,
+}
+
+/// A whole run.
+#[derive(Clone, Debug)]
+pub struct Report {
+    /// The engine under test.
+    pub engine: Engine,
+    /// The model variant.
+    pub model: Model,
+    /// One entry per trajectory.
+    pub runs: Vec<RunReport>,
+    /// Host time the engine took for all trajectories.
+    pub wall: Duration,
+}
+
+/// Assemble the report: Table V comparisons and the other engines' agreement.
+pub fn build(
+    opts: &Options,
+    inputs: Vec<Inputs>,
+    computed: Vec<Computed>,
+    wall: Duration,
+) -> Result<Report, Error> {
+    let golden = if inputs.iter().any(|i| i.case.is_some()) {
+        load_table_v()?
+    } else {
+        Vec::new()
+    };
+    let mut runs = Vec::new();
+    for (i, c) in inputs.into_iter().zip(computed) {
+        let mut agreements = Vec::new();
+        for (other, decimal) in [(Engine::Native, true), (Engine::NativeF64, false)] {
+            if other != opts.engine {
+                let o = native(&i, opts.model, decimal)?;
+                agreements.push(agreement(&c.trajectory, &o.trajectory, other.name()));
+            }
+        }
+        let vs_table_v = i.case.map(|case| compare_case(case, &golden, &c.trajectory));
+        runs.push(RunReport {
+            inputs: i,
+            computed: c,
+            vs_table_v,
+            agreements,
+        });
+    }
+    Ok(Report {
+        engine: opts.engine,
+        model: opts.model,
+        runs,
+        wall,
+    })
+}
+
+/// 8 significant digits, plain decimal (as the 650 punched them).
+pub fn fmt8(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    let e = x.abs().log10().floor() as i32;
+    let decimals = (7 - e).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
+fn fmt_rel(x: f64) -> String {
+    if x.is_infinite() {
+        "missing".into()
+    } else {
+        format!("{x:.1e}")
+    }
+}
+
+fn unit(q: Quantity) -> &'static str {
+    match q {
+        Quantity::V | Quantity::VD => "ft/s",
+        Quantity::Y => "ft",
+        Quantity::Gamma => "deg",
+        Quantity::E => "ft-lb/slug",
+    }
+}
+
+impl RunReport {
+    /// "Case A" or "custom".
+    pub fn title(&self) -> String {
+        match self.inputs.case {
+            Some(c) => format!("Case {c}"),
+            None => "Custom trajectory".into(),
+        }
+    }
+
+    /// The agreement with `engine`, if computed.
+    pub fn agreement_with(&self, engine: Engine) -> Option<&Agreement> {
+        self.agreements.iter().find(|a| a.with == engine.name())
+    }
+}
+
+impl Report {
+    /// Render in `format`.
+    pub fn render(&self, format: Format) -> String {
+        match format {
+            Format::Table => self.table(),
+            Format::Csv => self.csv(),
+            Format::Json => serde_json::to_string_pretty(&self.json()).unwrap_or_default() + "\n",
+        }
+    }
+
+    /// One CSV row per interval.
+    pub fn csv(&self) -> String {
+        let mut s = String::from("case,n_i,tv,um,t,v,y,x,gamma,e,v_d,v_g,tilt_end\n");
+        for r in &self.runs {
+            let case = r.inputs.case.map(|c| c.to_string()).unwrap_or_default();
+            for row in &r.computed.trajectory.rows {
+                let _ = writeln!(
+                    s,
+                    "{case},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    r.inputs.n_i,
+                    r.inputs.tv,
+                    r.inputs.um_deg,
+                    row.t,
+                    row.v,
+                    row.y,
+                    row.x,
+                    row.gamma_deg,
+                    row.e,
+                    row.v_d,
+                    row.v_g,
+                    u8::from(row.tilt_end)
+                );
+            }
+        }
+        s
+    }
+
+    /// The report as a JSON value.
+    pub fn json(&self) -> Value {
+        let runs: Vec<Value> = self.runs.iter().map(run_json).collect();
+        json!({
+            "engine": self.engine.name(),
+            "model": self.model.name(),
+            "runs": runs,
+        })
+    }
+
+    /// The Table V-like text report.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "Jayne & Wilkinson (1961), Table V reproduced\nengine: {} ({}), model: {}\n",
+            self.engine,
+            self.engine.description(),
+            self.model
+        );
+        for r in &self.runs {
+            run_table(&mut s, r, self.engine);
+        }
+        if self.runs.len() > 1 {
+            self.overall(&mut s);
+        }
+        s
+    }
+
+    fn overall(&self, s: &mut String) {
+        let _ = writeln!(s, "Overall");
+        let cmps: Vec<&CaseComparison> =
+            self.runs.iter().filter_map(|r| r.vs_table_v.as_ref()).collect();
+        if !cmps.is_empty() {
+            let ok = cmps.iter().all(|c| meets_table_v(c));
+            let _ = writeln!(
+                s,
+                "  vs Table V: every case and quantity within median {TABLE_V_MEDIAN:.0e} / max {TABLE_V_MAX:.0e}: {}",
+                if ok { "yes" } else { "NO" }
+            );
+        }
+        let sims: Vec<f64> = self
+            .runs
+            .iter()
+            .filter_map(|r| r.computed.sim.map(|t| t.duration().as_secs_f64()))
+            .collect();
+        if !sims.is_empty() {
+            let _ = writeln!(
+                s,
+                "  simulated 650 time: {:.1} min per trajectory on average (thesis: about {:.0} min)",
+                sims.iter().sum::<f64>() / sims.len() as f64 / 60.0,
+                THESIS_SECONDS_PER_TRAJECTORY / 60.0
+            );
+        }
+        let _ = writeln!(s, "  host time for the engine: {:.1} ms", self.wall.as_secs_f64() * 1e3);
+    }
+}
+
+/// Whether a case meets the Table V thresholds (stars included).
+pub fn meets_table_v(c: &CaseComparison) -> bool {
+    c.star_golden == c.star_model
+        && c.quantities.iter().all(|q| {
+            q.median.is_none_or(|m| m <= TABLE_V_MEDIAN) && q.max.is_none_or(|m| m <= TABLE_V_MAX)
+        })
+}
+
+fn star(t: Option<f64>) -> String {
+    t.map_or("none".into(), |t| format!("{t}*"))
+}
+
+fn run_table(s: &mut String, r: &RunReport, engine: Engine) {
+    let i = &r.inputs;
+    let rows = &r.computed.trajectory.rows;
+    let _ = writeln!(
+        s,
+        "{}  n_i = {}  Tv = {} s  Um = {} deg  ({} intervals, tilt ends at T = {})",
+        r.title(),
+        i.n_i,
+        i.tv,
+        i.um_deg,
+        rows.len(),
+        star(r.computed.trajectory.tilt_end_t()),
+    );
+    match &r.vs_table_v {
+        Some(c) => table_v_rows(s, c, engine),
+        None => plain_rows(s, r),
+    }
+    for a in &r.agreements {
+        let _ = writeln!(
+            s,
+            "  vs {:<10}: max rel. diff {} ({:.1} digits){}{}",
+            a.with,
+            fmt_rel(a.max_rel()),
+            a.min_digits(),
+            if a.same_times { "" } else { ", DIFFERENT interval times" },
+            if a.same_star { "" } else { ", DIFFERENT tilt end" },
+        );
+    }
+    if let Some(t) = r.computed.sim {
+        let _ = writeln!(
+            s,
+            "  simulated 650 time: {:.1} min ({} instructions; thesis: about {:.0} min)",
+            t.duration().as_secs_f64() / 60.0,
+            t.instructions,
+            THESIS_SECONDS_PER_TRAJECTORY / 60.0
+        );
+    }
+    s.push('\n');
+}
+
+fn plain_rows(s: &mut String, r: &RunReport) {
+    let _ = writeln!(
+        s,
+        "  {:>7} {:>13} {:>13} {:>13} {:>11} {:>14} {:>12} {:>12}",
+        "T", "V", "Y", "X", "gamma", "E", "V_D", "V_G"
+    );
+    for row in &r.computed.trajectory.rows {
+        let _ = writeln!(
+            s,
+            "  {:>6}{} {:>13} {:>13} {:>13} {:>11} {:>14} {:>12} {:>12}",
+            row.t,
+            if row.tilt_end { '*' } else { ' ' },
+            fmt8(row.v),
+            fmt8(row.y),
+            fmt8(row.x),
+            fmt8(row.gamma_deg),
+            fmt8(row.e),
+            fmt8(row.v_d),
+            fmt8(row.v_g)
+        );
+    }
+}
+
+fn table_v_rows(s: &mut String, c: &CaseComparison, engine: Engine) {
+    let _ = writeln!(
+        s,
+        "  {:>5}  {:<6} {:>14} {:>16} {:>9}  flag",
+        "T", "", "Table V", engine.name(), "rel.diff"
+    );
+    let mut ts: Vec<f64> = c
+        .quantities
+        .iter()
+        .flat_map(|q| q.points.iter().chain(&q.flagged).map(|p| p.t))
+        .collect();
+    ts.sort_by(f64::total_cmp);
+    ts.dedup();
+    for t in ts {
+        let mut first = true;
+        for q in &c.quantities {
+            let Some(p) = q.points.iter().chain(&q.flagged).find(|p| p.t == t) else {
+                continue;
+            };
+            let tcol = if first {
+                let st = if c.star_golden == Some(t) { "*" } else { " " };
+                format!("{t:>4}{st}")
+            } else {
+                String::new()
+            };
+            first = false;
+            let _ = writeln!(
+                s,
+                "  {:>5}  {:<6} {:>14} {:>16} {:>9}  {}",
+                tcol,
+                q.quantity.name(),
+                fmt8(p.golden),
+                if p.model.is_nan() { "-".into() } else { fmt8(p.model) },
+                fmt_rel(p.rel_err),
+                p.flag.map(|f| f.name()).unwrap_or("")
+            );
+        }
+    }
+    let _ = writeln!(s, "  vs Table V (unflagged values):");
+    for q in &c.quantities {
+        let _ = writeln!(
+            s,
+            "    {:<6} {:<11} n = {:>2}  median {:>8}  max {:>8}",
+            q.quantity.name(),
+            format!("({})", unit(q.quantity)),
+            q.points.len(),
+            q.median.map_or("-".into(), fmt_rel),
+            q.max.map_or("-".into(), fmt_rel),
+        );
+    }
+    let _ = writeln!(
+        s,
+        "    tilt end: Table V {}, {} {}",
+        star(c.star_golden),
+        engine.name(),
+        star(c.star_model)
+    );
+}
+
+fn run_json(r: &RunReport) -> Value {
+    let rows: Vec<Value> = r
+        .computed
+        .trajectory
+        .rows
+        .iter()
+        .map(|row| {
+            json!({"t": row.t, "v": row.v, "y": row.y, "x": row.x, "gamma": row.gamma_deg,
+                   "e": row.e, "v_d": row.v_d, "v_g": row.v_g, "tilt_end": row.tilt_end})
+        })
+        .collect();
+    let table_v = r.vs_table_v.as_ref().map(|c| {
+        let qs: Vec<Value> = c
+            .quantities
+            .iter()
+            .map(|q| {
+                let pts: Vec<Value> = q
+                    .points
+                    .iter()
+                    .chain(&q.flagged)
+                    .map(|p| {
+                        json!({"t": p.t, "table_v": p.golden,
+                               "value": if p.model.is_nan() { Value::Null } else { json!(p.model) },
+                               "rel_diff": if p.rel_err.is_finite() { json!(p.rel_err) } else { Value::Null },
+                               "flag": p.flag.map(|f| f.name())})
+                    })
+                    .collect();
+                json!({"quantity": q.quantity.name(), "n": q.points.len(),
+                       "median": q.median, "max": q.max, "points": pts})
+            })
+            .collect();
+        json!({"star_table_v": c.star_golden, "star": c.star_model, "quantities": qs})
+    });
+    json!({
+        "inputs": r.inputs,
+        "rows": rows,
+        "gamma_burnout": r.computed.gamma_burnout,
+        "sim": r.computed.sim.map(|t| json!({"instructions": t.instructions,
+            "word_times": t.word_times, "seconds": t.duration().as_secs_f64()})),
+        "vs_table_v": table_v,
+        "agreements": r.agreements,
+    })
+}
+
+/// Per case and quantity, median and max relative error vs Table V, as a Markdown table.
+pub fn table_v_markdown(runs: &[RunReport]) -> String {
+    let mut s = String::from("| case | quantity | n | median | max | max at T |\n|---|---|---|---|---|---|\n");
+    for r in runs {
+        let Some(c) = &r.vs_table_v else { continue };
+        for q in &c.quantities {
+            let worst = q.points.iter().max_by(|a, b| a.rel_err.total_cmp(&b.rel_err));
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {} | {} |",
+                c.case,
+                q.quantity,
+                q.points.len(),
+                q.median.map_or("-".into(), fmt_rel),
+                q.max.map_or("-".into(), fmt_rel),
+                worst.map_or("-".into(), |p| p.t.to_string())
+            );
+        }
+    }
+    s.push_str("\nTilt-end rows (Table V / computed): ");
+    let stars: Vec<String> = runs
+        .iter()
+        .filter_map(|r| r.vs_table_v.as_ref())
+        .map(|c| format!("{} {} / {}", c.case, star(c.star_golden), star(c.star_model)))
+        .collect();
+    s.push_str(&stars.join(", "));
+    s.push('\n');
+    s
+}
+
+/// Per case, agreement of the runs with engine `with` as a Markdown table (max and median
+/// relative difference per punched quantity, and the digits reached).
+pub fn agreement_markdown(runs: &[RunReport], with: Engine) -> String {
+    let mut s = String::from("| case | quantity | max rel. diff | at T | median | digits | identical |\n|---|---|---|---|---|---|---|\n");
+    for r in runs {
+        let Some(a) = r.agreement_with(with) else { continue };
+        let case = r.inputs.case.map(|c| c.to_string()).unwrap_or("-".into());
+        for q in &a.quantities {
+            let _ = writeln!(
+                s,
+                "| {case} | {} | {} | {} | {} | {:.1} | {}/{} |",
+                q.quantity,
+                fmt_rel(q.max_rel),
+                q.max_at_t,
+                fmt_rel(q.median_rel),
+                digits(q.max_rel),
+                q.identical,
+                a.rows
+            );
+        }
+    }
+    s
+}
+
+/// The median over runs of a per-run number (for summaries).
+pub fn median_of(xs: &[f64]) -> f64 {
+    median(xs).unwrap_or(f64::NAN)
+}
