@@ -29,6 +29,7 @@ pub mod timing;
 
 pub use cards::{Card, Wiring};
 pub use console::Console;
+pub use isa::IndexReg;
 pub use stop::{Stop, StopKind};
 
 use accumulator::Accumulator;
@@ -284,13 +285,13 @@ impl Machine {
     pub fn set_overflow(&mut self, ov: bool) {
         self.overflow = ov;
     }
-    /// Index register A, B or C (0, 1, 2) as a signed value −9999…+9999.
-    pub fn index_register(&self, which: usize) -> i16 {
-        self.index.get(which)
+    /// Index register A, B or C as a signed value −9999…+9999.
+    pub fn index_register(&self, reg: IndexReg) -> i16 {
+        self.index.get(reg.index())
     }
     /// Set an index register (the value is reduced into −9999…+9999).
-    pub fn set_index_register(&mut self, which: usize, v: i32) {
-        self.index.set(which, v);
+    pub fn set_index_register(&mut self, reg: IndexReg, v: i32) {
+        self.index.set(reg.index(), v);
     }
     /// IAS timing ring (0–59).
     pub fn ias_ring(&self) -> u8 {

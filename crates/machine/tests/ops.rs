@@ -4,7 +4,9 @@
 
 use biquinary::Word;
 use cards::{Card, Wiring};
-use machine::{Config, DrumSize, Machine, RunReport, StopKind};
+use machine::{Config, DrumSize, IndexReg, Machine, RunReport, StopKind};
+
+const REGS: [IndexReg; 3] = [IndexReg::A, IndexReg::B, IndexReg::C];
 
 fn w(s: &str) -> Word {
     s.parse().unwrap()
@@ -317,14 +319,19 @@ fn branches() {
         (41, 3, false),
     ] {
         assert_eq!(
-            taken(full(), ins(op, 50, 2), &|m| m.set_index_register(0, v)),
+            taken(full(), ins(op, 50, 2), &|m| m
+                .set_index_register(REGS[0], v)),
             expect
         );
     }
-    assert!(taken(full(), ins(42, 50, 2), &|m| m.set_index_register(1, 1)));
-    assert!(taken(full(), ins(43, 50, 2), &|m| m.set_index_register(1, -1)));
-    assert!(taken(full(), ins(48, 50, 2), &|m| m.set_index_register(2, 1)));
-    assert!(taken(full(), ins(49, 50, 2), &|m| m.set_index_register(2, -1)));
+    assert!(taken(full(), ins(42, 50, 2), &|m| m
+        .set_index_register(REGS[1], 1)));
+    assert!(taken(full(), ins(43, 50, 2), &|m| m
+        .set_index_register(REGS[1], -1)));
+    assert!(taken(full(), ins(48, 50, 2), &|m| m
+        .set_index_register(REGS[2], 1)));
+    assert!(taken(full(), ins(49, 50, 2), &|m| m
+        .set_index_register(REGS[2], -1)));
     // BD with another digit: execution error, AR = DA
     let (_, r) = one(basic(), ins(91, 50, 2), |m| {
         m.set_distributor(w("5"));
@@ -341,11 +348,11 @@ fn index_registers() {
     let (m, _) = one(full(), ins(88, 100, 2), |m| {
         m.write(100, w("777"));
     });
-    assert_eq!(m.index_register(2), 100);
+    assert_eq!(m.index_register(REGS[2]), 100);
     let (m, _) = one(full(), ins(83, 9003, 2), |m| {
         m.write(9003, w("-1234567890"));
     });
-    assert_eq!(m.index_register(1), 7890);
+    assert_eq!(m.index_register(REGS[1]), 7890);
     assert_eq!(m.read(8006), Some(w("7890")));
     // AXA / SXA / AXB / SXB / AXC / SXC
     for (op, which, start, expect) in [
@@ -357,9 +364,9 @@ fn index_registers() {
         (59, 2, -9998, -1),
     ] {
         let (m, _) = one(full(), ins(op, 3, 2), |m| {
-            m.set_index_register(which, start)
+            m.set_index_register(REGS[which], start)
         });
-        assert_eq!(m.index_register(which), expect, "op {op}");
+        assert_eq!(m.index_register(REGS[which]), expect, "op {op}");
     }
     // RAA / RSA / RAB
     let (m, _) = one(full(), ins(81, 5, 2), |_| {});
@@ -367,17 +374,17 @@ fn index_registers() {
     let (m, _) = one(full(), ins(82, 8002, 2), |m| {
         m.set_lower(w("1234567890"));
     });
-    assert_eq!(m.index_register(1), 7890);
+    assert_eq!(m.index_register(REGS[1]), 7890);
     assert_eq!(m.distributor(), w("1234567890"));
     let (m, _) = one(full(), ins(80, 1999, 2), |_| {});
-    assert_eq!(m.index_register(0), 1999);
+    assert_eq!(m.index_register(REGS[0]), 1999);
     // index tags: DA 2100 + A, IA 4002 + B
     let (m, r) = run(
         full(),
         &[(1, ins(60, 2100, 4000)), (2, ins(1, 0, 0)), (105, w("55"))],
         |m| {
-            m.set_index_register(0, 5);
-            m.set_index_register(1, 2);
+            m.set_index_register(REGS[0], 5);
+            m.set_index_register(REGS[1], 2);
         },
     );
     assert_eq!((r.stop.kind, r.stop.ic), (StopKind::Programmed, 2));
@@ -925,7 +932,7 @@ fn four_k_drum_and_its_tags() {
     // DA 4100 = 0100 tagged B
     let (m, _) = one(cfg, ins(60, 4100, 2), |m| {
         m.write(103, w("7"));
-        m.set_index_register(1, 3);
+        m.set_index_register(REGS[1], 3);
     });
     assert_eq!(m.upper(), w("7"));
 }
@@ -990,7 +997,7 @@ fn more_reads_punches_and_loads() {
     assert_eq!(m.upper(), w("7"));
     // RSC immediate
     let (m, _) = one(full(), ins(89, 12, 2), |_| {});
-    assert_eq!(m.index_register(2), -12);
+    assert_eq!(m.index_register(REGS[2]), -12);
     // RC2 (75) and RD3/RC3 (76, 78) read into band positions 13–22; WR3 (77) punches 39–48
     for op in [75u8, 76, 78] {
         let mut m = Machine::new(full());
