@@ -25,29 +25,45 @@ pub(crate) enum Resolved {
     Value(i64),
     /// A symbol met for the first time.
     New(u64),
-    /// Undefined region or negative regional address.
+    /// Undefined region, negative regional address, or a new symbol with the table full
+    /// (after the operator continued from stop 0111).
     Error,
 }
 
 /// The whole state of SOAP II between cards.
 pub(crate) struct Soap<'o> {
     pub opts: &'o Options,
+    /// OPREG: the timing base; between cards, the blank-location register.
     pub opreg: i64,
+    /// ORBAL: the "next location" candidate, copied to OPREG at the end of a normal card.
     pub orbal: i64,
+    /// ORXEQ: the last 800X equivalent.
     pub orxeq: i64,
+    /// ORCEQ: the last core equivalent.
     pub orceq: i64,
+    /// The assembled-word register (not cleared between cards).
     pub w: u64,
     /// The op code of the current card (for halts on damaged timing words).
     pub opcode: u8,
+    /// Drum relocation delta (REL).
     pub ddiff: i64,
+    /// Core relocation delta (REL).
     pub cdiff: i64,
+    /// A REL card has been seen (before it the deltas are SOAP's junk words).
     pub rel_seen: bool,
+    /// Availability and timing tables.
     pub tables: Tables,
+    /// The symbol table.
     pub symbols: SymbolTable,
+    /// Region origins.
     pub regions: Regions,
+    /// HED character.
     pub heading: Option<u8>,
+    /// Card number (mod 10000).
     pub card_no: u32,
+    /// Source line of the current card.
     pub line: usize,
+    /// What has been punched and printed so far.
     pub out: Assembly,
     /// Optimizer: symbol words placed in advance (the word is reserved at the start).
     pub pins: std::collections::HashMap<u64, i64>,

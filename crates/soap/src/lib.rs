@@ -180,7 +180,8 @@ impl HaltKind {
                 "the timing word of op {op:02} was damaged by an earlier reservation of an address ≥ 2000: SOAP II stops (Opcode Execution Error)"
             ),
             HaltKind::EndlessLoop(p) => {
-                format!("{p:?} with I < D: SOAP II loops forever; assembly stopped").to_uppercase()
+                let name = format!("{p:?}").to_uppercase();
+                format!("{name} with I < D: SOAP II loops forever; assembly stopped")
             }
             HaltKind::BadRelocationLetter(c) => format!(
                 "type-2 address with region letter {c} (only C, D, F relocate): SOAP II runs into unrelated code; assembly stopped"
