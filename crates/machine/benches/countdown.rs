@@ -26,18 +26,37 @@ fn program(n: u64) -> Machine {
     m
 }
 
+/// Nanoseconds this thread has run on a CPU (Linux `/proc/thread-self/schedstat`), so the
+/// figure is meaningful on a shared, loaded machine; `None` elsewhere.
+fn cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
 fn run(n: u64, timing: bool) {
     let mut m = program(n);
     let mut c = m.config();
     c.timing = timing;
     m.set_config(c);
     let t = Instant::now();
+    let c0 = cpu_ns();
     let r = m.go(u64::MAX);
     let secs = t.elapsed().as_secs_f64();
+    let cpu = c0.zip(cpu_ns()).map(|(a, b)| (b - a) as f64 / 1e9);
     assert_eq!(r.stop.kind, StopKind::Programmed);
     assert_eq!(r.instructions, 2 * n + 2);
+    let per_cpu = cpu.map_or(String::new(), |c| {
+        format!(
+            " ({:.1} M/s of CPU time, {c:.3} s on CPU)",
+            r.instructions as f64 / c / 1e6
+        )
+    });
     println!(
-        "countdown N={n} timing={}: {} instructions in {:.3} s = {:.1} M instructions/s; {} word times = {:.1} s of 650 time",
+        "countdown N={n} timing={}: {} instructions in {:.3} s wall = {:.1} M instructions/s{per_cpu}; {} word times = {:.1} s of 650 time",
         if timing { "on " } else { "off" },
         r.instructions,
         secs,

@@ -12,6 +12,36 @@ use isa::{AddrClass, Family, Fields, OpInfo, OptionNeeded};
 const EXECUTABLE: AddrClass =
     AddrClass(AddrClass::REGISTER.0 | AddrClass::INDEX.0 | AddrClass::IAS.0);
 
+/// The op codes this machine executes: the table rows whose option is enabled (and which are
+/// implemented), indexed by op code; rebuilt when the configuration changes.
+#[derive(Clone, Copy, PartialEq)]
+pub(crate) struct OpTable(pub(crate) [Option<&'static OpInfo>; 100]);
+
+impl OpTable {
+    pub(crate) fn new(config: &crate::Config) -> OpTable {
+        let mut t = [None; 100];
+        for (code, slot) in t.iter_mut().enumerate() {
+            *slot = isa::op(code as u8).filter(|info| {
+                info.implemented
+                    && match info.option {
+                        OptionNeeded::Basic => true,
+                        OptionNeeded::StorageUnit => config.storage_unit,
+                        OptionNeeded::TableLookupEqual => config.table_lookup_equal,
+                        OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => false,
+                    }
+            });
+        }
+        OpTable(t)
+    }
+}
+
+impl std::fmt::Debug for OpTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let n = self.0.iter().flatten().count();
+        write!(f, "OpTable({n} op codes enabled)")
+    }
+}
+
 /// An instruction ready to execute: its table row, developed addresses, the iteration and drum
 /// position at which it executes, and its operand (for R ops).
 #[derive(Clone, Copy, Debug)]
@@ -77,18 +107,6 @@ impl Machine {
             9001..=9059 if su => AddrClass::IAS,
             _ => AddrClass(0),
         }
-    }
-
-    /// Is the op's option enabled on this machine (and implemented)?
-    #[inline]
-    fn enabled(&self, info: &OpInfo) -> bool {
-        info.implemented
-            && match info.option {
-                OptionNeeded::Basic => true,
-                OptionNeeded::StorageUnit => self.config.storage_unit,
-                OptionNeeded::TableLookupEqual => self.config.table_lookup_equal,
-                OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => false,
-            }
     }
 
     /// Store a cell at a drum or IAS address (faulty cells keep their word from `read`'s map).
@@ -257,9 +275,9 @@ impl Machine {
         let f = Fields::from_magnitude(word.mag());
         self.prop = f.op;
         self.pr = word;
-        let info = match isa::op(f.op) {
-            Some(info) if self.enabled(info) => info,
-            _ => return Err(self.stop_at(fetch_t, StopKind::UnknownOpcode, Some(word))),
+        let info = match self.ops.0[f.op as usize] {
+            Some(info) => info,
+            None => return Err(self.stop_at(fetch_t, StopKind::UnknownOpcode, Some(word))),
         };
         let (mut da, mut ia, mut e0) = (f.da, f.ia, fetch_t);
         if self.config.storage_unit {

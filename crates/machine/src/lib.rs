@@ -134,6 +134,7 @@ pub enum FaultError {
 #[derive(Clone, PartialEq, Debug)]
 pub struct Machine {
     config: Config,
+    ops: control::OpTable,
     /// The console: storage-entry switches (8000), programmed-stop and overflow-stop switches.
     pub console: Console,
     drum: Drum,
@@ -162,6 +163,7 @@ impl Machine {
     pub fn new(config: Config) -> Machine {
         Machine {
             config,
+            ops: control::OpTable::new(&config),
             console: Console::default(),
             drum: Drum::new(config.drum),
             ias: Ias::default(),
@@ -193,6 +195,7 @@ impl Machine {
             self.ias = Ias::default();
         }
         self.config = config;
+        self.ops = control::OpTable::new(&config);
     }
 
     /// SIMH `RESET`: clears the distributor, accumulator, program and address registers,
