@@ -63,7 +63,18 @@ fn every_case_deck_round_trips() {
 fn example_disassembly_lines() {
     let path = kit::require!("soap2_example1/output/deck_out.dck");
     let lines = soap::disassemble(&std::fs::read_to_string(path).unwrap()).unwrap();
-    // card 16 of the reference deck (SOAP.md §12.3): RAU 0007 0011 at 0004, symbol setx.
-    assert_eq!(lines[15], format!("{:42} 0004rau 0007  0011 setx", ""));
-    assert_eq!(lines[37], format!("{:41}- 0050nop 0000  0006 neg", ""));
+    let has = |l: &str| lines.iter().any(|x| x == l);
+    // labels come first as EQU cards
+    assert!(has(&format!("{:47}equsetx   0004", "")));
+    assert!(has(&format!("{:47}equstart  1000", "")));
+    // card 16 of the reference deck (SOAP.md §12.3): RAU ONE STX at SETX
+    assert!(has(&format!("{:42}setx rauone   stx   set x", "")));
+    // NOP's D stays absolute; regional P0001 = 0027 has no label
+    assert!(has(&format!("{:42}startnop 0000 setx", "")));
+    assert!(has(&format!("{:42}stx  stu 0027  0030 to 1", "")));
+    // constants keep absolute fields; the sign survives
+    assert!(has(&format!("{:42}one   00 0000  0001 constants", "")));
+    assert!(has(&format!("{:41}-neg   00 0000  0006", "")));
+    // pseudo-ops become comments
+    assert!(has(&format!("{:40}1      blr 1951  1960 read area", "")));
 }

@@ -47,6 +47,19 @@ fn random_card(r: &mut Rng) -> String {
     )
 }
 
+/// (load instruction + location, word) of every generating card.
+fn loads(deck: &[String]) -> Vec<(String, String)> {
+    deck.iter()
+        .filter(|c| c.starts_with("6I1954"))
+        .map(|c| {
+            (
+                format!("{}{}", &c[0..10], &c[20..30]),
+                c[30..40].to_string(),
+            )
+        })
+        .collect()
+}
+
 #[test]
 fn random_decks_do_not_panic() {
     let mut r = Rng(0x9e37_79b9_7f4a_7c15);
@@ -70,7 +83,20 @@ fn random_decks_do_not_panic() {
         let _ = a.to_json();
         let _ = a.listing_text();
         let back = soap::disassemble(&a.deck_text()).expect("own decks disassemble");
-        assert!(back.len() <= a.deck.len());
+        // A blank location after a tagged drum D can be 2000-7999 (SOAP II does not check it);
+        // no source card can state such a location, so those decks cannot round-trip.
+        let odd_location = a
+            .listing
+            .iter()
+            .any(|e| e.word.is_some() && e.location.is_some_and(|l| (2000..8000).contains(&l)));
+        if !odd_location && !back.is_empty() {
+            let again = soap::assemble(&(back.join("\n") + "\n"), &soap::Options::default());
+            assert_eq!(
+                loads(&again.deck),
+                loads(&a.deck),
+                "disassembly must reassemble to the same loads"
+            );
+        }
         if r.next() % 10 == 3 {
             let opts = soap::Options {
                 optimizer: soap::Optimizer::Better,
