@@ -1,7 +1,7 @@
 //! Speed of the emulator on the countdown loop `RAU N; loop: SU one; NZU loop; HLT` held on the
 //! drum (optimum-placed, as SOAP would), with timing on and off. Prints emulated instructions per
 //! second and the simulated time. Run with `cargo bench -p machine --bench countdown`; set
-//! `COUNTDOWN_N` to change N (default 10,000,000 passes ≈ 20 M instructions).
+//! `COUNTDOWN_N` to change N (default 15,000,000 passes = 30 M instructions).
 
 use biquinary::Word;
 use machine::{Config, Machine, StopKind};
@@ -70,7 +70,7 @@ fn main() {
     let n = std::env::var("COUNTDOWN_N")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(10_000_000);
+        .unwrap_or(15_000_000);
     run(n, true);
     run(n, false);
 }

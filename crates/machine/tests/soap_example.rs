@@ -43,6 +43,16 @@ fn check(stage: &Value, r: &RunReport) {
     assert_eq!(r.word_times, stage["wordtimes"].as_u64().unwrap(), "{name}");
 }
 
+/// Nanoseconds this thread has run on a CPU (Linux), robust to a loaded machine.
+fn cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
+
 fn bootstrap(m: &mut Machine) {
     m.console.storage_entry = Word::instruction(70, 1951, 9999);
     m.set_ar(8000);
@@ -128,12 +138,19 @@ fn soap2_assembles_itself_like_simh() {
     m.console.storage_entry = Word::instruction(70, 1951, 1951);
     m.set_ar(8000);
     let t = std::time::Instant::now();
+    let c0 = cpu_ns();
     let r = m.go(u64::MAX);
     let wall = t.elapsed();
+    let cpu = c0.zip(cpu_ns()).map(|(a, b)| (b - a) as f64 / 1e9);
     eprintln!(
-        "SOAP II self-assembly: {} instructions, {} word times, {:?} wall",
-        r.instructions, r.word_times, wall
+        "SOAP II self-assembly: {} instructions, {} word times, {:?} wall, {:?} s on CPU",
+        r.instructions, r.word_times, wall, cpu
     );
+    // the acceptance figure is 0.1 s wall on an idle machine; CPU time is what can be checked
+    // reliably on a shared one
+    if let Some(cpu) = cpu {
+        assert!(cpu < 0.1, "SOAP II self-assembly took {cpu} s of CPU time");
+    }
     check(&expected["steps"][1], &r);
     let deck_out = Deck {
         cards: m.take_punched(),
