@@ -529,7 +529,8 @@ pub fn to_float(l: Lx) -> Lx {
     match (l.ty, &l.k) {
         (Ty::Float, _) => l,
         (Ty::Int, Lk::Int(n)) => {
-            let w = float_word(&n.to_string()).expect("10-digit integers fit");
+            let w = float_word(&n.unsigned_abs().to_string()).expect("10-digit integers fit");
+            let w = if *n < 0 { w.negate() } else { w };
             boxed(Lk::Flt(w), Ty::Float)
         }
         (Ty::Int, _) => boxed(Lk::Call(Routine::Float, vec![l]), Ty::Float),

@@ -1,6 +1,7 @@
 //! Snapshot tests of the generated SOAP code (columns 41–72 of each card, i.e. without the
 //! 40 blank columns in front) for small programs, one per construct. Each snapshot was read
-//! and checked by hand when it was first recorded.
+//! and checked by hand when it was first recorded. Every program must also assemble with the
+//! project's SOAP II without an error or warning.
 
 fn code(src: &str) -> String {
     let c = mac::compile(src, "t.mac").unwrap_or_else(|d| panic!("{d:#?}"));
@@ -17,6 +18,17 @@ fn code(src: &str) -> String {
             "a 12-punch character would make a load card: {line:?}"
         );
     }
+    let asm = soap::assemble(&c.soap, &soap::Options::default());
+    let problems: Vec<String> = asm
+        .diagnostics
+        .iter()
+        .filter(|d| d.severity != soap::Severity::Note)
+        .map(|d| d.to_string())
+        .collect();
+    assert!(
+        asm.halt.is_none() && problems.is_empty(),
+        "SOAP II: {problems:#?}"
+    );
     c.soap
         .lines()
         .map(|l| l.get(40..).unwrap_or(""))
