@@ -159,12 +159,13 @@ impl Accumulator {
     }
 
     /// Validity-check all 20 digits (positions 1..=20; 11..=20 are the upper half).
-    #[inline]
+    #[inline(always)]
     pub fn check(&self) -> Result<(), InvalidDigit> {
-        if self.valid || (all_valid10(&self.upper) && all_valid10(&self.lower)) {
-            return Ok(());
+        if self.valid {
+            Ok(())
+        } else {
+            self.check_every_digit()
         }
-        Err(self.invalid_position())
     }
 
     /// Reset-add: accumulator := operand in the upper (RAU/RSU) or lower (RAL/RSL/RAM/RSM) half,
@@ -245,13 +246,19 @@ impl Accumulator {
 }
 
 /// Validity-check an operand word (positions 1..=10).
-#[inline]
+#[inline(always)]
 pub(crate) fn check_operand(w: &Word) -> Result<(), InvalidDigit> {
     if all_valid10(w.digits()) {
         Ok(())
     } else {
-        w.check()
+        invalid_operand(w)
     }
+}
+
+#[cold]
+#[inline(never)]
+fn invalid_operand(w: &Word) -> Result<(), InvalidDigit> {
+    w.check()
 }
 
 impl Accumulator {
@@ -260,6 +267,17 @@ impl Accumulator {
     fn half_word(&self, half: &Digits, other: &Digits) -> Word {
         let negative = self.negative && (!is_zero10(half) || is_zero10(other));
         Word::from_digits(*half, negative)
+    }
+
+    /// The full check of all 20 digits (the accumulator was built from words not known valid).
+    #[cold]
+    #[inline(never)]
+    fn check_every_digit(&self) -> Result<(), InvalidDigit> {
+        if all_valid10(&self.upper) && all_valid10(&self.lower) {
+            Ok(())
+        } else {
+            Err(self.invalid_position())
+        }
     }
 
     /// The highest-order invalid accumulator position (20..=1). Only called after a failed check.

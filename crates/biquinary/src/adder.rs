@@ -17,7 +17,7 @@
 //! position selects the sum or its successor. Callers validity-check digits first: the tables
 //! hold zeros for invalid codes, so a missed check cannot panic, only give a wrong digit.
 
-use crate::digit::{Digit, CODES, VALUE_OF_CODE};
+use crate::digit::{digits_from_lanes, Digit, CODES, VALUE_OF_CODE};
 
 /// Lines of one bi-quinary code: (bi-5 on, quinary one-hot 5 bits).
 const fn lines(code: u8) -> (u8, u8) {
@@ -150,49 +150,34 @@ fn codes(a: &Digits) -> [u8; 10] {
     a.map(Digit::code)
 }
 
-/// The ten codes in the low 80 bits of a u128 (position 1 in the low byte).
-#[inline(always)]
-fn lanes(a: &Digits) -> u128 {
-    let (lo, hi) = pack(a);
-    lo as u128 | (hi as u128) << 64
-}
-
-/// Ten digits from the low 80 bits of a u128 (stored whole, as an 8- and a 2-byte write).
-#[inline(always)]
-fn unlanes(x: u128) -> Digits {
-    let o = x.to_le_bytes();
-    let d = Digit::from_code;
-    [
-        d(o[0]),
-        d(o[1]),
-        d(o[2]),
-        d(o[3]),
-        d(o[4]),
-        d(o[5]),
-        d(o[6]),
-        d(o[7]),
-        d(o[8]),
-        d(o[9]),
-    ]
-}
-
 /// Number of significant positions of `b` (0 when b is zero): above them b's digits are 0.
 #[inline(always)]
-fn significant(b: u128) -> usize {
-    let x = b ^ ZERO_LANES;
-    (128 - x.leading_zeros() as usize).div_ceil(8)
+fn significant(b: &Digits) -> usize {
+    let (lo, hi) = pack(b);
+    let hi = hi ^ ZERO_PACKED.1;
+    if hi != 0 {
+        return 10 - (hi.leading_zeros() / 8) as usize;
+    }
+    8 - ((lo ^ ZERO_PACKED.0).leading_zeros() / 8) as usize
 }
 
-/// The ten zero codes as lanes.
-const ZERO_LANES: u128 = 0x0505_0505_0505_0505_0505;
+/// Place code byte `code` at position index `i` of the two lanes.
+#[inline(always)]
+fn put(lo: &mut u64, hi: &mut u16, i: usize, code: u8) {
+    if i < 8 {
+        *lo |= (code as u64) << (8 * i);
+    } else {
+        *hi |= (code as u16) << (8 * (i - 8));
+    }
+}
 
 /// Ten digits through one table with a carry in; returns the digits and the carry out.
 ///
 /// Positions where b is significant go through the lookahead; above them b is 0 (its table
 /// column is the 0 code), so a carry that is `neutral` (no carry for ADD, "no borrow" for SUB)
 /// leaves a's digits as they are, and any other carry ripples only as far as it travels. The
-/// result is the same as running all ten positions. Digits are handled in registers and stored
-/// whole (byte stores followed by wide loads would stall the store forwarding).
+/// result is the same as running all ten positions. The new digits are assembled in registers
+/// and stored whole (byte stores followed by wide loads would stall the store forwarding).
 #[inline(always)]
 fn serial(
     table: &[u16; 1 << 14],
@@ -201,47 +186,47 @@ fn serial(
     carry_in: bool,
     neutral: bool,
 ) -> (Digits, bool) {
-    let (ac, bc) = (lanes(a), lanes(b));
-    let n = significant(bc);
-    // The first n entries, 16 bits each: positions 1–8 in `low`, 9–10 in `high`.
-    let (mut low, mut high) = (0u128, 0u32);
+    let n = significant(b);
+    let mut entries = [0u16; 10];
     let (mut generate, mut propagate) = (0u32, 0u32);
     for i in 0..n {
-        let ca = (ac >> (8 * i)) as usize & 0x7F;
-        let cb = (bc >> (8 * i)) as usize & 0x7F;
-        let e = table[ca << 7 | cb];
-        if i < 8 {
-            low |= (e as u128) << (16 * i);
-        } else {
-            high |= (e as u32) << (16 * (i - 8));
-        }
+        let e = table[((a[i].code() as usize) << 7) | b[i].code() as usize];
+        entries[i] = e;
         generate |= ((e >> 14) as u32 & 1) << i;
         propagate |= ((e >> 15) as u32) << i;
     }
     // Carry-lookahead: bit i of `carries` is the carry INTO position i.
     let either = generate | propagate;
     let carries = (either + generate + carry_in as u32) ^ either ^ generate;
-    let mut out = ac;
-    for i in 0..n {
-        let e = if i < 8 {
-            (low >> (16 * i)) as u16
-        } else {
-            (high >> (16 * (i - 8))) as u16
-        };
-        let code = (e >> (7 * (carries >> i & 1))) as u8 & 0x7F;
-        out = (out & !(0xFF << (8 * i))) | (code as u128) << (8 * i);
+    let (mut lo, mut hi) = (0u64, 0u16);
+    for (i, e) in entries.iter().enumerate().take(n) {
+        put(
+            &mut lo,
+            &mut hi,
+            i,
+            (e >> (7 * (carries >> i & 1))) as u8 & 0x7F,
+        );
     }
     let mut carry = carries >> n & 1 != 0;
     let mut i = n;
     while i < 10 && carry != neutral {
-        let ca = (ac >> (8 * i)) as usize & 0x7F;
-        let e = table[ca << 7 | CODES[0] as usize];
-        let code = (e >> (7 * carry as u16)) as u8 & 0x7F;
-        out = (out & !(0xFF << (8 * i))) | (code as u128) << (8 * i);
+        let e = table[((a[i].code() as usize) << 7) | CODES[0] as usize];
+        put(&mut lo, &mut hi, i, (e >> (7 * carry as u16)) as u8 & 0x7F);
         carry = e & GENERATE != 0 || (carry && e & PROPAGATE != 0);
         i += 1;
     }
-    (unlanes(out), carry)
+    // Positions below i were replaced; the rest are a's.
+    let (alo, ahi) = pack(a);
+    let keep_lo = if i >= 8 { 0 } else { !0u64 << (8 * i) };
+    let keep_hi = if i >= 10 {
+        0
+    } else {
+        !0u16 << (8 * i.saturating_sub(8))
+    };
+    (
+        digits_from_lanes(alo & keep_lo | lo, ahi & keep_hi | hi),
+        carry,
+    )
 }
 
 /// a + b + carry_in over ten positions: (sum mod 10^10, carry out).

@@ -93,6 +93,26 @@ impl Digit {
     }
 }
 
+/// Ten digits from ten code bytes held in two lanes (positions 1–8 in `lo`, 9–10 in `hi`),
+/// for the adder. The bytes must already be 7-bit codes (the adder's tables only hold such).
+#[inline(always)]
+pub(crate) const fn digits_from_lanes(lo: u64, hi: u16) -> [Digit; 10] {
+    let b = lo.to_le_bytes();
+    let h = hi.to_le_bytes();
+    [
+        Digit(b[0]),
+        Digit(b[1]),
+        Digit(b[2]),
+        Digit(b[3]),
+        Digit(b[4]),
+        Digit(b[5]),
+        Digit(b[6]),
+        Digit(b[7]),
+        Digit(h[0]),
+        Digit(h[1]),
+    ]
+}
+
 impl Default for Digit {
     fn default() -> Self {
         Digit::ZERO
