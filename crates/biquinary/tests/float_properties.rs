@@ -145,7 +145,7 @@ proptest! {
             let sg = |p: Parts| if p.0 { -p.1 } else { p.1 };
             let exact = sg(big) * k + sg(small); // in units of 10^(big.c − 58) / k
             let shift = r.2 - big.2; // result scale relative to big
-            let scale = 10i128.pow((-shift).max(0) as u32);
+            let scale = if r.1 == 0 { 1 } else { 10i128.pow((-shift).max(0) as u32) };
             let got = if r.1 == 0 { 0 } else { sg(r) * k * 10i128.pow(shift.max(0) as u32) };
             let tolerance = 6 * k * if r.1 == 0 { 1 } else { scale };
             let exact = if r.1 == 0 { exact } else { exact * scale };
