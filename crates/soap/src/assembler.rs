@@ -77,6 +77,8 @@ pub(crate) struct Soap<'o> {
     pub drum_full: bool,
     /// Stop 0111 still armed (it stops once, then is disarmed until BOP).
     pub sym_stop_armed: bool,
+    /// The last card read was PAT (SOAP II then reads the next card from its PAT routine).
+    pub last_pat: bool,
 }
 
 /// Which address field.
@@ -136,6 +138,7 @@ impl<'o> Soap<'o> {
             freed: Vec::new(),
             drum_full: false,
             sym_stop_armed: true,
+            last_pat: false,
         }
     }
 
@@ -208,6 +211,13 @@ impl<'o> Soap<'o> {
         }
         let refs = std::mem::take(&mut self.refs);
         let frees = self.frees_words;
+        self.out.simh_end = match &self.out.halt {
+            Some(h) => h.kind.simh_stop().map(str::to_string),
+            None => Some(format!(
+                "I/O Error, IC: {} ( 7019991998+   RD    1999  1998 )",
+                if self.last_pat { "01196" } else { "01950" }
+            )),
+        };
         (self.finish(), refs, free, frees)
     }
 
@@ -272,6 +282,7 @@ impl<'o> Soap<'o> {
 
     /// Processes one card.
     fn card(&mut self, image: &CardImage) -> Result<(), Halt> {
+        self.last_pat = false;
         if is_load_card(image) {
             self.load_availability(image);
             return Ok(());

@@ -53,6 +53,7 @@ impl Soap<'_> {
             }
             Pseudo::Equ | Pseudo::Syn | Pseudo::Req => return self.equivalence(card, p),
             Pseudo::Pat => {
+                self.last_pat = true;
                 self.emit_pseudo(card);
                 self.punch_availability();
                 return Ok(());

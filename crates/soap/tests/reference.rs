@@ -59,6 +59,11 @@ fn check_case(name: &str) {
         &read(&dir.join("print.txt")),
     );
     let how = String::from_utf8_lossy(&read(&dir.join("how.txt"))).into_owned();
+    let end = asm.simh_end.clone().expect("SIMH end message");
+    assert!(
+        how.contains(&format!("(last SIMH stop message): {end}")),
+        "{name}: SIMH end message {end:?}"
+    );
     let expected_halt = if how.contains("STOP  0111") {
         Some(111)
     } else if how.contains("STOP  0222") {
@@ -80,6 +85,13 @@ fn example1_deck_and_print() {
     let print = kit::require!("soap2_example1/output/print.txt");
     let asm = assemble_file(&src);
     assert!(asm.halt.is_none());
+    let stats = kit::require!("soap2_example1/STATS.md");
+    let stats = String::from_utf8_lossy(&read(&stats)).into_owned();
+    let end = asm.simh_end.clone().unwrap();
+    assert!(
+        stats.contains(&format!("| Assemble source deck | {end} |")),
+        "{end}"
+    );
     assert_same(
         "example deck_out.dck",
         asm.deck_text().as_bytes(),
@@ -106,6 +118,10 @@ fn self_assembly_deck() {
     let deck = kit::require!("soap2_build_from_source/output/deck_out.dck");
     let asm = assemble_file(&src);
     assert!(asm.halt.is_none());
+    let stats = kit::require!("soap2_build_from_source/STATS.md");
+    let stats = String::from_utf8_lossy(&read(&stats)).into_owned();
+    let end = asm.simh_end.clone().unwrap();
+    assert!(stats.contains(&format!("|  | {end} |")), "{end}");
     assert_same(
         "soap_src deck_out.dck",
         asm.deck_text().as_bytes(),
