@@ -306,13 +306,6 @@ impl<'o> Soap<'o> {
         self.frees_words = true;
         let words = eight_words(image);
         let p = ((words[0].0 / 10_000) % 10_000) as usize;
-        let upper: Vec<char> = image
-            .raw
-            .iter()
-            .filter(|b| matches!(b, b'A'..=b'I' | b'?' | b'&'))
-            .map(|&b| b as char)
-            .take(1)
-            .collect();
         let is_pat = image
             .raw
             .iter()
@@ -320,13 +313,19 @@ impl<'o> Soap<'o> {
             .step_by(10)
             .all(|b| matches!(b, b'?' | b'A'..=b'I'));
         if !is_pat {
+            let col0 = image
+                .raw
+                .iter()
+                .position(|b| matches!(b, b'A'..=b'I' | b'?' | b'&'))
+                .unwrap_or(0);
             self.diag(
                 Severity::Warning,
-                1,
+                col0 + 1,
                 format!(
-                    "line {} contains a 12-punch ({}) and is read as an availability card: SOAP II neither assembles nor lists it (use lower case)",
+                    "line {} has a 12-punch ('{}' in column {}) and is read as an availability card: SOAP II neither assembles nor lists it, and it overwrites availability words (write source in lower case)",
                     image.line,
-                    upper.first().copied().unwrap_or('+')
+                    image.raw[col0] as char,
+                    col0 + 1
                 ),
             );
         }

@@ -349,7 +349,7 @@ fn uppercase_a_to_i_makes_an_availability_card() {
         .iter()
         .find(|d| d.severity == Severity::Warning)
         .unwrap();
-    assert_eq!(w.line, 2);
+    assert_eq!((w.line, w.column), (2, 48));
     assert!(w.message.contains("availability card"));
 }
 
