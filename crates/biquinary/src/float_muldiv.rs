@@ -101,6 +101,9 @@ pub(crate) fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcom
 /// Subtract `d` from the 11-digit `eleventh:upper` as often as it goes, adding 10 to the 20-digit
 /// accumulator each time; returns the number of subtractions.
 fn subtract_as_often(acc: &mut Accumulator, eleventh: &mut Digit, d: &Digits) -> u32 {
+    if *eleventh == Digit::ZERO && is_zero10(&acc.lower) {
+        return subtract_in_blocks(acc, d);
+    }
     let mut n = 0;
     loop {
         let (r, no_borrow) = sub10(&acc.upper, d, false);
@@ -116,6 +119,36 @@ fn subtract_as_often(acc: &mut Accumulator, eleventh: &mut Digit, d: &Digits) ->
         acc.upper = increment10(&r, carry).0;
         n += 1;
     }
+}
+
+/// The same repeated subtraction when nothing can carry into the upper (no 11th digit, lower
+/// zero): `d` × 10^j is subtracted in blocks, highest j first, each block standing for 10^j of
+/// the single subtractions (and adding 10^(j+1) to the lower). Identical result and count; it
+/// only matters for an unnormalised divisor, where the count can reach 10^8.
+fn subtract_in_blocks(acc: &mut Accumulator, d: &Digits) -> u32 {
+    let width = (0..10)
+        .rev()
+        .find(|&i| d[i] != Digit::ZERO)
+        .map_or(0, |i| i + 1);
+    let mut n = 0u32;
+    for j in (0..=10 - width.max(1)).rev() {
+        let mut block = ZEROS;
+        block[j..].copy_from_slice(&d[..10 - j]);
+        let mut unit = ZEROS;
+        if j + 1 < 10 {
+            unit[j + 1] = Digit::from_value(1);
+        }
+        loop {
+            let (r, no_borrow) = sub10(&acc.upper, &block, false);
+            if !no_borrow {
+                break;
+            }
+            acc.upper = r;
+            acc.lower = add10(&acc.lower, &unit, false).0;
+            n += 10u32.pow(j as u32);
+        }
+    }
+    n
 }
 
 pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome, FloatDivideError> {

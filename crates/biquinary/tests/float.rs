@@ -255,3 +255,58 @@ fn float8_arithmetic_matches_the_emulated_ops() {
     assert_eq!(-Float8::ZERO, Float8::ZERO);
     assert_eq!(f("-7").abs(), f("7"));
 }
+
+/// FDV's digit loop literally on integers (MACHINE.md §2.8), then round and normalise.
+fn literal_fdv(ma: i128, mb: i128, mut c: i32) -> (i128, i32, u64) {
+    let (mut u, mut l, mut subs) = (ma, 0i128, 0u64);
+    for digit in 1..=10 {
+        while u >= mb {
+            u -= mb;
+            l += 10;
+            subs += 1;
+        }
+        if digit == 10 {
+            break;
+        }
+        if digit == 9 && l >= 1_000_000_000 {
+            c += 1;
+            break;
+        }
+        u = u * 10 + l / 1_000_000_000;
+        l = l % 1_000_000_000 * 10;
+    }
+    let mut x = l;
+    if x < 1_000_000_000 {
+        x *= 10;
+        c -= 1;
+    }
+    let mut m = x / 100 + (x / 10 % 10 >= 5) as i128;
+    if m == 100_000_000 {
+        m = 10_000_000;
+        c += 1;
+    }
+    while m != 0 && m < 10_000_000 && c > 0 {
+        m *= 10;
+        c -= 1;
+    }
+    (m, c, subs)
+}
+
+#[test]
+fn fdv_by_an_unnormalised_divisor_is_literal_and_fast() {
+    for (a, b) in [("9999999950", "0000000150"), ("1234567850", "0000003750")] {
+        let mut acc = Accumulator::from_halves(w(a), Word::ZERO, false);
+        let start = std::time::Instant::now();
+        let o = float::divide(&mut acc, &w(b)).unwrap();
+        assert!(
+            start.elapsed().as_secs_f64() < 0.5,
+            "block subtraction keeps this fast"
+        );
+        let ma = w(a).magnitude().unwrap() as i128 / 100;
+        let mb = w(b).magnitude().unwrap() as i128 / 100;
+        let (m, c, subs) = literal_fdv(ma, mb, 50);
+        let want = Word::from_magnitude(false, (m * 100 + c as i128) as u64).unwrap();
+        assert_eq!(acc.upper(), want, "{a} / {b}");
+        assert!(o.word_times as u64 >= 25 + 18 * subs);
+    }
+}
