@@ -69,7 +69,7 @@ pub fn assemble_better(source: &str, opts: &Options) -> Assembly {
             break;
         }
         let (cand, _) = run(source, &soap_opts, &proposal);
-        if cand.asm.halt.is_some() || cand.cost >= best.cost {
+        if !acceptable(&cand, &best) {
             break;
         }
         best = cand;
@@ -81,7 +81,7 @@ pub fn assemble_better(source: &str, opts: &Options) -> Assembly {
             continue;
         }
         let (cand, _) = run(source, &soap_opts, &proposal);
-        if cand.asm.halt.is_none() && cand.cost < best.cost {
+        if acceptable(&cand, &best) {
             best = cand;
             pins = proposal;
         }
@@ -92,6 +92,12 @@ pub fn assemble_better(source: &str, opts: &Options) -> Assembly {
         pins.len()
     );
     with_note(best.asm, opts, msg)
+}
+
+/// A candidate is kept only if it assembles as cleanly (no halt, no more continued stops) and
+/// loses fewer word times.
+fn acceptable(cand: &Run, best: &Run) -> bool {
+    cand.asm.halt.is_none() && cand.asm.stops.len() <= best.asm.stops.len() && cand.cost < best.cost
 }
 
 fn with_note(mut asm: Assembly, opts: &Options, message: String) -> Assembly {
