@@ -240,14 +240,19 @@ impl<'a> Gen<'a> {
             } => self.for_loop(var, from, to, *step, body, end),
             StmtKind::Integrate {
                 time, step, steps, ..
-            } => self.integrate(head.card, time, step, steps.as_ref(), body),
-            StmtKind::Subroutine((name, _)) => self.subroutine(name, body),
+            } => {
+                self.integrate(head.card, time, step, steps.as_ref(), body);
+                if let Some(end) = end {
+                    self.begin(end);
+                }
+            }
+            StmtKind::Subroutine((name, _)) => self.subroutine(name, body, end),
             // A block head that did not parse: its body is not compiled (no cascade).
             _ => {}
         }
     }
 
-    fn subroutine(&mut self, name: &str, body: &[Node]) {
+    fn subroutine(&mut self, name: &str, body: &[Node], end: Option<&Stmt>) {
         let Some((entry, exit)) = self.subs.get(name).cloned() else {
             return self.nodes(body);
         };
@@ -263,6 +268,9 @@ impl<'a> Gen<'a> {
         );
         self.ctx = Some(name.to_string());
         self.nodes(body);
+        if let Some(end) = end {
+            self.begin(end);
+        }
         self.ctx = None;
         self.e.goto(exit);
         self.e.set_stream(old);

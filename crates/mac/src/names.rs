@@ -87,6 +87,23 @@ pub fn check_name(name: &str, pos: Pos, sink: &mut Sink) -> bool {
     true
 }
 
+/// Statement numbers inside an INTEGRATE body are refused (the body is a routine called four
+/// times per step; nothing may jump into it).
+fn no_labels_inside(body: &[Node], sink: &mut Sink) {
+    for node in body {
+        let s = match node {
+            Node::Simple(s) => s,
+            Node::Block { head, .. } => head,
+        };
+        if let Some((_, pos)) = s.label {
+            sink.error(
+                pos,
+                "statement numbers are not allowed inside an INTEGRATE body",
+            );
+        }
+    }
+}
+
 /// The SOAP symbol of a statement number.
 pub fn label_symbol(n: u32) -> Addr {
     Addr::Sym(format!("{n}s"))
@@ -114,7 +131,18 @@ impl Names {
             match node {
                 Node::Simple(s) => self.simple(s, ctx, sink, pad),
                 Node::Block { head, body, end } => {
-                    self.define_label(head, ctx, sink);
+                    let gill = matches!(head.kind, StmtKind::Integrate { .. });
+                    if let (StmtKind::Subroutine(_), Some((_, pos))) = (&head.kind, head.label) {
+                        sink.error(
+                            pos,
+                            "a SUBROUTINE statement cannot carry a statement number",
+                        );
+                    } else {
+                        self.define_label(head, ctx, sink);
+                    }
+                    if gill {
+                        no_labels_inside(body, sink);
+                    }
                     let mut inner = ctx.clone();
                     if let StmtKind::Subroutine((name, pos)) = &head.kind {
                         if depth > 0 || ctx.is_some() {

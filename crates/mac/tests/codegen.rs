@@ -19,6 +19,12 @@ fn code(src: &str) -> String {
         );
     }
     let asm = soap::assemble(&c.soap, &soap::Options::default());
+    // Every label (generated `Ng`, statement `Ns`) must have an instruction placed at it.
+    for sym in &asm.symbols {
+        let n = sym.name.trim();
+        let label = n.starts_with(|c: char| c.is_ascii_digit()) && !n.starts_with('0');
+        assert!(!label || sym.located, "label {n} has no instruction");
+    }
     let problems: Vec<String> = asm
         .diagnostics
         .iter()

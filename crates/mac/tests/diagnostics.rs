@@ -574,3 +574,18 @@ fn errors_on_several_cards_are_all_reported_in_order() {
         "t.mac: card 3, column 7: expected an operand, found '*'"
     );
 }
+
+diag_test!(
+    subroutine_with_label,
+    "   10 SUBROUTINE S\n  END\n",
+    1,
+    4,
+    "a SUBROUTINE statement cannot carry a statement number"
+);
+diag_test!(
+    label_in_integrate_body,
+    "  INTEGRATE T STEP H: X\n    7 D X = 1\n  END\n",
+    2,
+    5,
+    "statement numbers are not allowed inside an INTEGRATE body"
+);

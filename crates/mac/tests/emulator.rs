@@ -231,8 +231,9 @@ fn subroutines_and_statement_functions() {
         "      X = X + 1\n",
         "      IF X < 3 GO TO 9\n",
         "      X = X + 10\n",
+        "      GO TO 8\n",
         "    9 RETURN\n",
-        "      END\n",
+        "    8 END\n",
     ));
     assert_eq!(r.float("X"), 13.0);
     assert_eq!(r.float("Y"), 13.0 * 2.0 + 1.0 + 2.0);
