@@ -10,6 +10,15 @@
 //! * All arithmetic validity-checks every digit it touches (operand and accumulator) and returns
 //!   `Err(InvalidDigit)` before changing anything.
 //! * Results that are zero get the + sign, except the documented −0 cases (MACHINE.md §2.1–2.4).
+//!
+//! Implementation (the core's side): every operation works on the digit codes through the
+//! bi-quinary adder of [`crate::adder`] — add by complement addition, subtract by adding the
+//! nine's complement plus one, recomplement when the sign changes — never by converting a word to
+//! a binary number. Errors: operand digits are checked first (positions 1..=10), then the
+//! accumulator (1..=20, upper half 11..=20), the highest bad position is named, and nothing
+//! changes. The accumulator remembers that its digits are valid (every operation writes only
+//! valid codes; [`Accumulator::from_halves`] checks the words it is given), so the per-operation
+//! check of its 20 digits costs nothing in the common case.
 
 use crate::adder::{
     add10, all_valid10, first_invalid10, increment10, is_zero10, nines10, sub10, tens10, Digits,
@@ -169,7 +178,8 @@ impl Accumulator {
     }
 
     /// Reset-add: accumulator := operand in the upper (RAU/RSU) or lower (RAL/RSL/RAM/RSM) half,
-    /// the other half 0. A zero result is +0.
+    /// the other half 0. A zero result is +0 (RAU of −0, RSU of +0). The old contents are
+    /// validity-checked too, as for every operation.
     #[inline]
     pub fn reset_add(&mut self, operand: Word, into_upper: bool) -> Result<(), InvalidDigit> {
         check_operand(&operand)?;
@@ -183,9 +193,17 @@ impl Accumulator {
     /// Add `operand` × 10^10 (`into_upper`) or `operand` to the 20-digit accumulator (AU/SU/AL/SL/
     /// AML/SML after the machine has negated/abs'd the operand).
     ///
+    /// Same signs add the magnitudes (a carry out of the upper half is the overflow, the upper
+    /// keeps its low ten digits); different signs subtract, and a result of the other sign is
+    /// recomplemented. `complemented` follows SIMH's "sign flip" (+2 word times): it is set when
+    /// SIMH's two signed halves came out with opposite non-zero signs, i.e. an upper-half
+    /// subtraction larger than the upper with a non-zero lower, or a lower-half subtraction
+    /// larger than the lower with a non-zero upper (a unit is then borrowed across the halves).
+    ///
     /// Operand positions are checked first (an error names position 1..=10 of the operand),
     /// then the accumulator (1..=20). The −0 shortcut applies whenever the operand is −0 and the
-    /// accumulator is −0 (so an SU/SL of +0, once negated by the machine, also takes it).
+    /// accumulator is −0 (so an SU/SL of +0, once negated by the machine, also takes it); nothing
+    /// changes and `minus_zero_shortcut` is set (S = 0).
     #[inline]
     pub fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, InvalidDigit> {
         check_operand(&operand)?;
@@ -209,22 +227,39 @@ impl Accumulator {
     }
 
     /// MPY: upper × operand → 20-digit product (plus the original lower × 10^10, MACHINE.md §2.2).
+    ///
+    /// SIMH's loop exactly: ten times shift the 20-digit accumulator left one place and add the
+    /// operand's magnitude into the lower half (carrying into the upper) as many times as the
+    /// digit that left the top says; `additions` counts them (18 word times each). With a zero
+    /// lower half the result is upper × operand; with a non-zero lower, carries can run into
+    /// multiplier digits still waiting in the upper, so the result is exactly SIMH's loop, not
+    /// always lower × 10^10 + upper × operand (the closed form in MACHINE.md). An addition that
+    /// carries out of the top sets `overflow` and ends the multiply there. Sign: XOR; a zero
+    /// product is +0, except SIMH's special case (upper 0, lower +1, operand −0 → −0,
+    /// `minus_zero_shortcut`, S = 0).
     pub fn multiply(&mut self, operand: Word) -> Result<MulOutcome, InvalidDigit> {
         self.mpy(operand)
     }
 
     /// DIV (`clear_upper` false) / DVR (true): 20-digit accumulator ÷ divisor, quotient → lower,
     /// remainder → upper (DVR then clears the upper).
+    ///
+    /// `Err(Overflow)` (accumulator unchanged) for a zero divisor (+0 or −0) or |divisor| ≤
+    /// |upper|; digits are checked before that test. Otherwise ten shift-and-subtract steps;
+    /// `subtractions` is the sum of the quotient digits (18 word times each). Quotient and
+    /// remainder take the sign XOR(dividend, divisor); an all-zero result is +0.
     pub fn divide(&mut self, divisor: Word, clear_upper: bool) -> Result<DivOutcome, DivideError> {
         self.div(divisor, clear_upper)
     }
 
-    /// SRT: shift right `n` places (0..=9), dropping digits.
+    /// SRT: shift right `n` places (0..=9), dropping digits. Shifts keep the sign, so shifting
+    /// every significant digit out of a negative accumulator leaves −0.
     pub fn shift_right(&mut self, n: u32) -> Result<(), InvalidDigit> {
         self.srt(n)
     }
 
-    /// SRD: shift right `n` places (0 means 10) and round on the last digit shifted out.
+    /// SRD: shift right `n` places (0 means 10) and round on the last digit shifted out: if it
+    /// is 5 or more (its bi-5 line is on) 1 is added to the magnitude, carrying into the upper.
     pub fn shift_right_round(&mut self, n: u32) -> Result<(), InvalidDigit> {
         self.srd(n)
     }
@@ -234,12 +269,16 @@ impl Accumulator {
         self.slt(n)
     }
 
-    /// SCT with the DA units digit `u` (MACHINE.md §2.4).
+    /// SCT with the DA units digit `u` (MACHINE.md §2.4): the count starts at 0 (u = 0) or
+    /// 10 − u and the shift stops at a non-zero top digit or at count 10 (`overflow`); digits
+    /// 2–1 of the lower receive the count. The sign is kept, except that −0 becomes +0 (SIMH
+    /// clears the −0 flag).
     pub fn shift_left_and_count(&mut self, u: u32) -> Result<CountOutcome, InvalidDigit> {
         self.sct(u)
     }
 
-    /// Replace digits 8–5 of the lower half by `value`'s (TLU result).
+    /// Replace digits 8–5 of the lower half by `value`'s low four decimal digits (TLU result);
+    /// the rest of the accumulator and the sign are unchanged.
     pub fn set_lower_address(&mut self, value: u16) {
         self.tlu_address(value)
     }

@@ -5,7 +5,20 @@
 //! operations work digit by digit on that representation. Every digit that enters arithmetic is
 //! validity-checked; an invalid code is returned as an [`InvalidDigit`] error value.
 //!
-//! This crate knows nothing of the machine: no drum, no timing, no I/O.
+//! This crate knows nothing of the machine: no drum, no I/O. It reports what an operation did
+//! (carries, complements, additions, subtractions, shifts, and for floating point SIMH's word-time
+//! count) so that the machine can charge SIMH's execution times.
+//!
+//! * [`Accumulator`]: reset-add, add/subtract into either half, MPY, DIV/DVR, SRT/SRD/SLT/SCT
+//!   and the TLU address insertion (MACHINE.md §2.1–2.4, §2.7).
+//! * [`float`]: the 653's FAD/FSB/FAM/FSM/UFA, FMP and FDV (§2.8) in SIMH's order of steps, with
+//!   the real 653's operand sign handling for FSB/FAM/FSM (SIMH's sign bug is not reproduced).
+//! * [`Float8`]: a host floating type running the same routines, for host-side models that must
+//!   round exactly like an emulated program.
+//!
+//! The digit adder (private module `adder`) is a table generated at compile time from the line
+//! logic of bi-quinary addition, with a carry-lookahead over the ten positions. An SU of a small
+//! operand costs about 180 machine instructions (≈ 10–20 ns); see `benches/alu.rs`.
 
 mod adder;
 pub mod digit;
