@@ -12,7 +12,7 @@
 //! * Results that are zero get the + sign, except the documented −0 cases (MACHINE.md §2.1–2.4).
 //!
 //! Implementation (the core's side): every operation works on the digit codes through the
-//! bi-quinary adder of [`crate::adder`] — add by complement addition, subtract by adding the
+//! bi-quinary adder (private module `adder`) — add by complement addition, subtract by adding the
 //! nine's complement plus one, recomplement when the sign changes — never by converting a word to
 //! a binary number. Errors: operand digits are checked first (positions 1..=10), then the
 //! accumulator (1..=20, upper half 11..=20), the highest bad position is named, and nothing

@@ -32,7 +32,7 @@ use crate::{Accumulator, InvalidDigit, Word};
 use std::fmt;
 use std::str::FromStr;
 
-/// A 653 floating-point number (one word). See the [module docs](self).
+/// A 653 floating-point number (one word). See the [module docs](crate::float8).
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Float8(Word);
 

@@ -22,7 +22,7 @@
 
 mod adder;
 pub mod digit;
-mod float8;
+pub mod float8;
 mod float_add;
 mod float_muldiv;
 mod muldiv;
