@@ -31,7 +31,6 @@ mod reloc;
 mod symbols;
 
 pub use disasm::{disassemble, DisasmError};
-pub use fields::Class;
 pub use optable::{mnemonic, Pseudo};
 pub use output::Flags;
 pub use symbols::{Origin, Symbol};
