@@ -35,8 +35,9 @@ fn drop_digits(m: i128, k: u32) -> i128 {
     m / 10i128.pow(k) + (m / 10i128.pow(k - 1) % 10 >= 5) as i128
 }
 
-/// The documented FAD on integers (b already negated / made absolute): (result, overflow).
-fn reference_add(a: Parts, b: Parts) -> (Parts, bool) {
+/// The documented FAD on integers (b already negated / made absolute): (result, overflow);
+/// `normalise` false for UFA.
+fn reference_add(a: Parts, b: Parts, normalise: bool) -> (Parts, bool) {
     let (big, small) = if a.2 >= b.2 { (a, b) } else { (b, a) };
     let k = (big.2 - small.2) as u32;
     let small_m = if k > 8 { 0 } else { drop_digits(small.1, k) };
@@ -55,7 +56,7 @@ fn reference_add(a: Parts, b: Parts) -> (Parts, bool) {
     if m == 0 {
         return ((false, 0, 0), overflow);
     }
-    while m < 10_000_000 {
+    while normalise && m < 10_000_000 {
         if c == 0 {
             overflow = true;
             break;
@@ -115,7 +116,8 @@ fn kind() -> impl Strategy<Value = AddKind> {
         Just(AddKind::Add),
         Just(AddKind::Subtract),
         Just(AddKind::AddAbsolute),
-        Just(AddKind::SubtractAbsolute)
+        Just(AddKind::SubtractAbsolute),
+        Just(AddKind::Unnormalized)
     ]
 }
 
@@ -132,14 +134,15 @@ proptest! {
         let mut acc = rau(a);
         let mut dist = word(b);
         let o = float::add(&mut acc, &mut dist, kind).unwrap();
-        let (r, overflow) = reference_add(a, presented(b, kind));
+        let normalise = kind != AddKind::Unnormalized;
+        let (r, overflow) = reference_add(a, presented(b, kind), normalise);
         prop_assert_eq!(parts(&acc.upper()), r);
         prop_assert!(acc.lower().is_zero());
         prop_assert_eq!(o.overflow, overflow);
         prop_assert_eq!(dist, if a.2 > b.2 { word(a) } else { word(b) });
         // Against the exact sum (no over/underflow): within 6 units of the larger's last place.
         let bb = presented(b, kind);
-        if !overflow && (a.2 - bb.2).abs() <= 8 {
+        if !overflow && normalise && (a.2 - bb.2).abs() <= 8 {
             let (big, small) = if a.2 >= bb.2 { (a, bb) } else { (bb, a) };
             let k = 10i128.pow((big.2 - small.2) as u32);
             let sg = |p: Parts| if p.0 { -p.1 } else { p.1 };
@@ -192,7 +195,7 @@ proptest! {
     #[test]
     fn float8_ops_are_the_machine_ops(a in normalised(), b in normalised()) {
         let (fa, fb) = (Float8::from_word(word(a)).unwrap(), Float8::from_word(word(b)).unwrap());
-        let (r, overflow) = reference_add(a, b);
+        let (r, overflow) = reference_add(a, b, true);
         match fa.add(fb) {
             Ok(s) => prop_assert_eq!(parts(&s.word()), r),
             Err(_) => prop_assert!(overflow),
