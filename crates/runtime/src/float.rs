@@ -73,6 +73,34 @@ pub fn ulp_error(got: f64, exact: f64) -> f64 {
     (got - exact).abs() / ulp_of(exact)
 }
 
+/// The exact distance between two floating words in units of the last digit of `reference`
+/// (an integer; large values are clamped to 10^12). Zero words count as 0 × 10^(−60).
+pub fn word_distance(got: Word, reference: Word) -> u64 {
+    fn parts(w: Word) -> (i128, i32) {
+        let mag = w.magnitude().unwrap_or(0) as i128;
+        let (m, c) = (mag / 100, (mag % 100) as i32);
+        let m = if w.is_negative() { -m } else { m };
+        if m == 0 {
+            (0, -60)
+        } else {
+            (m, c)
+        }
+    }
+    let (mg, cg) = parts(got);
+    let (mr, cr) = parts(reference);
+    let d = if cg >= cr {
+        let k = (cg - cr).min(12) as u32;
+        mg * 10i128.pow(k) - mr
+    } else {
+        let k = (cr - cg).min(30) as u32;
+        // got is finer than the reference unit: compare in got's units, round up
+        let scale = 10i128.pow(k);
+        let diff = mg - mr * scale;
+        (diff.abs() + scale - 1) / scale
+    };
+    d.unsigned_abs().min(1_000_000_000_000) as u64
+}
+
 /// Data cards (the READ format): 8 floating words per card, the last card padded with +0.
 pub fn data_cards(values: &[f64]) -> Result<Vec<Card>, Error> {
     let mut cards = Vec::new();
@@ -109,7 +137,13 @@ mod tests {
         assert_eq!(w.magnitude().unwrap(), 1_234_567_849);
         assert!(w.is_negative());
         assert_eq!(decode_float_word(w), -0.012345678);
-        assert_eq!(try_encode_float_word(3.141592653589793).unwrap().magnitude().unwrap(), 3_141_592_751);
+        assert_eq!(
+            try_encode_float_word(3.141592653589793)
+                .unwrap()
+                .magnitude()
+                .unwrap(),
+            3_141_592_751
+        );
         assert!(try_encode_float_word(1e60).is_err());
         assert!(try_encode_float_word(1e-60).is_err());
         assert_eq!(encode_float_word(1e-60), Word::ZERO);

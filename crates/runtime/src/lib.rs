@@ -19,7 +19,7 @@ mod session;
 
 pub use float::{
     data_cards, decode_card, decode_float_word, encode_float_word, try_encode_float_word,
-    ulp_error, ulp_of,
+    ulp_error, ulp_of, word_distance,
 };
 pub use session::{CallResult, Session};
 
@@ -27,10 +27,16 @@ use cards::{Card, Wiring};
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files, in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 1] = [(
-    "00_core.soap",
-    include_str!("../../../programs/lib/00_core.soap"),
-)];
+pub const LIBRARY_FILES: [(&str, &str); 2] = [
+    (
+        "00_core.soap",
+        include_str!("../../../programs/lib/00_core.soap"),
+    ),
+    (
+        "01_explog.soap",
+        include_str!("../../../programs/lib/01_explog.soap"),
+    ),
+];
 
 /// Errors of this crate.
 #[derive(Debug, thiserror::Error)]

@@ -4,8 +4,8 @@
 //! stop with AR = the routine's error code.
 
 use biquinary::Word;
-use machine::{Machine, Stop, StopKind};
 use mac::runtime::{Routine, ARG2};
+use machine::{Machine, Stop, StopKind};
 
 use crate::{library_deck, load_deck, new_machine, Error};
 
@@ -57,7 +57,13 @@ impl Session {
     }
 
     /// Call `routine` with the given accumulator halves (and ARG2), as compiled code does.
-    pub fn call(&mut self, routine: Routine, upper: Word, lower: Word, arg2: Option<Word>) -> CallResult {
+    pub fn call(
+        &mut self,
+        routine: Routine,
+        upper: Word,
+        lower: Word,
+        arg2: Option<Word>,
+    ) -> CallResult {
         let m = &mut self.machine;
         m.write(0, Word::instruction(69, 1, routine.entry()));
         m.write(1, Word::instruction(1, 0, 1));

@@ -6,7 +6,7 @@
 * there. float results in the upper acc with the lower acc zero. index c is not
 * used. domain errors stop with hlt whose d address is the error code.
 . blr 0000 1399 ; program
-. blr 1400 1449 ; vect,tables
+. blr 1400 1471 ; vect,tables
 . blr 1951 1960 ; read band
 . blr 1977 1986 ; punch band
 1400 std xflot flot1 ; float
