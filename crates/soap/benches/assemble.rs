@@ -17,17 +17,20 @@ fn main() {
     let warm = soap::assemble(&src, &opts);
     assert!(warm.halt.is_none());
     let runs = 50;
-    let mut best = f64::MAX;
-    let start = Instant::now();
-    for _ in 0..runs {
-        let t = Instant::now();
-        let a = soap::assemble(&src, &opts);
-        std::hint::black_box(&a);
-        best = best.min(t.elapsed().as_secs_f64() * 1e3);
-    }
-    let mean = start.elapsed().as_secs_f64() * 1e3 / f64::from(runs);
+    let mut times: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            let a = soap::assemble(&src, &opts);
+            std::hint::black_box(&a);
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    let mean = times.iter().sum::<f64>() / runs as f64;
     println!(
-        "soap_src.txt ({} cards punched): mean {mean:.3} ms, best {best:.3} ms per assembly ({runs} runs)",
-        warm.deck.len()
+        "soap_src.txt ({} cards punched): median {:.3} ms, best {:.3} ms, mean {mean:.3} ms per assembly ({runs} runs; limit 20 ms)",
+        warm.deck.len(),
+        times[runs / 2],
+        times[0]
     );
 }

@@ -33,6 +33,11 @@ impl CardImage {
     pub fn cols(&self, from: usize, to: usize) -> Vec<u8> {
         (from..=to).map(|c| self.col(c)).collect()
     }
+
+    /// Normalised characters of the `N` columns starting at 1-based column `from`.
+    pub fn field<const N: usize>(&self, from: usize) -> [u8; N] {
+        std::array::from_fn(|i| normalise(self.raw[from - 1 + i]))
+    }
 }
 
 /// Splits a text deck into card images following SIMH's rules (SOAP.md §2.1): one card per

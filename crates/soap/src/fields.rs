@@ -42,12 +42,6 @@ pub struct SourceCard {
     pub i_tag: u8,
 }
 
-fn arr<const N: usize>(v: Vec<u8>) -> [u8; N] {
-    let mut a = [b' '; N];
-    a.copy_from_slice(&v[..N]);
-    a
-}
-
 impl SourceCard {
     /// Splits a card image into fields.
     pub fn parse(image: &CardImage) -> SourceCard {
@@ -55,11 +49,11 @@ impl SourceCard {
         SourceCard {
             card_type: if t.is_ascii_digit() { t - b'0' } else { 0 },
             negative: image.col(col::SIGN) == b'-',
-            l: arr(image.cols(43, 47)),
-            op: arr(image.cols(48, 50)),
-            d: arr(image.cols(51, 55)),
+            l: image.field(43),
+            op: image.field(48),
+            d: image.field(51),
             d_tag: image.col(56),
-            i: arr(image.cols(57, 61)),
+            i: image.field(57),
             i_tag: image.col(62),
             image: image.clone(),
         }
@@ -67,7 +61,7 @@ impl SourceCard {
 
     /// Columns 43–72 as SOAP echoes them (normalised, upper case).
     pub fn echo(&self) -> [u8; 30] {
-        arr(self.image.cols(43, 72))
+        self.image.field(43)
     }
 }
 

@@ -146,29 +146,25 @@ pub struct Assembled {
 
 /// The print line of a generating card, §12.2.
 pub fn print_generating(echo: &Echo, a: &Assembled) -> String {
+    use std::fmt::Write as _;
     let f = &a.flags;
-    let loc = if f.blank_l {
-        "    ".to_string()
-    } else {
-        format!("{:04}", a.loc)
+    let mut s = echo.print_source();
+    s.reserve(36);
+    let field = |s: &mut String, blank: bool, v: u64, width: usize, gap: &str| {
+        if blank {
+            s.push_str(&"    "[..width]);
+        } else {
+            let _ = write!(s, "{v:0width$}");
+        }
+        s.push_str(gap);
     };
-    let op = if f.blank_op {
-        "  ".to_string()
-    } else {
-        format!("{:02}", a.word / 100_000_000)
-    };
-    let d = if f.blank_d {
-        "    ".to_string()
-    } else {
-        format!("{:04}", (a.word / 10_000) % 10_000)
-    };
-    let i = if f.blank_i {
-        "    ".to_string()
-    } else {
-        format!("{:04}", a.word % 10_000)
-    };
-    let sign = echo.sign_char();
-    let mut s = format!("{}    {loc}  {sign} {op}  {d}  {i} ", echo.print_source());
+    s.push_str("    ");
+    field(&mut s, f.blank_l, a.loc as u64, 4, "  ");
+    s.push(echo.sign_char());
+    s.push(' ');
+    field(&mut s, f.blank_op, a.word / 100_000_000, 2, "  ");
+    field(&mut s, f.blank_d, (a.word / 10_000) % 10_000, 4, "  ");
+    field(&mut s, f.blank_i, a.word % 10_000, 4, " ");
     if let Some(m) = f.message() {
         s.push_str(m);
     }
