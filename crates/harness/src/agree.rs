@@ -14,14 +14,24 @@ pub fn quantity(row: &Row, k: usize) -> f64 {
 
 /// Relative difference |a − b| / |b| (0 when both are 0; |a| when only b is 0).
 pub fn rel_diff(a: f64, b: f64) -> f64 {
+    rel_diff_floor(a, b, 0.0)
+}
+
+/// |a − b| / max(|b|, floor): a relative difference that treats values below `floor` as noise.
+pub fn rel_diff_floor(a: f64, b: f64, floor: f64) -> f64 {
     if a == b {
         0.0
-    } else if b == 0.0 {
+    } else if b == 0.0 && floor == 0.0 {
         a.abs()
     } else {
-        ((a - b) / b).abs()
+        ((a - b) / b.abs().max(floor)).abs()
     }
 }
+
+/// The floor of [`rel_diff_floor`] per punched quantity: 1 ft for X, which is pure roundoff in
+/// vertical flight (f64 cos(π/2) ≈ 6e-17, the 650's cos(1.5707963) ≈ 3.3e-8, so X is 1e-13 ft
+/// in one and 1e-5 ft in the other); none for the others.
+pub const FLOORS: [f64; 7] = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
 
 /// Decimal digits of agreement for a relative difference (8 digits and more: exact to the
 /// 650's precision; capped at 16).
@@ -68,7 +78,10 @@ pub struct Agreement {
 impl Agreement {
     /// Largest relative difference over all quantities (and all rows).
     pub fn max_rel(&self) -> f64 {
-        self.quantities.iter().map(|q| q.max_rel).fold(0.0, f64::max)
+        self.quantities
+            .iter()
+            .map(|q| q.max_rel)
+            .fold(0.0, f64::max)
     }
 
     /// Decimal digits of agreement of the worst value.
@@ -90,14 +103,17 @@ pub fn agreement(test: &Trajectory, other: &Trajectory, with: &str) -> Agreement
                 .iter()
                 .map(|(a, b)| {
                     let (x, y) = (quantity(a, k), quantity(b, k));
-                    (rel_diff(x, y), a.t, x == y)
+                    (rel_diff_floor(x, y, FLOORS[k]), a.t, x == y)
                 })
                 .collect();
             let identical = d.iter().filter(|x| x.2).count();
-            let (max_rel, max_at_t) = d
-                .iter()
-                .map(|x| (x.0, x.1))
-                .fold((0.0, f64::NAN), |m, x| if x.0 > m.0 || m.1.is_nan() { x } else { m });
+            let (max_rel, max_at_t) = d.iter().map(|x| (x.0, x.1)).fold((0.0, f64::NAN), |m, x| {
+                if x.0 > m.0 || m.1.is_nan() {
+                    x
+                } else {
+                    m
+                }
+            });
             d.sort_by(|a, b| a.0.total_cmp(&b.0));
             let median_rel = reference::compare::median(&d.iter().map(|x| x.0).collect::<Vec<_>>())
                 .unwrap_or(0.0);

@@ -29,7 +29,11 @@ pub fn round8(x: f64) -> f64 {
     // `{:e}` rounds half to even on the exact binary value; a tie at 8 digits is impossible for
     // a binary double that is not itself a short decimal, and for those away-from-zero applies:
     let tie = format!("{:.8e}", x);
-    if tie.as_bytes().get(tie.find('e').unwrap_or(0).wrapping_sub(1)) == Some(&b'5') {
+    if tie
+        .as_bytes()
+        .get(tie.find('e').unwrap_or(0).wrapping_sub(1))
+        == Some(&b'5')
+    {
         let exact: f64 = tie.parse().unwrap_or(x);
         if exact == x {
             let up = x + x.signum() * x.abs() * 1e-12;
@@ -118,6 +122,6 @@ mod tests {
         let b = Dec8::new(3.0);
         assert_eq!((a / b).to_f64(), 0.33333333);
         assert_eq!((Dec8::new(1e8) + Dec8::new(1.0)).to_f64(), 1e8);
-        assert_eq!(Dec8::new(std::f64::consts::PI).to_f64(), 3.1415927);
+        assert_eq!(Dec8::new(3.0f64.sqrt()).to_f64(), 1.7320508);
     }
 }

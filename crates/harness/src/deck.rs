@@ -24,7 +24,9 @@ use crate::Error;
 /// A 653 floating word for `x` (8-digit mantissa, rounded; zero is +0000000000).
 pub fn float_word(x: f64) -> Result<Word, Error> {
     if !x.is_finite() {
-        return Err(Error::Deck(format!("{x} cannot be punched as a 653 floating word")));
+        return Err(Error::Deck(format!(
+            "{x} cannot be punched as a 653 floating word"
+        )));
     }
     if x == 0.0 {
         return Ok(Word::from_magnitude(false, 0).expect("zero word"));
@@ -151,13 +153,25 @@ mod tests {
 
     #[test]
     fn float_words_round_trip() {
-        for x in [3.0, 1.0, 0.3491, 265.78352, -12.5, 1.27e-5, 187094520.0, 0.0] {
+        for x in [
+            3.0,
+            1.0,
+            0.3491,
+            265.78352,
+            -12.5,
+            1.27e-5,
+            187094520.0,
+            0.0,
+        ] {
             let w = float_word(x).unwrap();
             assert_eq!(word_value(&w).unwrap(), x, "{x}");
         }
         assert_eq!(float_word(3.0).unwrap().magnitude().unwrap(), 3000000051);
         assert_eq!(float_word(0.3491).unwrap().magnitude().unwrap(), 3491000050);
-        assert_eq!(word_value(&float_word(1.0 / 3.0).unwrap()).unwrap(), 0.33333333);
+        assert_eq!(
+            word_value(&float_word(1.0 / 3.0).unwrap()).unwrap(),
+            0.33333333
+        );
         assert!(float_word(f64::NAN).is_err());
         assert!(float_word(1e60).is_err());
     }
@@ -179,7 +193,10 @@ mod tests {
             card_of(&[2.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]).unwrap(),
             card_of(&[-2.0, 2.0, 2.0, 3.0, 4.0, 5.5, 6.0, 2.0]).unwrap(),
         ];
-        let t = parse_punched(&Deck { cards: cards.clone() }).unwrap();
+        let t = parse_punched(&Deck {
+            cards: cards.clone(),
+        })
+        .unwrap();
         assert_eq!(t.len(), 1);
         assert!(t[0].intervals[0].tilt_end);
         assert!(!t[0].intervals[1].tilt_end);

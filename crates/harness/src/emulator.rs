@@ -6,7 +6,7 @@ use cards::Deck;
 use reference::Model;
 
 use crate::deck;
-use crate::engine::{rows_of, Computed, Inputs, TRAJECTORY_MAC, TRAJECTORY_MAC_NAME};
+use crate::engine::{rows_of, Computed, Inputs, SimTime, TRAJECTORY_MAC, TRAJECTORY_MAC_NAME};
 use crate::Error;
 
 /// The program, compiled and assembled.
@@ -90,16 +90,56 @@ pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Err
 }
 
 /// Load the library and the program, read `data`, run to the program's STOP; the punched deck
-/// and the time per trajectory.
-fn execute(
-    _build: &Build,
-    _data: &Deck,
-    _n: usize,
-) -> Result<(Deck, Vec<crate::engine::SimTime>), Error> {
+/// and the time per trajectory. Each trajectory is run on a fresh machine (its data card and
+/// the stop card), so that the simulated time is per trajectory.
+#[cfg(feature = "emulator")]
+fn execute(build: &Build, data: &Deck, n: usize) -> Result<(Deck, Vec<SimTime>), Error> {
+    let program: Vec<cards::Card> = build
+        .load_deck
+        .lines()
+        .map(cards::Card::from_text)
+        .collect();
+    let mut punched = Vec::new();
+    let mut sims = Vec::new();
+    for card in data.cards.iter().take(n) {
+        let cards = [*card, cards::Card::BLANK];
+        let out = runtime::run_program(&program, &cards, &runtime::Limits::default())
+            .map_err(|e| Error::Emulator(e.to_string()))?;
+        if !out.stopped_normally() {
+            let why = match out.domain_error() {
+                Some(r) => format!(" (library routine {r:?} domain error)"),
+                None => String::new(),
+            };
+            return Err(Error::Emulator(format!(
+                "the program stopped with {}{why} after {} instructions and {} cards",
+                out.stop,
+                out.instructions,
+                out.punched.len()
+            )));
+        }
+        let burnout = out.values.last().is_some_and(|v| v.first() == Some(&-2.0));
+        if !burnout {
+            return Err(Error::Emulator(format!(
+                "the program stopped ({}) after {} instructions without punching a burnout card \
+                 ({} cards punched)",
+                out.stop,
+                out.instructions,
+                out.punched.len()
+            )));
+        }
+        punched.extend(out.punched);
+        sims.push(SimTime {
+            instructions: out.instructions,
+            word_times: out.word_times,
+        });
+    }
+    Ok((Deck { cards: punched }, sims))
+}
+
+#[cfg(not(feature = "emulator"))]
+fn execute(_: &Build, _: &Deck, _: usize) -> Result<(Deck, Vec<SimTime>), Error> {
     Err(Error::Unsupported(
-        "the emulator engine needs the runtime library (crates/runtime, programs/lib/), \
-         which is not available yet; use --engine native or native-f64"
-            .into(),
+        "this build has no emulator engine (feature `emulator` off); use --engine native or native-f64".into(),
     ))
 }
 

@@ -156,7 +156,14 @@ pub fn cards_of(c: &Computed) -> Result<Vec<cards::Card>, Error> {
     let rows = &c.trajectory.rows;
     for r in rows {
         out.push(deck::card_of(&[
-            r.t, r.v, r.y, r.x, r.gamma_deg, r.e, r.v_d, r.v_g,
+            r.t,
+            r.v,
+            r.y,
+            r.x,
+            r.gamma_deg,
+            r.e,
+            r.v_d,
+            r.v_g,
         ])?);
         if r.tilt_end {
             out.push(deck::card_of(&[-1.0, r.t])?);

@@ -159,7 +159,10 @@ mod tests {
     #[test]
     fn names_parse() {
         assert_eq!("all".parse::<CaseSelection>(), Ok(CaseSelection::All));
-        assert_eq!("c".parse::<CaseSelection>(), Ok(CaseSelection::One(Case::C)));
+        assert_eq!(
+            "c".parse::<CaseSelection>(),
+            Ok(CaseSelection::One(Case::C))
+        );
         assert!("E".parse::<CaseSelection>().is_err());
         for e in [Engine::Emulator, Engine::Native, Engine::NativeF64] {
             assert_eq!(e.name().parse::<Engine>(), Ok(e));

@@ -61,7 +61,9 @@ pub fn build(
                 agreements.push(agreement(&c.trajectory, &o.trajectory, other.name()));
             }
         }
-        let vs_table_v = i.case.map(|case| compare_case(case, &golden, &c.trajectory));
+        let vs_table_v = i
+            .case
+            .map(|case| compare_case(case, &golden, &c.trajectory));
         runs.push(RunReport {
             inputs: i,
             computed: c,
@@ -187,8 +189,11 @@ impl Report {
 
     fn overall(&self, s: &mut String) {
         let _ = writeln!(s, "Overall");
-        let cmps: Vec<&CaseComparison> =
-            self.runs.iter().filter_map(|r| r.vs_table_v.as_ref()).collect();
+        let cmps: Vec<&CaseComparison> = self
+            .runs
+            .iter()
+            .filter_map(|r| r.vs_table_v.as_ref())
+            .collect();
         if !cmps.is_empty() {
             let ok = cmps.iter().all(|c| meets_table_v(c));
             let _ = writeln!(
@@ -210,7 +215,11 @@ impl Report {
                 THESIS_SECONDS_PER_TRAJECTORY / 60.0
             );
         }
-        let _ = writeln!(s, "  host time for the engine: {:.1} ms", self.wall.as_secs_f64() * 1e3);
+        let _ = writeln!(
+            s,
+            "  host time for the engine: {:.1} ms",
+            self.wall.as_secs_f64() * 1e3
+        );
     }
 }
 
@@ -250,8 +259,16 @@ fn run_table(s: &mut String, r: &RunReport, engine: Engine) {
             a.with,
             fmt_rel(a.max_rel()),
             a.min_digits(),
-            if a.same_times { "" } else { ", DIFFERENT interval times" },
-            if a.same_star { "" } else { ", DIFFERENT tilt end" },
+            if a.same_times {
+                ""
+            } else {
+                ", DIFFERENT interval times"
+            },
+            if a.same_star {
+                ""
+            } else {
+                ", DIFFERENT tilt end"
+            },
         );
     }
     if let Some(t) = r.computed.sim {
@@ -293,7 +310,11 @@ fn table_v_rows(s: &mut String, c: &CaseComparison, engine: Engine) {
     let _ = writeln!(
         s,
         "  {:>5}  {:<6} {:>14} {:>16} {:>9}  flag",
-        "T", "", "Table V", engine.name(), "rel.diff"
+        "T",
+        "",
+        "Table V",
+        engine.name(),
+        "rel.diff"
     );
     let mut ts: Vec<f64> = c
         .quantities
@@ -321,7 +342,11 @@ fn table_v_rows(s: &mut String, c: &CaseComparison, engine: Engine) {
                 tcol,
                 q.quantity.name(),
                 fmt8(p.golden),
-                if p.model.is_nan() { "-".into() } else { fmt8(p.model) },
+                if p.model.is_nan() {
+                    "-".into()
+                } else {
+                    fmt8(p.model)
+                },
                 fmt_rel(p.rel_err),
                 p.flag.map(|f| f.name()).unwrap_or("")
             );
@@ -394,11 +419,16 @@ fn run_json(r: &RunReport) -> Value {
 
 /// Per case and quantity, median and max relative error vs Table V, as a Markdown table.
 pub fn table_v_markdown(runs: &[RunReport]) -> String {
-    let mut s = String::from("| case | quantity | n | median | max | max at T |\n|---|---|---|---|---|---|\n");
+    let mut s = String::from(
+        "| case | quantity | n | median | max | max at T |\n|---|---|---|---|---|---|\n",
+    );
     for r in runs {
         let Some(c) = &r.vs_table_v else { continue };
         for q in &c.quantities {
-            let worst = q.points.iter().max_by(|a, b| a.rel_err.total_cmp(&b.rel_err));
+            let worst = q
+                .points
+                .iter()
+                .max_by(|a, b| a.rel_err.total_cmp(&b.rel_err));
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {} | {} | {} |",
@@ -415,7 +445,14 @@ pub fn table_v_markdown(runs: &[RunReport]) -> String {
     let stars: Vec<String> = runs
         .iter()
         .filter_map(|r| r.vs_table_v.as_ref())
-        .map(|c| format!("{} {} / {}", c.case, star(c.star_golden), star(c.star_model)))
+        .map(|c| {
+            format!(
+                "{} {} / {}",
+                c.case,
+                star(c.star_golden),
+                star(c.star_model)
+            )
+        })
         .collect();
     s.push_str(&stars.join(", "));
     s.push('\n');
@@ -427,7 +464,9 @@ pub fn table_v_markdown(runs: &[RunReport]) -> String {
 pub fn agreement_markdown(runs: &[RunReport], with: Engine) -> String {
     let mut s = String::from("| case | quantity | max rel. diff | at T | median | digits | identical |\n|---|---|---|---|---|---|---|\n");
     for r in runs {
-        let Some(a) = r.agreement_with(with) else { continue };
+        let Some(a) = r.agreement_with(with) else {
+            continue;
+        };
         let case = r.inputs.case.map(|c| c.to_string()).unwrap_or("-".into());
         for q in &a.quantities {
             let _ = writeln!(
@@ -449,4 +488,87 @@ pub fn agreement_markdown(runs: &[RunReport], with: Engine) -> String {
 /// The median over runs of a per-run number (for summaries).
 pub fn median_of(xs: &[f64]) -> f64 {
     median(xs).unwrap_or(f64::NAN)
+}
+
+/// The marker lines of the harness-generated part of `docs/reproduction.md`.
+pub const DOCS_BEGIN: &str = "<!-- harness:begin -->";
+/// See [`DOCS_BEGIN`].
+pub const DOCS_END: &str = "<!-- harness:end -->";
+
+fn engine_report(engine: Engine) -> Result<Report, Error> {
+    crate::run(&Options {
+        engine,
+        ..Options::default()
+    })
+}
+
+/// The comparison section of `docs/reproduction.md` (between the markers), generated: native
+/// f64 and native decimal vs Table V, the emulator vs Table V and vs both native engines, the
+/// simulated 650 time. Deterministic (no host timings).
+pub fn reproduction_section() -> Result<String, Error> {
+    let mut s = String::new();
+    s.push_str("## Comparison tables (generated by the harness)\n\n");
+    s.push_str(
+        "Generated by `HARNESS_UPDATE=1 cargo test -p harness --test docs` from the harness's own \
+         runs; the test fails when this section is stale. Relative differences; Table V statistics \
+         over the unflagged values only. Acceptance: vs Table V median ≤ 2e-4 and max ≤ 1e-3 per \
+         case and quantity (reconstructed model), tilt-end stars at the same T; emulator vs native \
+         decimal ≤ 1e-6 for every punched value.\n\n",
+    );
+    let f64r = engine_report(Engine::NativeF64)?;
+    s.push_str("### Native reference, f64, reconstructed model, vs Table V\n\n");
+    s.push_str(&table_v_markdown(&f64r.runs));
+    let dec = engine_report(Engine::Native)?;
+    s.push_str("\n### Native reference, 8-digit decimal, vs Table V\n\n");
+    s.push_str(&table_v_markdown(&dec.runs));
+    s.push_str("\n### Native decimal vs native f64 (every interval)\n\n");
+    s.push_str(&agreement_markdown(&dec.runs, Engine::NativeF64));
+    s.push_str("\n### Emulator (programs/trajectory.mac on the 650)\n\n");
+    match engine_report(Engine::Emulator) {
+        Ok(emu) => {
+            s.push_str("#### vs Table V\n\n");
+            s.push_str(&table_v_markdown(&emu.runs));
+            s.push_str("\n#### vs native decimal (every interval)\n\n");
+            s.push_str(&agreement_markdown(&emu.runs, Engine::Native));
+            s.push_str("\n#### vs native f64 (every interval)\n\n");
+            s.push_str(&agreement_markdown(&emu.runs, Engine::NativeF64));
+            s.push_str("\n#### Simulated 650 time\n\n| case | instructions | word times | simulated time |\n|---|---|---|---|\n");
+            for r in &emu.runs {
+                if let (Some(c), Some(t)) = (r.inputs.case, r.computed.sim) {
+                    let _ = writeln!(
+                        s,
+                        "| {c} | {} | {} | {:.1} min |",
+                        t.instructions,
+                        t.word_times,
+                        t.duration().as_secs_f64() / 60.0
+                    );
+                }
+            }
+            s.push_str("\nThe thesis (Chapter 5): \"computing an average trajectory in about ten minutes\".\n");
+        }
+        Err(e) => {
+            let _ = writeln!(s, "Not available in this build: {e}");
+        }
+    }
+    Ok(s)
+}
+
+/// `doc` with the text between the markers replaced by `section` (markers appended if absent).
+pub fn splice_docs(doc: &str, section: &str) -> String {
+    let body = format!("{DOCS_BEGIN}\n{section}{DOCS_END}\n");
+    match (doc.find(DOCS_BEGIN), doc.find(DOCS_END)) {
+        (Some(b), Some(e)) if e > b => {
+            let rest = &doc[e + DOCS_END.len()..];
+            let rest = rest.strip_prefix('\n').unwrap_or(rest);
+            format!("{}{body}{rest}", &doc[..b])
+        }
+        _ => {
+            let mut d = doc.to_string();
+            if !d.ends_with('\n') {
+                d.push('\n');
+            }
+            d.push('\n');
+            d + &body
+        }
+    }
 }

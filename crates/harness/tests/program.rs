@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 
 fn repo(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(rel)
 }
 
 #[test]
@@ -27,12 +29,23 @@ fn table_v_deck_is_current() {
         std::fs::write(&path, &want).unwrap();
     }
     let have = std::fs::read_to_string(&path).unwrap();
-    assert_eq!(have, want, "programs/table_v.dck is stale (HARNESS_UPDATE=1 rewrites it)");
-    assert_eq!(have, harness::engine::TABLE_V_DCK, "rebuild: the embedded copy is stale");
+    assert_eq!(
+        have, want,
+        "programs/table_v.dck is stale (HARNESS_UPDATE=1 rewrites it)"
+    );
+    assert_eq!(
+        have,
+        harness::engine::TABLE_V_DCK,
+        "rebuild: the embedded copy is stale"
+    );
     // four trajectories and the blank stop card; Um in 4-digit radians
     let cards: Vec<&str> = have.lines().collect();
     assert_eq!(cards.len(), 5);
-    assert!(cards[0].starts_with("300000005110000000513491000050"), "{}", cards[0]);
+    assert!(
+        cards[0].starts_with("300000005110000000513491000050"),
+        "{}",
+        cards[0]
+    );
 }
 
 #[test]

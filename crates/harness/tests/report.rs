@@ -1,0 +1,150 @@
+//! Options, output formats, the --punch deck and errors.
+
+use harness::{CaseSelection, Engine, Error, Format, Options};
+use reference::{Case, Model};
+
+fn native(case: CaseSelection) -> Options {
+    Options {
+        case,
+        engine: Engine::NativeF64,
+        ..Options::default()
+    }
+}
+
+#[test]
+fn csv_has_one_row_per_interval() {
+    let r = harness::run(&native(CaseSelection::One(Case::A))).unwrap();
+    let csv = r.render(Format::Csv);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "case,n_i,tv,um,t,v,y,x,gamma,e,v_d,v_g,tilt_end");
+    assert_eq!(lines.len() - 1, r.runs[0].computed.trajectory.rows.len());
+    assert!(lines[1].starts_with("A,3,1,20,1,"), "{}", lines[1]);
+    let star: Vec<&&str> = lines.iter().filter(|l| l.ends_with(",1")).collect();
+    assert_eq!(star.len(), 1);
+    assert!(star[0].starts_with("A,3,1,20,17,"));
+    // plain decimal numbers: no exponents anywhere
+    assert!(
+        !csv.lines().skip(1).any(|l| l.contains('e')),
+        "exponent in the CSV"
+    );
+    for l in &lines[1..] {
+        assert_eq!(l.split(',').count(), 13);
+        for f in l.split(',').skip(1) {
+            assert!(f.parse::<f64>().is_ok(), "{f}");
+        }
+    }
+}
+
+#[test]
+fn custom_trajectory_has_an_empty_case() {
+    let o = Options {
+        custom: Some((2.0, 8.0, 30.0)),
+        engine: Engine::NativeF64,
+        ..Options::default()
+    };
+    let r = harness::run(&o).unwrap();
+    assert_eq!(r.runs.len(), 1);
+    assert!(r.runs[0].vs_table_v.is_none());
+    let csv = r.render(Format::Csv);
+    assert!(csv.lines().nth(1).unwrap().starts_with(",2,8,30,"));
+    let table = r.render(Format::Table);
+    assert!(table.contains("Custom trajectory"), "{table}");
+    let last = r.runs[0].computed.trajectory.rows.last().unwrap();
+    assert_eq!(last.t, 135.0);
+}
+
+#[test]
+fn json_is_valid_and_complete() {
+    let r = harness::run(&native(CaseSelection::All)).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&r.render(Format::Json)).unwrap();
+    assert_eq!(v["engine"], "native-f64");
+    assert_eq!(v["model"], "reconstructed");
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!(runs.len(), 4);
+    assert_eq!(runs[2]["inputs"]["case"], "C");
+    assert_eq!(runs[2]["vs_table_v"]["star"], 31.0);
+    assert!(runs[0]["rows"].as_array().unwrap().len() > 30);
+    assert_eq!(runs[0]["agreements"][0]["with"], "native");
+}
+
+#[test]
+fn table_report_has_every_case_and_the_stars() {
+    let r = harness::run(&native(CaseSelection::All)).unwrap();
+    let t = r.render(Format::Table);
+    for (c, star) in [("A", "17*"), ("B", "18*"), ("C", "31*"), ("D", "8*")] {
+        assert!(t.contains(&format!("Case {c}")), "{c}");
+        assert!(
+            t.contains(&format!("tilt ends at T = {star}")),
+            "{c} {star}"
+        );
+    }
+    assert!(t.contains("vs Table V: every case and quantity within median 2e-4 / max 1e-3: yes"));
+}
+
+#[test]
+fn punch_writes_the_program_s_card_format() {
+    let dir = std::env::temp_dir().join(format!("harness-punch-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("a.dck");
+    let mut o = native(CaseSelection::One(Case::D));
+    o.punch = Some(path.clone());
+    let r = harness::run(&o).unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let deck = cards::Deck::parse(text.as_bytes()).unwrap();
+    let t = harness::deck::parse_punched(&deck).unwrap();
+    assert_eq!(t.len(), 1);
+    let rows = &r.runs[0].computed.trajectory.rows;
+    assert_eq!(t[0].intervals.len(), rows.len());
+    // the cards hold 8 digits
+    let v = t[0].intervals[3].values;
+    assert_eq!(v[0], rows[3].t);
+    assert!(((v[1] - rows[3].v) / rows[3].v).abs() < 5.1e-8);
+    assert!(t[0].intervals.iter().filter(|c| c.tilt_end).count() == 1);
+    assert_eq!(t[0].burnout[0], 135.0);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn as_printed_model_runs_natively_and_misses_table_v() {
+    let mut o = native(CaseSelection::One(Case::A));
+    o.model = Model::AsPrinted;
+    let r = harness::run(&o).unwrap();
+    let c = r.runs[0].vs_table_v.as_ref().unwrap();
+    assert!(!harness::report::meets_table_v(c));
+}
+
+#[test]
+fn bad_inputs_are_errors_not_panics() {
+    let o = Options {
+        custom: Some((0.0, 1.0, 20.0)),
+        engine: Engine::NativeF64,
+        ..Options::default()
+    };
+    let e = harness::run(&o).unwrap_err();
+    assert!(matches!(e, Error::Params(_)), "{e}");
+    assert!(e.to_string().contains("n_i"), "{e}");
+    let o = Options {
+        custom: Some((2.0, f64::NAN, 20.0)),
+        engine: Engine::Native,
+        ..Options::default()
+    };
+    assert!(harness::run(&o).is_err());
+}
+
+#[test]
+fn emulator_refuses_the_as_printed_model() {
+    let o = Options {
+        model: Model::AsPrinted,
+        case: CaseSelection::One(Case::A),
+        ..Options::default()
+    };
+    let e = harness::run(&o).unwrap_err();
+    assert!(matches!(e, Error::Unsupported(_)), "{e}");
+}
+
+#[test]
+fn punch_to_a_bad_path_is_an_io_error() {
+    let mut o = native(CaseSelection::One(Case::A));
+    o.punch = Some("/nonexistent-dir/x/y.dck".into());
+    assert!(matches!(harness::run(&o), Err(Error::Io { .. })));
+}
