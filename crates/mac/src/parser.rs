@@ -323,7 +323,9 @@ impl Parser<'_> {
             let Tok::Int(s) = self.peek().clone() else {
                 return self.fail("the STEP of a FOR must be an integer constant");
             };
-            let v: i64 = s.parse().map_err(|_| ())?;
+            let Ok(v) = s.parse::<i64>() else {
+                return self.fail(format!("the STEP {s} of a FOR is too large"));
+            };
             if v == 0 {
                 return self.fail("the STEP of a FOR must not be zero");
             }
@@ -363,8 +365,13 @@ impl Parser<'_> {
         self.expect(Tok::LParen, "'(' and the dimensions after the array name")?;
         let dims = self.list(|p| {
             if let Tok::Int(s) = p.peek().clone() {
-                p.bump();
-                s.parse::<usize>().map_err(|_| ())
+                match s.parse::<usize>() {
+                    Ok(v) => {
+                        p.bump();
+                        Ok(v)
+                    }
+                    Err(_) => p.fail(format!("array dimension {s} is too large")),
+                }
             } else {
                 p.fail("array dimensions must be integer constants")
             }
