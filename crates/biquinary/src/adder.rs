@@ -187,6 +187,9 @@ fn serial(
     neutral: bool,
 ) -> (Digits, bool) {
     let n = significant(b);
+    if n >= 8 {
+        return serial_full_call(table, a, b, carry_in);
+    }
     let mut entries = [0u16; 10];
     let (mut generate, mut propagate) = (0u32, 0u32);
     for i in 0..n {
@@ -229,10 +232,56 @@ fn serial(
     )
 }
 
+/// [`serial_full`] out of line (keeps the common narrow case of `serial` small).
+#[inline(never)]
+fn serial_full_call(
+    table: &[u16; 1 << 14],
+    a: &Digits,
+    b: &Digits,
+    carry_in: bool,
+) -> (Digits, bool) {
+    serial_full(table, a, b, carry_in)
+}
+
+/// All ten positions through the lookahead, in straight-line code (a wide operand).
+#[inline(always)]
+fn serial_full(table: &[u16; 1 << 14], a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
+    let mut entries = [0u16; 10];
+    let (mut generate, mut propagate) = (0u32, 0u32);
+    for i in 0..10 {
+        let e = table[((a[i].code() as usize) << 7) | b[i].code() as usize];
+        entries[i] = e;
+        generate |= ((e >> 14) as u32 & 1) << i;
+        propagate |= ((e >> 15) as u32) << i;
+    }
+    let either = generate | propagate;
+    let carries = (either + generate + carry_in as u32) ^ either ^ generate;
+    let pick = |i: usize| ((entries[i] >> (7 * (carries >> i & 1))) & 0x7F) as u64;
+    let mut lo = 0u64;
+    for i in 0..8 {
+        lo |= pick(i) << (8 * i);
+    }
+    let hi = (pick(8) | pick(9) << 8) as u16;
+    (digits_from_lanes(lo, hi), carries >> 10 & 1 != 0)
+}
+
 /// a + b + carry_in over ten positions: (sum mod 10^10, carry out).
 #[inline]
 pub(crate) fn add10(a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
     serial(&ADD, a, b, carry_in, false)
+}
+
+/// a + b + carry_in over all ten positions in straight-line code, for loops that add the same
+/// wide operand many times (multiply).
+#[inline]
+pub(crate) fn add10_wide(a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
+    serial_full(&ADD, a, b, carry_in)
+}
+
+/// The number of significant positions of `b` (0 for zero).
+#[inline]
+pub(crate) fn width10(b: &Digits) -> usize {
+    significant(b)
 }
 
 /// a − b − borrow_in over ten positions by complement addition: (difference mod 10^10,

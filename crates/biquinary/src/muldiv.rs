@@ -12,7 +12,9 @@
 //! stepping the lower units digit each time.
 
 use crate::accumulator::check_operand;
-use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, succ_digit, ZEROS};
+use crate::adder::{
+    add10, add10_wide, increment10, is_zero10, pred_digit, sub10, succ_digit, width10, ZEROS,
+};
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
 
 /// The number of times a digit says to add (the 650's digit counter counts the code down).
@@ -48,11 +50,16 @@ impl Accumulator {
     /// The shift-and-add loop on magnitudes (signs are left to the caller).
     pub(crate) fn multiply_magnitudes(&mut self, m: &[Digit; 10]) -> MulOutcome {
         let mut outcome = MulOutcome::default();
+        let wide = width10(m) >= 8;
         for _ in 0..10 {
             let digit = self.shift_left_digits(1);
             for _ in 0..count_of(digit) {
                 outcome.additions += 1;
-                let (l, carry) = add10(&self.lower, m, false);
+                let (l, carry) = if wide {
+                    add10_wide(&self.lower, m, false)
+                } else {
+                    add10(&self.lower, m, false)
+                };
                 self.lower = l;
                 let (u, overflow) = increment10(&self.upper, carry);
                 self.upper = u;
