@@ -157,12 +157,16 @@ fn fmp_examples() {
         fmul("5000000001", "5000000001"),
         ("2500000052+".into(), true)
     );
-    // Rounding carries into a ninth digit: 0.99999999 × 0.99999999... stays below; use a
-    // product that rounds up to 1.0: 0.99999999 × 1.0 = 0.99999999 exactly.
     assert_eq!(
         fmul("9999999950", "1000000051"),
         ("9999999950+".into(), false)
     );
+    // Rounding carries into a ninth digit: 0.10000001 × 0.9999999 = 0.099999999999999 → 0.1.
+    let mut acc = Accumulator::from_halves(w("1000000150"), Word::ZERO, false);
+    let o = float::multiply(&mut acc, &w("9999999050")).unwrap();
+    assert_eq!(acc.upper().to_string(), "1000000050+");
+    // 9 + 2 × 10 shifts + 18 × 2 additions + 2 (normalising shift) + 2 (carry shift)
+    assert_eq!(o.word_times, 9 + 20 + 36 + 2 + 2);
 }
 
 #[test]
@@ -308,5 +312,23 @@ fn fdv_by_an_unnormalised_divisor_is_literal_and_fast() {
         let want = Word::from_magnitude(false, (m * 100 + c as i128) as u64).unwrap();
         assert_eq!(acc.upper(), want, "{a} / {b}");
         assert!(o.word_times as u64 >= 25 + 18 * subs);
+    }
+}
+
+#[test]
+fn fdv_word_times() {
+    // 25 + 18 per subtraction + 2 per shift (MACHINE.md §2.8).
+    for (a, b, wt) in [
+        ("1000000051", "3000000051", 25 + 18 * 27 + 2 * 9),
+        ("9000000051", "3000000051", 25 + 18 * 3 + 2 * 8),
+        ("2000000051", "4000000051", 25 + 18 * 5 + 2 * 9),
+        ("-1000000051", "8000000051", 25 + 18 * 8 + 2 * 9),
+    ] {
+        let mut acc = Accumulator::from_halves(w(a), Word::ZERO, w(a).is_negative());
+        assert_eq!(
+            float::divide(&mut acc, &w(b)).unwrap().word_times,
+            wt,
+            "{a} / {b}"
+        );
     }
 }
