@@ -1,17 +1,26 @@
-//! `macc SRC.mac`: compile a MAC program and print the SOAP II cards (a development aid until
-//! the `ibm650 mac` command is wired up).
+//! `macc SRC.mac [--listing]`: compile a MAC program and print the SOAP II cards, or the
+//! listing (a development aid; the `ibm650 mac` command is the user's interface).
 fn main() {
-    let p = std::env::args().nth(1).unwrap();
-    let src = std::fs::read_to_string(&p).unwrap();
-    match mac::compile(&src, &p) {
-        Ok(c) => {
-            print!("{}", c.soap);
-            eprintln!("symbols {}", c.symbols);
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some(path) = args.iter().find(|a| !a.starts_with("--")) else {
+        eprintln!("usage: macc SRC.mac [--listing]");
+        std::process::exit(2);
+    };
+    let src = match std::fs::read_to_string(path) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("{path}: {e}");
+            std::process::exit(2);
         }
+    };
+    match mac::compile(&src, path) {
+        Ok(c) if args.iter().any(|a| a == "--listing") => print!("{}", c.listing),
+        Ok(c) => print!("{}", c.soap),
         Err(ds) => {
             for d in ds {
-                println!("{d}");
+                eprintln!("{d}");
             }
+            std::process::exit(1);
         }
     }
 }

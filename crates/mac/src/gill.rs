@@ -75,6 +75,7 @@ impl Gen<'_> {
         }
         let entry = self.e.new_label();
         self.gill_body(&entry, &info, body, time.1);
+        self.e.card = card;
         let Some(h) = self.lower(step).map(crate::expr::to_float) else {
             return;
         };

@@ -10,7 +10,10 @@ fn check(src: &str) {
             assert!(!d.is_empty(), "an error without a diagnostic");
             let cards = src.lines().count().max(1);
             for x in &d {
-                assert!(x.pos.card >= 1 && x.pos.card <= cards, "{x} (deck of {cards})");
+                assert!(
+                    x.pos.card >= 1 && x.pos.card <= cards,
+                    "{x} (deck of {cards})"
+                );
                 assert!(x.pos.col >= 1 && x.pos.col <= 81, "{x}");
             }
         }
@@ -18,7 +21,14 @@ fn check(src: &str) {
 }
 
 fn card() -> impl Strategy<Value = String> {
-    let tag = prop_oneof![Just(" "), Just(" "), Just("E"), Just("M"), Just("S"), Just("C")];
+    let tag = prop_oneof![
+        Just(" "),
+        Just(" "),
+        Just("E"),
+        Just("M"),
+        Just("S"),
+        Just("C")
+    ];
     let body = proptest::collection::vec(
         prop_oneof![
             Just(" "),

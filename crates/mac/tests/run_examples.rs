@@ -17,17 +17,24 @@ fn repo(rel: &str) -> PathBuf {
         .join(rel)
 }
 
-/// The library source: every `programs/lib/*.soap`, in name order, as one assembly.
+/// The library source: the files the `runtime` crate assembles (its `LIBRARY_FILES`, read
+/// from its source so that both use the same library while it is being written), in order, as
+/// one assembly.
 fn library() -> String {
-    let mut files: Vec<PathBuf> = std::fs::read_dir(repo("programs/lib"))
-        .expect("programs/lib")
-        .map(|e| e.expect("dir entry").path())
-        .filter(|p| p.extension().is_some_and(|x| x == "soap"))
+    let lib_rs = std::fs::read_to_string(repo("crates/runtime/src/lib.rs")).expect("runtime");
+    let names: Vec<&str> = lib_rs
+        .split("programs/lib/")
+        .skip(1)
+        .filter_map(|rest| rest.split('"').next())
+        .filter(|n| n.ends_with(".soap"))
         .collect();
-    files.sort();
-    files
+    assert!(
+        !names.is_empty(),
+        "no library files listed in crates/runtime/src/lib.rs"
+    );
+    names
         .iter()
-        .map(|p| std::fs::read_to_string(p).expect("library file"))
+        .map(|n| std::fs::read_to_string(repo(&format!("programs/lib/{n}"))).expect("library file"))
         .collect()
 }
 
