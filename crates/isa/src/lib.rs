@@ -12,7 +12,10 @@
 pub mod table;
 pub mod tags;
 
-pub use table::{op, op_by_mnemonic, AddrClass, Family, OpInfo, OptionNeeded, Timing, OPS};
+pub use table::{
+    op, op_by_mnemonic, op_by_soap_mnemonic, AddrClass, Family, OpInfo, OptionNeeded, Timing, OPS,
+    SOAP_ALIASES,
+};
 pub use tags::{index_tag, IndexReg, Tagged};
 
 use biquinary::{InvalidDigit, Word};

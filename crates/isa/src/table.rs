@@ -439,6 +439,28 @@ pub fn op_by_mnemonic(name: &str) -> Option<&'static OpInfo> {
         })
 }
 
+/// SOAP II's other mnemonics for an op code, besides the [`OpInfo::soap`] column: its table
+/// lists `RCD` next to `RD1` (70) and `PCH` next to `WR1` (71) (SOAP.md §6).
+pub const SOAP_ALIASES: &[(&str, u8)] = &[("RCD", 70), ("PCH", 71)];
+
+/// Find an op by a mnemonic of SOAP II's symbolic-operation table (SOAP.md §6, case-insensitive):
+/// the SOAP column and [`SOAP_ALIASES`], not the SIMH names. SOAP II predates the table-lookup-on-
+/// equal feature, so `TLE` (63) is not one of them.
+pub fn op_by_soap_mnemonic(name: &str) -> Option<&'static OpInfo> {
+    let code = OPS
+        .iter()
+        .flatten()
+        .find(|o| o.option != OptionNeeded::TableLookupEqual && o.soap.eq_ignore_ascii_case(name))
+        .map(|o| o.code)
+        .or_else(|| {
+            SOAP_ALIASES
+                .iter()
+                .find(|(m, _)| m.eq_ignore_ascii_case(name))
+                .map(|&(_, c)| c)
+        })?;
+    op(code)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -467,6 +489,25 @@ mod tests {
         }
         assert_eq!(op_by_mnemonic("brnzu").unwrap().code, 44);
         assert_eq!(op_by_mnemonic("rau").unwrap().code, 60);
+    }
+
+    #[test]
+    fn soap_ii_mnemonics() {
+        // SOAP II's table (SOAP.md §6): 96 machine ops, 98 mnemonics with RCD and PCH.
+        let n = OPS
+            .iter()
+            .flatten()
+            .filter(|o| op_by_soap_mnemonic(o.soap).is_some())
+            .count();
+        assert_eq!(n + SOAP_ALIASES.len(), 98);
+        assert_eq!(op_by_soap_mnemonic("rcd").unwrap().code, 70);
+        assert_eq!(op_by_soap_mnemonic("PCH").unwrap().code, 71);
+        assert_eq!(op_by_soap_mnemonic("WR1").unwrap().code, 71);
+        assert_eq!(op_by_soap_mnemonic("BDO").unwrap().code, 90);
+        assert!(op_by_soap_mnemonic("TLE").is_none());
+        assert!(op_by_soap_mnemonic("RD").is_none());
+        assert!(op_by_soap_mnemonic("AU").is_none());
+        assert!(op_by_soap_mnemonic("BRNZU").is_none());
     }
 
     #[test]
