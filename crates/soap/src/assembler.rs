@@ -2,7 +2,7 @@
 //! address and instruction address, with SOAP's registers OPREG, ORBAL, ORXEQ and ORCEQ.
 
 use crate::avail::Tables;
-use crate::chars::{eight_words, is_load_card, split_cards, CardImage};
+use crate::chars::{split_cards, CardImage};
 use crate::fields::{
     class_of, classify, col, tag_value, x800_equivalent, AddrField, Class, SourceCard,
 };
@@ -197,7 +197,16 @@ impl<'o> Soap<'o> {
         for a in pins {
             self.tables.reserve(a);
         }
-        for image in split_cards(source) {
+        let images = split_cards(source).unwrap_or_else(|e| {
+            self.line = e.line;
+            self.diag(
+                Severity::Error,
+                e.column,
+                format!("SIMH cannot read this deck: {}", e.message),
+            );
+            Vec::new()
+        });
+        for image in images {
             self.line = image.line;
             if let Err(h) = self.card(&image) {
                 self.diag(Severity::Error, h.column, h.kind.message());
@@ -283,7 +292,7 @@ impl<'o> Soap<'o> {
     /// Processes one card.
     fn card(&mut self, image: &CardImage) -> Result<(), Halt> {
         self.last_pat = false;
-        if is_load_card(image) {
+        if image.read.load_card {
             self.load_availability(image);
             return Ok(());
         }
@@ -304,28 +313,22 @@ impl<'o> Soap<'o> {
     /// An availability (load) card read back (§11).
     fn load_availability(&mut self, image: &CardImage) {
         self.frees_words = true;
-        let words = eight_words(image);
+        let words: Vec<(u64, bool)> = (1..=8).map(|n| image.word(n)).collect();
         let p = ((words[0].0 / 10_000) % 10_000) as usize;
-        let is_pat = image
-            .raw
-            .iter()
-            .skip(9)
+        let is_pat = (10..=80)
             .step_by(10)
-            .all(|b| matches!(b, b'?' | b'A'..=b'I'));
+            .all(|c| matches!(image.shown(c), '?' | 'A'..='I'));
         if !is_pat {
-            let col0 = image
-                .raw
-                .iter()
-                .position(|b| matches!(b, b'A'..=b'I' | b'?' | b'&'))
-                .unwrap_or(0);
+            let col = (1..=80)
+                .find(|&c| matches!(image.shown(c), 'A'..='I' | '?' | '&'))
+                .unwrap_or(1);
             self.diag(
                 Severity::Warning,
-                col0 + 1,
+                col,
                 format!(
-                    "line {} has a 12-punch ('{}' in column {}) and is read as an availability card: SOAP II neither assembles nor lists it, and it overwrites availability words (write source in lower case)",
+                    "line {} has a 12-punch ('{}' in column {col}) and is read as an availability card: SOAP II neither assembles nor lists it, and it overwrites availability words (write source in lower case)",
                     image.line,
-                    image.raw[col0] as char,
-                    col0 + 1
+                    image.shown(col),
                 ),
             );
         }

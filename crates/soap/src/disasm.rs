@@ -13,7 +13,7 @@
 
 use std::collections::HashMap;
 
-use crate::chars::{line_to_card, unzone_word};
+use crate::chars::unzone_word;
 use crate::fields::{classify, AddrField};
 use crate::optable::{d_is_timed, decode_op, mnemonic, OpField};
 
@@ -98,7 +98,8 @@ fn read_deck(deck_text: &str) -> Result<Vec<Card>, DisasmError> {
     let mut cards = Vec::new();
     for (n, l) in deck_text.lines().enumerate() {
         let line = n + 1;
-        let raw = line_to_card(l.as_bytes(), line).raw;
+        let card = cards::Card::from_text(l);
+        let raw: [u8; 80] = std::array::from_fn(|i| card.char_at(i + 1) as u8);
         if raw.iter().all(|&b| b == b' ') {
             continue;
         }

@@ -1,7 +1,7 @@
 //! The fields of a SOAP source card under SIMH's SOAP wiring (SOAP.md §2.3) and the
 //! classification of address fields (§4).
 
-use crate::chars::{alpha_word, code_of, CardImage};
+use crate::chars::{alpha_word, code_of, shown_char, word_chars, word_field, CardImage};
 
 /// First column of each field (1-based), for diagnostics.
 pub mod col {
@@ -43,25 +43,52 @@ pub struct SourceCard {
 }
 
 impl SourceCard {
-    /// Splits a card image into fields.
+    /// Splits a card into fields, from the ten words the SOAP wiring reads (SOAP.md §2.3).
     pub fn parse(image: &CardImage) -> SourceCard {
-        let t = image.col(col::TYPE);
+        let (w4, _) = image.word(4);
+        let op = word_chars(w4 / 10_000);
+        let (w10, _) = image.word(10);
         SourceCard {
-            card_type: if t.is_ascii_digit() { t - b'0' } else { 0 },
-            negative: image.col(col::SIGN) == b'-',
-            l: image.field(43),
-            op: image.field(48),
-            d: image.field(51),
-            d_tag: image.col(56),
-            i: image.field(57),
-            i_tag: image.col(62),
+            card_type: ((w10 / 100) % 10) as u8,
+            negative: w10 % 10 == 8,
+            l: word_field(image, 1),
+            op: [op[2], op[3], op[4]],
+            d: word_field(image, 2),
+            d_tag: word_chars((w4 / 100) % 100)[4],
+            i: word_field(image, 3),
+            i_tag: word_chars(w4 % 100)[4],
             image: image.clone(),
         }
     }
 
-    /// Columns 43–72 as SOAP echoes them (normalised, upper case).
+    /// Columns 43–72 as SOAP echoes them (upper case, code 49 as `-`).
     pub fn echo(&self) -> [u8; 30] {
-        self.image.field(43)
+        let (r1, r2) = (word_field(&self.image, 5), word_field(&self.image, 6));
+        let parts: [&[u8]; 7] = [
+            &self.l,
+            &self.op,
+            &self.d,
+            &[self.d_tag],
+            &self.i,
+            &[self.i_tag],
+            &[r1, r2].concat(),
+        ];
+        let all: Vec<u8> = parts.concat();
+        std::array::from_fn(|k| shown_char(all[k]))
+    }
+
+    /// Columns 41–72 (upper case) for the host listing.
+    pub fn source_columns(&self) -> String {
+        let t = if self.card_type == 0 {
+            shown_char(self.image.col(col::TYPE))
+        } else {
+            b'0' + self.card_type
+        };
+        let mut s = String::with_capacity(32);
+        s.push(t as char);
+        s.push(shown_char(self.image.col(col::SIGN)) as char);
+        s.extend(self.echo().iter().map(|&c| c as char));
+        s
     }
 }
 
@@ -167,7 +194,7 @@ pub fn x800_equivalent(v: i64, p: i64) -> i64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chars::line_to_card;
+    use crate::chars::CardImage;
 
     fn f(s: &str) -> [u8; 5] {
         let mut a = [b' '; 5];
@@ -235,8 +262,10 @@ mod tests {
 
     #[test]
     fn parse_card() {
-        let img = line_to_card(
-            b"                                         -neg   00 0000  0006 remark",
+        let img = CardImage::new(
+            cards::Card::from_text(
+                "                                         -neg   00 0000  0006 remark",
+            ),
             1,
         );
         let c = SourceCard::parse(&img);

@@ -16,8 +16,7 @@ fn latency(addr: i64, p: i64) -> Option<i64> {
 }
 
 fn source_text(card: &SourceCard) -> String {
-    let text: String = card.image.cols(41, 72).iter().map(|&c| c as char).collect();
-    text.trim_end().to_string()
+    card.source_columns().trim_end().to_string()
 }
 
 impl ListingEntry {

@@ -1,4 +1,5 @@
-//! SOAP II's symbolic-operation table and its "optimizing table" of timing words (SOAP.md §6, §8.1).
+//! SOAP II's symbolic-operation table (the machine mnemonics come from the workspace's one
+//! op-code table, [`isa::OPS`] with [`isa::op_by_soap_mnemonic`]; the pseudo-ops are here) and its "optimizing table" of timing words (SOAP.md §6, §8.1).
 //!
 //! A timing word is `D10 D9 | I8 I7 I6 I5 | 0 X S B`: D delta for an even/odd base, I delta for an
 //! even/odd base, X = 8 marks an index-register op (with S = 9) or SRD (with S = 8), S = 8 marks a
@@ -32,109 +33,6 @@ pub enum Pseudo {
     /// SYN: synonym.
     Syn,
 }
-
-/// Mnemonics of the machine operations, in table order (several mnemonics may share a code; the
-/// first one listed for a code is the one used when disassembling).
-pub const MNEMONICS: &[(&str, u8)] = &[
-    ("NOP", 0),
-    ("HLT", 1),
-    ("UFA", 2),
-    ("RTC", 3),
-    ("RTN", 4),
-    ("RTA", 5),
-    ("WTN", 6),
-    ("WTA", 7),
-    ("LIB", 8),
-    ("LDI", 9),
-    ("AUP", 10),
-    ("SUP", 11),
-    ("DIV", 14),
-    ("ALO", 15),
-    ("SLO", 16),
-    ("AML", 17),
-    ("SML", 18),
-    ("MPY", 19),
-    ("STL", 20),
-    ("STU", 21),
-    ("SDA", 22),
-    ("SIA", 23),
-    ("STD", 24),
-    ("NTS", 25),
-    ("BIN", 26),
-    ("SET", 27),
-    ("SIB", 28),
-    ("STI", 29),
-    ("SRT", 30),
-    ("SRD", 31),
-    ("FAD", 32),
-    ("FSB", 33),
-    ("FDV", 34),
-    ("SLT", 35),
-    ("SCT", 36),
-    ("FAM", 37),
-    ("FSM", 38),
-    ("FMP", 39),
-    ("NZA", 40),
-    ("BMA", 41),
-    ("NZB", 42),
-    ("BMB", 43),
-    ("NZU", 44),
-    ("NZE", 45),
-    ("BMI", 46),
-    ("BOV", 47),
-    ("NZC", 48),
-    ("BMC", 49),
-    ("AXA", 50),
-    ("SXA", 51),
-    ("AXB", 52),
-    ("SXB", 53),
-    ("NEF", 54),
-    ("RWD", 55),
-    ("WTM", 56),
-    ("BST", 57),
-    ("AXC", 58),
-    ("SXC", 59),
-    ("RAU", 60),
-    ("RSU", 61),
-    ("DVR", 64),
-    ("RAL", 65),
-    ("RSL", 66),
-    ("RAM", 67),
-    ("RSM", 68),
-    ("LDD", 69),
-    ("RCD", 70),
-    ("RD1", 70),
-    ("PCH", 71),
-    ("WR1", 71),
-    ("RC1", 72),
-    ("RD2", 73),
-    ("WR2", 74),
-    ("RC2", 75),
-    ("RD3", 76),
-    ("WR3", 77),
-    ("RC3", 78),
-    ("RPY", 79),
-    ("RAA", 80),
-    ("RSA", 81),
-    ("RAB", 82),
-    ("RSB", 83),
-    ("TLU", 84),
-    ("SDS", 85),
-    ("RDS", 86),
-    ("WDS", 87),
-    ("RAC", 88),
-    ("RSC", 89),
-    ("BDO", 90),
-    ("BD1", 91),
-    ("BD2", 92),
-    ("BD3", 93),
-    ("BD4", 94),
-    ("BD5", 95),
-    ("BD6", 96),
-    ("BD7", 97),
-    ("BD8", 98),
-    ("BD9", 99),
-];
 
 /// Pseudo-op mnemonics.
 const PSEUDOS: &[(&str, Pseudo)] = &[
@@ -177,8 +75,11 @@ pub fn decode_op(op: &[u8; 3]) -> OpField {
             _ => OpField::Garbage,
         };
     }
-    if let Some(&(_, code)) = MNEMONICS.iter().find(|(m, _)| m.as_bytes() == op) {
-        return OpField::Machine(code);
+    if let Some(info) = std::str::from_utf8(op)
+        .ok()
+        .and_then(isa::op_by_soap_mnemonic)
+    {
+        return OpField::Machine(info.code);
     }
     if let Some(&(_, p)) = PSEUDOS.iter().find(|(m, _)| m.as_bytes() == op) {
         return OpField::Pseudo(p);
@@ -186,9 +87,12 @@ pub fn decode_op(op: &[u8; 3]) -> OpField {
     OpField::Illegal
 }
 
-/// The mnemonic SOAP's table gives for an op code, if any.
+/// The SOAP mnemonic of an op code that SOAP II's table knows (from the one op-code table,
+/// [`isa::OPS`]): `None` for 12, 13, 62 and TLE (63).
 pub fn mnemonic(code: u8) -> Option<&'static str> {
-    MNEMONICS.iter().find(|(_, c)| *c == code).map(|(m, _)| *m)
+    isa::op(code)
+        .filter(|o| isa::op_by_soap_mnemonic(o.soap).is_some())
+        .map(|o| o.soap)
 }
 
 /// True if the op's D address is a drum operand whose timing matters: the data word of a
@@ -355,7 +259,8 @@ mod tests {
 
     #[test]
     fn table_has_110_entries() {
-        assert_eq!(MNEMONICS.len() + PSEUDOS.len(), 110);
+        let machine = (0..100).filter(|&c| mnemonic(c).is_some()).count();
+        assert_eq!(machine + isa::SOAP_ALIASES.len() + PSEUDOS.len(), 110);
     }
 
     #[test]
