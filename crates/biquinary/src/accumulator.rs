@@ -21,8 +21,8 @@
 //! check of its 20 digits costs nothing in the common case.
 
 use crate::adder::{
-    add10, all_valid10, first_invalid10, increment10, is_zero10, nines10, sub10, tens10, Digits,
-    ZEROS,
+    add10_assign, all_valid10, first_invalid10, is_zero10, nines10_assign, sub10_assign,
+    tens10_assign, Digits, ZEROS,
 };
 use crate::{Digit, InvalidDigit, Word};
 
@@ -337,45 +337,39 @@ impl Accumulator {
     }
 
     /// |acc| += m × 10^10.
-    #[inline]
+    #[inline(never)]
     fn add_upper(&mut self, m: &Digits) -> AddOutcome {
-        let (u, carry) = add10(&self.upper, m, false);
-        self.upper = u;
         AddOutcome {
-            overflow: carry,
+            overflow: add10_assign(&mut self.upper, m, false),
             ..AddOutcome::default()
         }
     }
 
     /// |acc| += m, carrying into the upper half.
-    #[inline]
+    #[inline(never)]
     fn add_lower(&mut self, m: &Digits) -> AddOutcome {
-        let (l, carry) = add10(&self.lower, m, false);
-        self.lower = l;
-        let (u, overflow) = increment10(&self.upper, carry);
-        self.upper = u;
+        let carry = add10_assign(&mut self.lower, m, false);
         AddOutcome {
-            overflow,
+            overflow: carry && add10_assign(&mut self.upper, &ZEROS, true),
             ..AddOutcome::default()
         }
     }
 
     /// |acc| −= m × 10^10; the sign changes if m × 10^10 > |acc|.
-    #[inline]
+    #[inline(never)]
     fn subtract_upper(&mut self, m: &Digits) -> AddOutcome {
-        let (r, no_borrow) = sub10(&self.upper, m, false);
-        if no_borrow {
-            self.upper = r;
+        if sub10_assign(&mut self.upper, m, false) {
             return AddOutcome::default();
         }
+        // The upper now holds U − m + 10^10: recomplement, and the sign changes.
         self.negative = !self.negative;
         if is_zero10(&self.lower) {
-            self.upper = tens10(&r);
+            tens10_assign(&mut self.upper);
             return AddOutcome::default();
         }
         // Halves of opposite signs: borrow one unit of the upper into the lower.
-        self.upper = nines10(&r);
-        self.lower = tens10(&self.lower);
+        nines10_assign(&mut self.upper);
+        tens10_assign(&mut self.lower);
         AddOutcome {
             complemented: true,
             ..AddOutcome::default()
@@ -383,20 +377,17 @@ impl Accumulator {
     }
 
     /// |acc| −= m, borrowing from the upper half; the sign changes if m > |acc|.
-    #[inline]
+    #[inline(never)]
     fn subtract_lower(&mut self, m: &Digits) -> AddOutcome {
-        let (r, no_borrow) = sub10(&self.lower, m, false);
-        if no_borrow {
-            self.lower = r;
+        if sub10_assign(&mut self.lower, m, false) {
             return AddOutcome::default();
         }
         if is_zero10(&self.upper) {
-            self.lower = tens10(&r);
+            tens10_assign(&mut self.lower);
             self.negative = !self.negative;
             return AddOutcome::default();
         }
-        self.lower = r;
-        self.upper = sub10(&self.upper, &ZEROS, true).0;
+        sub10_assign(&mut self.upper, &ZEROS, true);
         AddOutcome {
             complemented: true,
             ..AddOutcome::default()

@@ -125,19 +125,6 @@ static SUCC: [u8; 128] = {
     t
 };
 
-/// `NINES[c]`: nine's complement of a code.
-static NINES: [u8; 128] = {
-    let mut t = [0u8; 128];
-    let mut c = 0;
-    while c < 128 {
-        if is_valid_code(c as u8) {
-            t[c] = complement_lines(c as u8);
-        }
-        c += 1;
-    }
-    t
-};
-
 /// Ten digits, units first.
 pub(crate) type Digits = [Digit; 10];
 
@@ -291,14 +278,56 @@ pub(crate) fn sub10(a: &Digits, b: &Digits, borrow_in: bool) -> (Digits, bool) {
     serial(&SUB, a, b, !borrow_in, true)
 }
 
-/// Nine's complement of every digit.
+/// `a += b + carry_in` in place; returns the carry out. Written whole into `a` (out of line,
+/// so the ten digits are stored as two wide writes that the next read can be served from).
+#[inline(never)]
+pub(crate) fn add10_assign(a: &mut Digits, b: &Digits, carry_in: bool) -> bool {
+    let (r, carry) = serial(&ADD, a, b, carry_in, false);
+    *a = r;
+    carry
+}
+
+/// `a −= b + borrow_in` in place; returns `true` when no borrow left the top.
+#[inline(never)]
+pub(crate) fn sub10_assign(a: &mut Digits, b: &Digits, borrow_in: bool) -> bool {
+    let (r, no_borrow) = serial(&SUB, a, b, !borrow_in, true);
+    *a = r;
+    no_borrow
+}
+
+/// `a := 10^10 − a` (ten's complement) in place.
+#[inline(never)]
+pub(crate) fn tens10_assign(a: &mut Digits) {
+    *a = tens10(a);
+}
+
+/// `a := nine's complement of a` in place.
+#[inline(never)]
+pub(crate) fn nines10_assign(a: &mut Digits) {
+    *a = nines10(a);
+}
+
+/// Nine's complement of every digit, on all lines at once: in each code byte the two bi lines
+/// swap (bits 0 ↔ 1) and the quinary ring is mirrored (bits 2 ↔ 6, 3 ↔ 5, 4 stays), exactly
+/// [`complement_lines`] done eight positions in parallel.
 #[inline]
 pub(crate) fn nines10(a: &Digits) -> Digits {
-    let mut out = ZEROS;
-    for i in 0..10 {
-        out[i] = Digit::from_code(NINES[a[i].code() as usize]);
+    #[inline(always)]
+    fn lane(x: u64, ones: u64) -> u64 {
+        let bit = |k: u32| ones << k;
+        ((x >> 1) & bit(0))
+            | ((x << 1) & bit(1))
+            | ((x >> 4) & bit(2))
+            | ((x >> 2) & bit(3))
+            | (x & bit(4))
+            | ((x << 2) & bit(5))
+            | ((x << 4) & bit(6))
     }
-    out
+    let (lo, hi) = pack(a);
+    digits_from_lanes(
+        lane(lo, 0x0101_0101_0101_0101),
+        lane(hi as u64, 0x0101) as u16,
+    )
 }
 
 /// Ten's complement (10^10 − a, mod 10^10).
@@ -407,6 +436,19 @@ mod tests {
     fn complement_is_nine_minus() {
         for a in 0..10u8 {
             assert_eq!(val(complement_lines(CODES[a as usize])), 9 - a);
+        }
+    }
+
+    #[test]
+    fn parallel_complement_agrees_with_the_line_rule() {
+        for v in 0..10u8 {
+            for pos in 0..10 {
+                let mut d = [Digit::from_value(3); 10];
+                d[pos] = Digit::from_value(v);
+                let c = nines10(&d);
+                assert_eq!(c[pos].code(), complement_lines(CODES[v as usize]));
+                assert_eq!(c[(pos + 1) % 10].value(), Some(6));
+            }
         }
     }
 
