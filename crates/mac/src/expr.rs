@@ -57,6 +57,8 @@ pub enum Lk {
     Call(Routine, Vec<Lx>),
     /// Absolute value.
     Abs(Box<Lx>),
+    /// MIN (false) or MAX (true) of two floating values.
+    MinMax(bool, Box<Lx>, Box<Lx>),
 }
 
 fn boxed(k: Lk, ty: Ty) -> Lx {
@@ -249,6 +251,7 @@ impl Gen<'_> {
         }
         let arity_ok = |n: usize| match name {
             "ARCTAN" => n == 1 || n == 2,
+            "MIN" | "MAX" => n == 2,
             _ => n == 1,
         };
         let Some((_, count)) = crate::runtime::BUILTINS.iter().find(|(b, _)| *b == name) else {
@@ -272,6 +275,11 @@ impl Gen<'_> {
             }
             "FIX" => Some(boxed(Lk::Call(Routine::Fix, vec![to_float(x)]), Ty::Int)),
             "FLOAT" => Some(to_float(x)),
+            "MIN" | "MAX" => {
+                let y = to_float(ls.remove(0));
+                let k = Lk::MinMax(name == "MAX", Box::new(to_float(x)), Box::new(y));
+                Some(boxed(k, Ty::Float))
+            }
             _ => {
                 let r = Routine::builtin(name, args.len()).expect("checked arity");
                 let mut all = vec![to_float(x)];
@@ -368,6 +376,7 @@ impl Gen<'_> {
             }
             Lk::Call(r, args) => self.library(*r, args),
             Lk::Abs(x) => self.float_abs(x),
+            Lk::MinMax(max, a, b) => self.min_max(*max, a, b),
             Lk::Mem(_) | Lk::Int(_) | Lk::Flt(_) => unreachable!("leaves handled above"),
         }
     }
@@ -474,6 +483,34 @@ impl Gen<'_> {
         self.e.op("stu", t.clone());
         self.e.op("rsu", t);
         self.e.goto(join.clone());
+        self.e.label(join);
+    }
+
+    /// MIN(a, b) / MAX(a, b): d = a − b; a negative d means a < b, so MIN takes a and MAX b;
+    /// otherwise MIN takes b and MAX a.
+    fn min_max(&mut self, max: bool, a: &Lx, b: &Lx) {
+        let ta = self.in_memory(a);
+        let tb = self.in_memory(b);
+        let (if_less, otherwise) = if max {
+            (tb.clone(), ta.clone())
+        } else {
+            (ta.clone(), tb.clone())
+        };
+        self.e.op("rsu", tb);
+        self.e.op("fad", ta);
+        let pick = self.e.new_label();
+        let join = self.e.new_label();
+        self.e.emit(
+            "bmi",
+            pick.clone(),
+            None,
+            Addr::Blank,
+            if max { "max" } else { "min" },
+        );
+        self.e.op("rau", otherwise);
+        self.e.goto(join.clone());
+        self.e.label(pick);
+        self.e.emit("rau", if_less, None, join.clone(), "");
         self.e.label(join);
     }
 

@@ -185,7 +185,7 @@ impl Routine {
 }
 
 /// The names of the built-in functions with their argument counts, for messages.
-pub const BUILTINS: [(&str, &str); 10] = [
+pub const BUILTINS: [(&str, &str); 12] = [
     ("SIN", "1"),
     ("COS", "1"),
     ("TAN", "1"),
@@ -196,6 +196,8 @@ pub const BUILTINS: [(&str, &str); 10] = [
     ("ABS", "1"),
     ("FIX", "1"),
     ("FLOAT", "1"),
+    ("MIN", "2"),
+    ("MAX", "2"),
 ];
 
 #[cfg(test)]

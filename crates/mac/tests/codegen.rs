@@ -98,3 +98,4 @@ snap!(
     "      T = 0, H = 0.1, Y = 1\n      INTEGRATE T STEP H: Y\n         D Y = Y\n      END\n"
 );
 snap!(integrate_steps_and_reset, "      INTEGER N\n      INTEGRATE T STEP H STEPS N: X, V\n         A = -W*X\n         D X = V,  D V = A\n      END\n      RESET\n");
+snap!(min_max, "  Y = MIN(A, B) + MAX(A*2, 3)\n");

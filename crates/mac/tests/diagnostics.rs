@@ -589,3 +589,10 @@ diag_test!(
     5,
     "statement numbers are not allowed inside an INTEGRATE body"
 );
+diag_test!(
+    min_arity,
+    "  X = MIN(1)\n",
+    1,
+    7,
+    "MIN takes 2 argument(s), not 1"
+);

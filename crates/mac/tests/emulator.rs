@@ -110,6 +110,8 @@ fn arithmetic_and_precedence() {
         "      I = 7, J = I*3 - 2, K = -J + I\n",
         "      Y6 = C/B*2 + ABS(-E)\n",
         "      Y7 = -E*C - (A - B*(C - 1))\n",
+        "      Y8 = MIN(A, B) + 10*MAX(A, B) + 100*MIN(B, A) + 1000*MAX(-A, -B)\n",
+        "      Y9 = MIN(C, C) + MAX(-C, -C)\n",
     ));
     let cases = [
         ("Y1", 3.0 + 4.0 * 2.5 - 10.0 / 4.0),
@@ -119,6 +121,8 @@ fn arithmetic_and_precedence() {
         ("Y5", 7.0 / (2.5 - 10.0) - 3.0 / 4.0 / 2.5),
         ("Y6", 2.5 / 4.0 * 2.0 + 4.0),
         ("Y7", -4.0 * 2.5 - (3.0 - 4.0 * 1.5)),
+        ("Y8", 3.0 + 40.0 + 300.0 - 3000.0),
+        ("Y9", 0.0),
     ];
     for (name, want) in cases {
         let got = r.float(name);

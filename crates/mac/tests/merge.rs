@@ -116,3 +116,43 @@ fn examples_in_the_language_reference() {
         assert_eq!(merged(cards), vec![one_line.to_string()], "{cards}");
     }
 }
+
+/// docs/mac.md §2.2: each statement's three-line form reads as its one-line form.
+#[test]
+fn every_statement_in_both_forms() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/mac.md"))
+        .expect("docs/mac.md");
+    let cases = [
+        (
+            "E          2\nM     Y = A  + B       - C\nS               I,J       K+1\n",
+            "      Y = A**2 + B$(I,J) - C$(K+1)",
+        ),
+        (
+            "E         2     N\nM     IF X   < R  GO TO 10\n",
+            "      IF X**2 < R**N GO TO 10",
+        ),
+        ("M     FOR I = 1 TO N\n", "      FOR I = 1 TO N"),
+        (
+            "M     READ A , B\nS           I   I,J\n",
+            "      READ A$I, B$(I,J)",
+        ),
+        (
+            "E                2\nM     PUNCH X , V  /2\nS            N\n",
+            "      PUNCH X$N, V**2/2",
+        ),
+        (
+            "E                   2\nM        D VX = -K*V *VX\n",
+            "         D VX = -K*V**2*VX",
+        ),
+        (
+            "E                 3\nM     DEF F(U) = U  + 1\n",
+            "      DEF F(U) = U**3 + 1",
+        ),
+    ];
+    for (three, one) in cases {
+        assert!(doc.contains(three.trim_end()), "not in the doc: {three}");
+        assert!(doc.contains(one), "not in the doc: {one}");
+        let squeeze = |s: &str| s.chars().filter(|c| *c != ' ').collect::<String>();
+        assert_eq!(squeeze(&merged(three)[0]), squeeze(one), "{three}");
+    }
+}
