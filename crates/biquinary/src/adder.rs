@@ -1,129 +1,13 @@
-//! The digit adder: bi-quinary logic on the seven lines of two digits, tabulated at compile time,
-//! and the ten-digit serial add/subtract built from it.
+//! The ten-digit adder built from the one-position line logic of [`crate::lines`]: serial
+//! add/subtract with carry, complements, zero and validity tests on the codes.
 //!
-//! One digit position adds two codes as the 650's adder does it on the lines, not on numbers:
-//! * the **quinary** ring of the augend is rotated by the addend's quinary position (and one more
-//!   step for a carry in). Two one-hot rings combine by a product of powers of two, i.e. a shift;
-//!   if the ring passes its 4-line it *wraps* back to line 0 and emits a "five";
-//! * the **bi** line toggles once per five seen: the two bi-5 lines and the quinary wrap. An odd
-//!   number of fives leaves bi-5 on; two or more fives carry into the next position.
-//!
-//! Nine's complement swaps the two bi lines and mirrors the quinary ring (line q ↔ line 4 − q).
-//!
-//! The tables below are generated from those line rules by `const fn`s, so no table is built at
-//! run time. The ten-digit operations look every position up independently (sum without carry,
+//! The ten-digit operations look every position up independently (sum without and with carry,
 //! "generate" = carries by itself, "propagate" = sum is 9) and then resolve all carries at once
 //! with a carry-lookahead on two bit masks, as a parallel adder would; the carry into each
-//! position selects the sum or its successor. Callers validity-check digits first: the tables
-//! hold zeros for invalid codes, so a missed check cannot panic, only give a wrong digit.
+//! position selects the sum or its successor. Callers validity-check digits first.
 
-use crate::digit::{digits_from_lanes, Digit, CODES, VALUE_OF_CODE};
-
-/// Lines of one bi-quinary code: (bi-5 on, quinary one-hot 5 bits).
-const fn lines(code: u8) -> (u8, u8) {
-    ((code >> 1) & 1, (code >> 2) & 0x1F)
-}
-
-/// A code from a bi-5 flag and a quinary one-hot.
-const fn code_of(bi_five: u8, quinary: u8) -> u8 {
-    (if bi_five != 0 { 0b10 } else { 0b01 }) | (quinary << 2)
-}
-
-/// Add two codes and a carry on the lines: (sum code, carry out).
-pub(crate) const fn add_lines(a: u8, b: u8, carry: u8) -> (u8, u8) {
-    let (ba, qa) = lines(a);
-    let (bb, qb) = lines(b);
-    // Rotate a's quinary ring by b's position (one-hot × one-hot = one-hot at the sum).
-    let ring = ((qa as u32) * (qb as u32)) << carry;
-    let wrap = (ring >= 1 << 5) as u8;
-    let q = if wrap != 0 { ring >> 5 } else { ring } as u8;
-    let fives = ba + bb + wrap;
-    (code_of(fives & 1, q), fives >> 1)
-}
-
-/// Nine's complement on the lines: swap bi, mirror the quinary ring.
-pub(crate) const fn complement_lines(a: u8) -> u8 {
-    let (b, q) = lines(a);
-    let mut m = 0u8;
-    let mut i = 0;
-    while i < 5 {
-        if q & (1 << i) != 0 {
-            m |= 1 << (4 - i);
-        }
-        i += 1;
-    }
-    code_of(1 - b, m)
-}
-
-const fn is_valid_code(c: u8) -> bool {
-    VALUE_OF_CODE[c as usize] != 0xFF
-}
-
-/// Entry layout of [`ADD`]/[`SUB`]: bits 0–6 the sum code without carry in, bits 7–13 the sum
-/// code with a carry in, bit 14 "generate" (carries by itself), bit 15 "propagate" (the sum
-/// without carry is 9, so a carry in passes through).
-const GENERATE: u16 = 1 << 14;
-const PROPAGATE: u16 = 1 << 15;
-
-const fn entry(a: u8, b: u8) -> u16 {
-    let (s, c) = add_lines(a, b, 0);
-    let (s1, _) = add_lines(a, b, 1);
-    let mut e = s as u16 | (s1 as u16) << 7;
-    if c != 0 {
-        e |= GENERATE;
-    }
-    if s == CODES[9] {
-        e |= PROPAGATE;
-    }
-    e
-}
-
-/// `ADD[a << 7 | b]`: one position of a + b.
-static ADD: [u16; 1 << 14] = {
-    let mut t = [0u16; 1 << 14];
-    let mut a = 0;
-    while a < 128 {
-        let mut b = 0;
-        while b < 128 {
-            if is_valid_code(a as u8) && is_valid_code(b as u8) {
-                t[a << 7 | b] = entry(a as u8, b as u8);
-            }
-            b += 1;
-        }
-        a += 1;
-    }
-    t
-};
-
-/// `SUB[a << 7 | b]`: one position of a + (9 − b), i.e. complement subtraction.
-static SUB: [u16; 1 << 14] = {
-    let mut t = [0u16; 1 << 14];
-    let mut a = 0;
-    while a < 128 {
-        let mut b = 0;
-        while b < 128 {
-            if is_valid_code(a as u8) && is_valid_code(b as u8) {
-                t[a << 7 | b] = entry(a as u8, complement_lines(b as u8));
-            }
-            b += 1;
-        }
-        a += 1;
-    }
-    t
-};
-
-/// `SUCC[c]`: the code one above `c` (9 wraps to 0): the carry-in selection.
-static SUCC: [u8; 128] = {
-    let mut t = [0u8; 128];
-    let mut c = 0;
-    while c < 128 {
-        if is_valid_code(c as u8) {
-            t[c] = add_lines(c as u8, CODES[0], 1).0;
-        }
-        c += 1;
-    }
-    t
-};
+use crate::digit::{digits_from_lanes, Digit, CODES};
+use crate::lines::{ADD, GENERATE, PROPAGATE, SUB, SUCC};
 
 /// Ten digits, units first.
 pub(crate) type Digits = [Digit; 10];
@@ -414,30 +298,7 @@ pub(crate) fn first_invalid10(a: &Digits) -> Option<(u8, u8)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn val(c: u8) -> u8 {
-        VALUE_OF_CODE[c as usize]
-    }
-
-    #[test]
-    fn line_adder_matches_decimal_for_every_pair() {
-        for a in 0..10u8 {
-            for b in 0..10u8 {
-                for c in 0..2u8 {
-                    let (s, co) = add_lines(CODES[a as usize], CODES[b as usize], c);
-                    assert_eq!(val(s) as u32, (a + b + c) as u32 % 10, "{a}+{b}+{c}");
-                    assert_eq!(co as u32, (a + b + c) as u32 / 10);
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn complement_is_nine_minus() {
-        for a in 0..10u8 {
-            assert_eq!(val(complement_lines(CODES[a as usize])), 9 - a);
-        }
-    }
+    use crate::lines::complement_lines;
 
     #[test]
     fn parallel_complement_agrees_with_the_line_rule() {

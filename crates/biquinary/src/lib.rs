@@ -16,7 +16,7 @@
 //! * [`Float8`]: a host floating type running the same routines, for host-side models that must
 //!   round exactly like an emulated program.
 //!
-//! The digit adder (private module `adder`) is a table generated at compile time from the line
+//! The digit adder (private modules `lines` and `adder`) is a table generated at compile time from the line
 //! logic of bi-quinary addition, with a carry-lookahead over the ten positions. An SU of a small
 //! operand costs about 180 machine instructions (≈ 10–20 ns); see `benches/alu.rs`.
 
@@ -25,6 +25,7 @@ pub mod digit;
 pub mod float8;
 mod float_add;
 mod float_muldiv;
+mod lines;
 mod muldiv;
 mod shift;
 pub mod word;
