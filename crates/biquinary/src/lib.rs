@@ -16,9 +16,10 @@
 //! * [`Float8`]: a host floating type running the same routines, for host-side models that must
 //!   round exactly like an emulated program.
 //!
-//! The digit adder (private modules `lines` and `adder`) is a table generated at compile time from the line
-//! logic of bi-quinary addition, with a carry-lookahead over the ten positions. An SU of a small
-//! operand costs about 180 machine instructions (≈ 10–20 ns); see `benches/alu.rs`.
+//! The digit adder (private modules `lines` and `adder`) is a table generated at compile time
+//! from the line logic of bi-quinary addition, with a carry-lookahead over the ten positions.
+//! An SU of a small operand costs about 190 machine instructions (≈ 15 ns on the shared
+//! development machine); see `benches/alu.rs`.
 
 mod adder;
 pub mod digit;
