@@ -1,18 +1,121 @@
-//! An 8-digit decimal floating arithmetic for the native-decimal engine.
+//! 8-digit decimal floating arithmetics for the native-decimal engine.
 //!
-//! [`reference::decimal`] (the 650's floating point over the arithmetic core's host type) is not
-//! wired yet, so the harness carries this stand-in: every operation is done in `f64` and the
-//! result rounded to 8 significant decimal digits (round half away from zero, as the 653 rounds
-//! FMP/FDV results; MODEL.md: "the 653 rounds, and rounding fits better than truncation").
-//! Constants enter rounded to 8 digits, as they were punched on the 1961 program's cards. The
-//! elementary functions are computed in `f64` and rounded (the runtime library's algorithms are
-//! not mirrored). This reproduces the 8-digit roundoff *level* of the 650 but not its exact
-//! digits; the emulator vs native-decimal agreement reported by the harness says how close it
-//! comes.
+//! [`reference::decimal`] is not wired yet, so the harness carries its own [`reference::Arith`]
+//! implementations:
+//! - [`F8`]: the IBM 653's floating point exactly, over the arithmetic core's host type
+//!   [`biquinary::Float8`] (the same FAD/FSB/FMP/FDV routines the emulator runs, so the same
+//!   rounding digit for digit). The elementary functions are computed in `f64` and rounded
+//!   half up to 8 digits: the runtime library's routines are documented to be within about half
+//!   a unit of the 8th digit, so they differ from this in at most one unit, rarely.
+//! - [`Dec8`]: every operation in `f64`, rounded to 8 significant digits (round half away from
+//!   zero): the 650's roundoff level without its exact digits (kept for comparison).
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
+use biquinary::Float8;
 use reference::Arith;
+
+/// The 653's floating point (see the module docs). An operation that overflows, underflows or
+/// divides by zero gives zero and is counted in [`F8::faults`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct F8(pub Float8);
+
+thread_local! {
+    static FAULTS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+impl F8 {
+    /// Operations that had no 653 result on this thread so far (overflow, underflow, ÷0).
+    pub fn faults() -> u64 {
+        FAULTS.with(|f| f.get())
+    }
+
+    fn ok(r: Result<Float8, biquinary::FloatError>) -> F8 {
+        match r {
+            Ok(v) => F8(v),
+            Err(_) => {
+                FAULTS.with(|f| f.set(f.get() + 1));
+                F8(Float8::ZERO)
+            }
+        }
+    }
+
+    fn via_f64(self, f: impl Fn(f64) -> f64) -> F8 {
+        F8::ok(Float8::from_f64(f(self.0.to_f64())))
+    }
+}
+
+impl PartialOrd for F8 {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        self.0.to_f64().partial_cmp(&other.0.to_f64())
+    }
+}
+
+impl Add for F8 {
+    type Output = F8;
+    fn add(self, rhs: F8) -> F8 {
+        F8::ok(self.0.add(rhs.0))
+    }
+}
+
+impl Sub for F8 {
+    type Output = F8;
+    fn sub(self, rhs: F8) -> F8 {
+        F8::ok(self.0.sub(rhs.0))
+    }
+}
+
+impl Mul for F8 {
+    type Output = F8;
+    fn mul(self, rhs: F8) -> F8 {
+        F8::ok(self.0.mul(rhs.0))
+    }
+}
+
+impl Div for F8 {
+    type Output = F8;
+    fn div(self, rhs: F8) -> F8 {
+        F8::ok(self.0.div(rhs.0))
+    }
+}
+
+impl Neg for F8 {
+    type Output = F8;
+    fn neg(self) -> F8 {
+        F8::ok(Float8::ZERO.sub(self.0))
+    }
+}
+
+impl Arith for F8 {
+    fn from_f64(x: f64) -> Self {
+        F8::ok(Float8::from_f64(x))
+    }
+    fn to_f64(self) -> f64 {
+        self.0.to_f64()
+    }
+    fn sin(self) -> Self {
+        self.via_f64(f64::sin)
+    }
+    fn cos(self) -> Self {
+        self.via_f64(f64::cos)
+    }
+    fn atan2(self, x: Self) -> Self {
+        let xv = x.0.to_f64();
+        self.via_f64(|y| y.atan2(xv))
+    }
+    fn exp(self) -> Self {
+        self.via_f64(f64::exp)
+    }
+    fn sqrt(self) -> Self {
+        self.via_f64(f64::sqrt)
+    }
+    fn abs(self) -> Self {
+        F8(self.0.abs())
+    }
+    fn is_zero(self) -> bool {
+        self.0.is_zero()
+    }
+}
 
 /// A value held to 8 significant decimal digits.
 #[derive(Clone, Copy, Debug, PartialEq, PartialOrd, Default)]
@@ -114,6 +217,19 @@ mod tests {
         assert_eq!(round8(0.0), 0.0);
         assert_eq!(round8(9.9999999e-5), 9.9999999e-5);
         assert_eq!(round8(99999999.5), 100000000.0);
+    }
+
+    #[test]
+    fn f8_is_the_653() {
+        let a = F8::from_f64(1.0);
+        let b = F8::from_f64(3.0);
+        assert_eq!((a / b).to_f64(), 0.33333333);
+        assert_eq!((F8::from_f64(2.0) - F8::from_f64(0.1)).to_f64(), 1.9);
+        assert_eq!((-a).to_f64(), -1.0);
+        assert!(F8::from_f64(2.0) > a);
+        let before = F8::faults();
+        let _ = a / F8::from_f64(0.0);
+        assert_eq!(F8::faults(), before + 1);
     }
 
     #[test]

@@ -6,7 +6,7 @@ use std::time::Duration;
 use reference::{Case, Model, Params, Phase, Row, Trajectory, F64};
 use serde::Serialize;
 
-use crate::decimal::Dec8;
+use crate::decimal::F8;
 use crate::deck::{self, PunchedTrajectory};
 use crate::{Engine, Error};
 
@@ -89,19 +89,44 @@ pub struct Computed {
     pub sim: Option<SimTime>,
 }
 
-/// Compute `inputs` natively (f64 or 8-digit decimal).
+/// Compute `inputs` natively: in f64 with the reference model (`reference::run`), or in the
+/// 653's decimal floating point with the program's own order of operations
+/// ([`crate::mirror`]; the as-printed model, which the program does not implement, with
+/// `reference::run` in 653 arithmetic).
 pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, Error> {
     let p = inputs.params();
-    let trajectory = if decimal {
-        reference::try_run::<Dec8>(&p, model)?
+    p.validate()?;
+    if !decimal {
+        return Ok(Computed {
+            trajectory: reference::try_run::<F64>(&p, model)?,
+            gamma_burnout: None,
+            sim: None,
+        });
+    }
+    let faults = F8::faults();
+    let c = if model == Model::Reconstructed {
+        let (ni, tv, um) = inputs.card_words(model);
+        let m = crate::mirror::run::<F8>(ni, tv, um);
+        Computed {
+            trajectory: m.trajectory,
+            gamma_burnout: Some(m.gamma_burnout),
+            sim: None,
+        }
     } else {
-        reference::try_run::<F64>(&p, model)?
+        Computed {
+            trajectory: reference::try_run::<F8>(&p, model)?,
+            gamma_burnout: None,
+            sim: None,
+        }
     };
-    Ok(Computed {
-        trajectory,
-        gamma_burnout: None,
-        sim: None,
-    })
+    if F8::faults() != faults {
+        return Err(Error::Unsupported(format!(
+            "the trajectory leaves the 653's floating-point range ({} operations overflowed, \
+             underflowed or divided by zero)",
+            F8::faults() - faults
+        )));
+    }
+    Ok(c)
 }
 
 /// Compute `inputs` with `engine`.

@@ -17,7 +17,7 @@
 //!
 //! Modules: [`options`] (what to run), [`engine`] (native and emulated computation),
 //! [`emulator`] (build and run the 650 program), [`deck`] (card formats), [`decimal`] (the
-//! 8-digit stand-in arithmetic), [`agree`] (trajectory vs trajectory), [`report`] (rendering,
+//! 653's arithmetic as a host type), [`mirror`] (the program as a native program), [`agree`] (trajectory vs trajectory), [`report`] (rendering,
 //! the docs section), [`limits`] (the acceptance thresholds).
 
 pub mod agree;
@@ -26,6 +26,7 @@ pub mod deck;
 pub mod emulator;
 pub mod engine;
 pub mod limits;
+pub mod mirror;
 pub mod options;
 pub mod report;
 

@@ -1,0 +1,44 @@
+//! The native mirror of programs/trajectory.mac is the reference model: run in f64 it agrees
+//! with `reference::run::<F64>` to roundoff, on every interval of the four cases and of other
+//! trajectories. (Not to 1e-15: the program holds its constants to 8 digits — π/2 as 1.5707963,
+//! 57.295779, Gill's coefficients, the C_D0 slopes — which moves the f64 results by ~1e-7.)
+
+use harness::agree::agreement;
+use harness::Inputs;
+use reference::{Case, Model, F64};
+
+fn check(i: Inputs, limit: f64) {
+    let (ni, tv, um) = i.card_words(Model::Reconstructed);
+    let m = harness::mirror::run::<F64>(ni, tv, um);
+    let r = reference::run::<F64>(&i.params(), Model::Reconstructed);
+    let a = agreement(&m.trajectory, &r, "reference");
+    assert!(a.same_times && a.same_star, "{i:?}: {a:?}");
+    assert!(
+        a.max_rel() < limit,
+        "{i:?}: {:.2e} {:#?}",
+        a.max_rel(),
+        a.quantities
+    );
+}
+
+#[test]
+fn mirror_in_f64_is_the_reference_model() {
+    for c in Case::ALL {
+        check(Inputs::of_case(c), 2e-6);
+    }
+}
+
+#[test]
+fn mirror_matches_on_other_trajectories() {
+    for (n_i, tv, um_deg) in [(2.0, 8.0, 30.0), (3.0, 24.0, 10.0), (2.5, 2.0, 60.0)] {
+        check(
+            Inputs {
+                case: None,
+                n_i,
+                tv,
+                um_deg,
+            },
+            2e-6,
+        );
+    }
+}
