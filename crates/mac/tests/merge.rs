@@ -156,3 +156,14 @@ fn every_statement_in_both_forms() {
         assert_eq!(squeeze(&merged(three)[0]), squeeze(one), "{three}");
     }
 }
+
+/// docs/mac.md §1: the first program in both forms compiles to the same SOAP code.
+#[test]
+fn the_first_program_in_both_forms() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/mac.md"))
+        .expect("docs/mac.md");
+    let blocks: Vec<&str> = doc.split("```\n").skip(1).step_by(2).take(2).collect();
+    assert!(blocks[0].starts_with("C TABLE OF A CUBIC"), "{}", blocks[0]);
+    assert!(blocks[1].contains("P = 2*X**3"), "{}", blocks[1]);
+    assert_eq!(soap(blocks[0]), soap(blocks[1]));
+}
