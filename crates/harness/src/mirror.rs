@@ -102,7 +102,7 @@ impl<A: Arith> Program<A> {
             self.vg = self.vg + iv.h * k(32.0) * iv.g.sin();
             self.punch(iv.g);
             // a guard the 650 program does not need: never loop on a non-advancing T
-            if !(self.t < self.tb) || self.rows.len() > 1_000_000 {
+            if self.t >= self.tb || self.rows.len() > 1_000_000 {
                 break;
             }
         }
@@ -119,6 +119,7 @@ impl<A: Arith> Program<A> {
 
     /// Statements 10–40: γ, phase, U, α and the step.
     fn start_interval(&mut self) -> Interval<A> {
+        #[allow(clippy::approx_constant)] // the program's 8-digit π/2, on purpose
         let pi_2: A = k(1.5707963);
         let [_, _, vx, vy] = self.s;
         let g = if vx.is_zero() { pi_2 } else { vy.atan2(vx) };
@@ -129,18 +130,18 @@ impl<A: Arith> Program<A> {
         }
         if self.phase == 1 {
             h = self.tv - self.t;
-            if !(h <= self.hv) {
+            if h > self.hv {
                 h = self.hv;
             }
         } else {
             h = k(4.0);
             if self.phase == 2 {
                 self.u = self.u + k(0.03491);
-                if !(self.u <= self.um) {
+                if self.u > self.um {
                     self.u = self.um;
                 }
                 al = (pi_2 - g) - self.u;
-                if !self.first_tilt && !(al < A::zero()) {
+                if !self.first_tilt && al >= A::zero() {
                     self.phase = 3;
                     if let Some(last) = self.rows.last_mut() {
                         last.tilt_end = true;
@@ -157,7 +158,7 @@ impl<A: Arith> Program<A> {
             }
         }
         let dt = self.tb - self.t;
-        if !(h <= dt) {
+        if h > dt {
             h = dt;
         }
         let (dm, lm) = self.aero(al);
@@ -185,9 +186,9 @@ impl<A: Arith> Program<A> {
         let a = al.abs();
         let mc = m * a.sin();
         let mut cdc: A = k(0.80);
-        if !(mc < k(0.4)) {
+        if mc >= k(0.4) {
             cdc = k::<A>(-0.49) + k::<A>(3.23) * mc;
-            if !(mc < k(0.75)) {
+            if mc >= k(0.75) {
                 cdc = k::<A>(2.36) + k::<A>(-0.573) * mc;
             }
         }
