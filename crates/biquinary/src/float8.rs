@@ -227,10 +227,10 @@ fn round_digits(negative: bool, digits: &str, exp10: i32) -> Result<Float8, Floa
         m += 1;
         if m == 100_000_000 {
             m = 10_000_000;
-            exp += 1;
+            exp = exp.saturating_add(1);
         }
     }
-    let c = exp + 50;
+    let c = exp.saturating_add(50);
     if c > 99 {
         return Err(FloatError::Overflow);
     }

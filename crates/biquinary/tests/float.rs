@@ -229,7 +229,11 @@ fn float8_conversions() {
         "5.0000000e-4"
     );
     assert_eq!("0.000".parse::<Float8>().unwrap(), Float8::ZERO);
-    for bad in ["", "x", "1.2.3", "1e", "--1", "e5"] {
+    // Extreme exponents are range errors, not arithmetic overflow panics.
+    for text in ["9.99999999e2147483647", "1e-2147483648", "1e99999999999"] {
+        assert!(text.parse::<Float8>().is_err(), "{text}");
+    }
+    for bad in ["", "x", "1.2.3", "1e", "--1", "e5", "é", "1é"] {
         assert!(bad.parse::<Float8>().is_err(), "{bad:?}");
     }
     assert_eq!(Float8::from_f64(1e49), Err(FloatError::Overflow));
