@@ -596,3 +596,24 @@ diag_test!(
     7,
     "MIN takes 2 argument(s), not 1"
 );
+diag_test!(
+    array_dimension_too_large,
+    "  ARRAY A(99999999999999999999)\n",
+    1,
+    11,
+    "array dimension 99999999999999999999 is too large"
+);
+diag_test!(
+    for_step_too_large,
+    "      INTEGER I\n  FOR I = 1 TO 2 STEP 99999999999999999999\n  END\n",
+    2,
+    23,
+    "the STEP 99999999999999999999 of a FOR is too large"
+);
+diag_test!(
+    for_limit_floating,
+    "      INTEGER I\n  FOR I = 1 TO 2.5\n  END\n",
+    2,
+    16,
+    "the limit of a FOR needs an integer value"
+);
