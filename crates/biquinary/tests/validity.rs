@@ -150,3 +150,55 @@ fn the_highest_bad_position_is_named() {
     let a = Accumulator::from_halves(w, w, false);
     assert_eq!(a.check().unwrap_err().position, 17);
 }
+
+mod never_panics {
+    //! Arbitrary 7-bit codes in every position (mostly invalid, some valid): every operation
+    //! returns a value or an error, never panics, and a failed operation changes nothing.
+    use super::*;
+    use proptest::prelude::*;
+
+    fn any_word() -> impl Strategy<Value = Word> {
+        let code = prop_oneof![
+            1 => 0u8..128,
+            12 => (0u8..10).prop_map(|v| Digit::from_value(v).code())
+        ];
+        (proptest::array::uniform10(code), any::<bool>())
+            .prop_map(|(c, neg)| Word::from_digits(c.map(Digit::from_code), neg))
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2000))]
+
+        #[test]
+        fn every_operation_is_total(up in any_word(), lo in any_word(), w in any_word(), n in 0u32..12) {
+            let start = Accumulator::from_halves(up, lo, up.is_negative());
+            type Total = fn(&mut Accumulator, Word) -> bool;
+            let all: [Total; 9] = [
+                |a, w| a.reset_add(w, false).is_err(),
+                |a, w| a.add(w, true).is_err(),
+                |a, w| a.add(w, false).is_err(),
+                |a, w| a.multiply(w).is_err(),
+                |a, w| a.divide(w, true).is_err(),
+                |a, mut w| float::add(a, &mut w, AddKind::Unnormalized).is_err(),
+                |a, mut w| float::add(a, &mut w, AddKind::Subtract).is_err(),
+                |a, w| float::multiply(a, &w).is_err(),
+                |a, w| float::divide(a, &w).is_err(),
+            ];
+            for op in all {
+                let mut a = start;
+                if op(&mut a, w) {
+                    prop_assert_eq!(a, start);
+                }
+            }
+            let mut a = start;
+            let _ = a.shift_left_and_count(n);
+            let mut a = start;
+            let _ = a.shift_right_round(n);
+            let mut a = start;
+            a.set_lower_address(n as u16 * 1234);
+            let mut dist = w;
+            let mut a = start;
+            let _ = float::add(&mut a, &mut dist, AddKind::SubtractAbsolute);
+        }
+    }
+}
