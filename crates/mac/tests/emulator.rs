@@ -454,3 +454,51 @@ fn gill_harmonic_oscillator_matches_the_host_model_digit_for_digit() {
     }
     assert_eq!(r.var("T"), t.word());
 }
+
+#[test]
+fn gill_stage_times_and_held_values() {
+    // y' = t² (a body variable recomputed at each stage), z' = c (held over the step).
+    let r = run(concat!(
+        "      INTEGER N, K\n",
+        "      T = 0, H = 0.5, Y = 0, Z = 0, C = 3, N = 4\n",
+        "      FOR K = 1 TO 2\n",
+        "      INTEGRATE T STEP H STEPS N: Y, Z\n",
+        "         S = T*T\n",
+        "         D Y = S,  D Z = C\n",
+        "      END\n",
+        "      N = 0\n",
+        "      END\n",
+    ));
+    let (mut t, h, c) = (ZERO, lit("0.5"), lit("3"));
+    let (mut y, mut q) = (vec![ZERO, ZERO], vec![ZERO, ZERO]);
+    let deriv = move |t: F, _: &[F]| vec![fmp(t, t), c];
+    for _ in 0..4 {
+        gill_step(&mut t, &mut y, &mut q, h, &deriv);
+    }
+    // Y and Z are the first two words of region x (no arrays).
+    assert_eq!(r.x(0), y[0].word());
+    assert_eq!(r.x(1), y[1].word());
+    assert_eq!(r.var("T"), t.word());
+    // Simpson's rule is exact for t²: y(2) = 8/3; z(2) = 6. STEPS 0 did nothing.
+    assert!(close(value(r.x(0)), 8.0 / 3.0, 1e-7), "{}", value(r.x(0)));
+    assert_eq!(value(r.x(1)), 6.0);
+    assert_eq!(value(r.var("T")), 2.0);
+}
+
+#[test]
+fn reset_clears_the_gill_accumulators() {
+    let r = run(concat!(
+        "      T = 0, H = 0.1, Y = 1\n",
+        "      INTEGRATE T STEP H: Y\n",
+        "         D Y = Y\n",
+        "      END\n",
+        "      Q1 = Y\n",
+        "      RESET\n",
+    ));
+    // Region x: y, f, q of the block.
+    let (mut t, mut y, mut q) = (ZERO, vec![lit("1")], vec![ZERO]);
+    gill_step(&mut t, &mut y, &mut q, lit("0.1"), &|_, y: &[F]| vec![y[0]]);
+    assert_ne!(q[0].word(), 0, "the step leaves a non-zero q");
+    assert_eq!(r.var("Q1"), y[0].word());
+    assert_eq!(r.x(2), 0, "RESET set q to +0");
+}
