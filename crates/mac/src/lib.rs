@@ -18,6 +18,7 @@ pub mod emit;
 pub mod expr;
 pub mod gen;
 pub mod gill;
+pub mod layout;
 pub mod lexer;
 pub mod names;
 pub mod parser;
@@ -80,7 +81,7 @@ pub fn compile(source: &str, file_name: &str) -> Result<Compiled, Vec<Diagnostic
         soap: soap_text,
         entry: runtime::PROGRAM_ENTRY,
         data_first: out.data_first,
-        symbols: gen::symbols(&out.cards).len(),
+        symbols: layout::symbols(&out.cards).len(),
     })
 }
 
