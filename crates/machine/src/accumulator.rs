@@ -1,148 +1,176 @@
 //! The 20-digit accumulator: upper half (8003) and lower half (8002) with ONE sign.
 //!
-//! Held as SIMH holds it: two signed halves (|half| < 10^10) that arithmetic keeps at equal signs,
-//! plus one −0 flag for the whole accumulator. Console deposits may set the halves with different
-//! signs (SIMH allows it and the instruction vectors use it); the next add brings them together.
-//! The digit-serial arithmetic lives in the `biquinary` crate for the arithmetic core; the machine
-//! keeps the accumulator as checked binary numbers because every digit that can enter it has been
-//! validity-checked on its way out of storage (see `cell`), which is what makes it fast.
+//! The unit is the arithmetic core's [`biquinary::Accumulator`]: twenty bi-quinary digits and a
+//! sign, on which every fixed-point operation is done digit-serially (and validity-checked) by
+//! the `biquinary` crate. This module only adds what the console can do that the real one-sign
+//! accumulator cannot hold: SIMH lets `d accup` / `d acclo` give the two halves different signs
+//! (the instruction vectors store such halves with STL/STU). Such a *split* accumulator keeps its
+//! digits in the core with a minus sign and remembers which half was deposited positive; stores
+//! and register reads show the halves as deposited, and the first add or subtract brings them to
+//! one sign as SIMH does (op's half first, then the other half added in by the core, which
+//! reports the "sign flip" complement). Every other operation sees the accumulator as negative
+//! (SIMH's test "either half negative").
 
-use crate::cell::{Cell, D10};
+use biquinary::{AddOutcome, InvalidDigit, Word};
 
-/// 10^20 as u128.
-pub(crate) const D20: u128 = (D10 as u128) * (D10 as u128);
-
-/// The accumulator.
+/// The core accumulator and the console's split-sign state.
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
 pub(crate) struct Accumulator {
-    pub(crate) upper: i64,
-    pub(crate) lower: i64,
-    pub(crate) minus_zero: bool,
-}
-
-/// What an add did (for the overflow indicator and timing).
-#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
-pub(crate) struct AddResult {
-    pub(crate) overflow: bool,
-    pub(crate) complemented: bool,
-    pub(crate) shortcut: bool,
+    /// Digits and (common) sign.
+    core: biquinary::Accumulator,
+    /// After a console deposit that left the halves non-zero with different signs: the sign of
+    /// the upper half (the lower has the other). `None` in every other case.
+    split: Option<bool>,
 }
 
 impl Accumulator {
     /// Minus sign (a negative half, or −0).
     #[inline]
     pub(crate) fn is_negative(&self) -> bool {
-        self.upper < 0 || self.lower < 0 || self.minus_zero
+        self.core.is_negative()
     }
 
-    /// All 20 digits zero.
+    /// The core accumulator (digits and the common sign).
     #[inline]
-    pub(crate) fn is_zero(&self) -> bool {
-        self.upper == 0 && self.lower == 0
-    }
-
-    /// −0.
-    #[inline]
-    pub(crate) fn is_minus_zero(&self) -> bool {
-        self.minus_zero && self.is_zero()
+    pub(crate) fn core(&self) -> &biquinary::Accumulator {
+        &self.core
     }
 
     /// The upper half as read at 8003.
     #[inline]
-    pub(crate) fn upper_cell(&self) -> Cell {
-        Cell::from_i64_mz(self.upper, self.is_minus_zero())
+    pub(crate) fn upper(&self) -> Word {
+        let w = self.core.upper();
+        match self.split {
+            None => w,
+            Some(neg) => w.with_sign(neg),
+        }
     }
 
     /// The lower half as read at 8002.
     #[inline]
-    pub(crate) fn lower_cell(&self) -> Cell {
-        Cell::from_i64_mz(self.lower, self.is_minus_zero())
+    pub(crate) fn lower(&self) -> Word {
+        let w = self.core.lower();
+        match self.split {
+            None => w,
+            Some(neg) => w.with_sign(!neg),
+        }
     }
 
-    /// The 20-digit magnitude (halves assumed to agree in sign).
-    #[inline]
-    pub(crate) fn magnitude(&self) -> u128 {
-        self.upper.unsigned_abs() as u128 * D10 as u128 + self.lower.unsigned_abs() as u128
-    }
-
-    /// Set from a sign and a 20-digit magnitude; a zero with a minus sign is −0.
-    #[inline]
-    pub(crate) fn set_magnitude(&mut self, negative: bool, mag: u128) {
-        let hi = (mag / D10 as u128) as i64;
-        let lo = (mag % D10 as u128) as i64;
-        let s = if negative { -1 } else { 1 };
-        self.upper = s * hi;
-        self.lower = s * lo;
-        self.minus_zero = negative && mag == 0;
-    }
-
-    /// Console deposit into the upper half (`d accup`).
-    pub(crate) fn deposit_upper(&mut self, v: i64, minus_zero: bool) {
-        self.upper = v;
-        self.minus_zero = minus_zero && self.lower == 0;
-    }
-
-    /// Console deposit into the lower half (`d acclo`).
-    pub(crate) fn deposit_lower(&mut self, v: i64, minus_zero: bool) {
-        self.lower = v;
-        self.minus_zero = minus_zero && self.upper == 0;
-    }
-
-    /// Reset-add: the signed value into one half, the other half 0; a zero result is +0.
-    #[inline]
-    pub(crate) fn reset_add(&mut self, v: i64, into_upper: bool) {
-        if into_upper {
-            self.upper = v;
-            self.lower = 0;
+    /// Console deposit into one half (`d accup` / `d acclo`): the half takes the word's digits and
+    /// sign (a zero half has no sign of its own); the whole accumulator is −0 only when −0 is
+    /// deposited into a half while the other is zero. The word must be valid (checked by the
+    /// caller).
+    pub(crate) fn deposit(&mut self, w: Word, into_upper: bool) {
+        let (upper, lower) = if into_upper {
+            (w, self.lower())
         } else {
-            self.upper = 0;
-            self.lower = v;
-        }
-        self.minus_zero = false;
+            (self.upper(), w)
+        };
+        let other_zero = if into_upper {
+            lower.is_zero()
+        } else {
+            upper.is_zero()
+        };
+        self.set_halves(upper, lower, w.is_minus_zero() && other_zero);
     }
 
-    /// Add `op` (already negated / made absolute) × 10^10 or × 1 (MACHINE.md §2.1).
+    /// Set both halves from words with their own signs (a zero half has none); `minus_zero`
+    /// makes an all-zero accumulator −0.
+    fn set_halves(&mut self, upper: Word, lower: Word, minus_zero: bool) {
+        let su = upper.is_negative() && !upper.is_zero();
+        let sl = lower.is_negative() && !lower.is_zero();
+        self.core = biquinary::Accumulator::from_halves(upper, lower, su || sl || minus_zero);
+        self.split = (!upper.is_zero() && !lower.is_zero() && su != sl).then_some(su);
+    }
+
+    /// Run a core operation; on success the accumulator has one sign again (the operation saw
+    /// the split accumulator as negative, as SIMH's "either half negative"); on an error
+    /// nothing changed.
     #[inline]
-    pub(crate) fn add(&mut self, op: Cell, into_upper: bool) -> AddResult {
-        let mut r = AddResult::default();
-        if op.is_minus_zero() && self.is_minus_zero() {
-            r.shortcut = true;
-            return r;
+    pub(crate) fn apply<T, E>(
+        &mut self,
+        f: impl FnOnce(&mut biquinary::Accumulator) -> Result<T, E>,
+    ) -> Result<T, E> {
+        let r = f(&mut self.core);
+        if r.is_ok() {
+            self.split = None;
         }
-        let d10 = D10 as i64;
-        let (mut u, mut l) = (self.upper, self.lower);
-        if into_upper {
-            u += op.signed();
-        } else {
-            l += op.signed();
-            if l >= d10 {
-                l -= d10;
-                u += 1;
-            } else if l <= -d10 {
-                l += d10;
-                u -= 1;
-            }
-        }
-        if u > 0 && l < 0 {
-            u -= 1;
-            l += d10;
-            r.complemented = true;
-        } else if u < 0 && l > 0 {
-            u += 1;
-            l -= d10;
-            r.complemented = true;
-        }
-        if u >= d10 {
-            u -= d10;
-            r.overflow = true;
-        } else if u <= -d10 {
-            u += d10;
-            r.overflow = true;
-        }
-        self.upper = u;
-        self.lower = l;
-        self.minus_zero = false;
         r
+    }
+
+    /// TLU: digits 8–5 of the lower half := `value`, by the core. As in SIMH, the lower half
+    /// keeps its own sign, so a zero lower half of a negative accumulator becomes positive (the
+    /// halves then differ in sign, or a −0 accumulator becomes +).
+    pub(crate) fn set_lower_address(&mut self, value: u16) {
+        let (upper, lower) = (self.upper(), self.lower());
+        let mut a = self.core;
+        a.set_lower_address(value);
+        let lower_negative = lower.is_negative() && !lower.is_zero();
+        let new_lower = Word::from_digits(*a.lower().digits(), lower_negative);
+        self.set_halves(upper, new_lower, false);
+    }
+
+    /// Add `operand` (already negated / made absolute) × 10^10 or × 1 (MACHINE.md §2.1).
+    ///
+    /// A split accumulator is brought to one sign the way SIMH's signed halves are: the operand
+    /// goes into its half first, then the core adds the other half in (the complement it reports
+    /// is SIMH's sign flip).
+    #[inline]
+    pub(crate) fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, Fault> {
+        if self.split.is_none() {
+            return self
+                .core
+                .add(operand, into_upper)
+                .map_err(|e| Fault::locate(e, &operand));
+        }
+        let (upper, lower) = (self.upper(), self.lower());
+        let (first, other) = if into_upper {
+            (upper, lower)
+        } else {
+            (lower, upper)
+        };
+        let mut a = biquinary::Accumulator::ZERO;
+        let r = a
+            .reset_add(first, into_upper)
+            .and_then(|()| a.add(operand, into_upper))
+            .map_err(|e| Fault::locate(e, &operand))?;
+        let j = a.add(other, !into_upper).map_err(Fault::Accumulator)?;
+        self.core = a;
+        self.split = None;
+        Ok(AddOutcome {
+            overflow: r.overflow || j.overflow,
+            complemented: j.complemented,
+            minus_zero_shortcut: false,
+        })
+    }
+}
+
+/// Where an invalid digit met by the core was.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Fault {
+    /// In the operand (position 1..=10).
+    Operand(InvalidDigit),
+    /// In the accumulator (position 1..=20, 11..=20 the upper half).
+    Accumulator(InvalidDigit),
+}
+
+impl Fault {
+    /// The core checks the operand first: an error is the operand's when the operand is bad.
+    #[cold]
+    pub(crate) fn locate(e: InvalidDigit, operand: &Word) -> Fault {
+        match operand.check() {
+            Err(e) => Fault::Operand(e),
+            Ok(()) => Fault::Accumulator(e),
+        }
+    }
+
+    /// The register (8003 upper, 8002 lower) and position of an accumulator digit 1..=20.
+    pub(crate) fn register(e: InvalidDigit) -> (u16, u8) {
+        if e.position > 10 {
+            (8003, e.position - 10)
+        } else {
+            (8002, e.position.max(1))
+        }
     }
 }
 
@@ -150,27 +178,55 @@ impl Accumulator {
 mod tests {
     use super::*;
 
-    #[test]
-    fn complement_brings_halves_to_one_sign() {
-        let mut a = Accumulator {
-            upper: 5,
-            lower: 1,
-            minus_zero: false,
-        };
-        let r = a.add(Cell::from_i64(-7), true);
-        assert!(r.complemented && !r.overflow);
-        assert_eq!((a.upper, a.lower), (-1, -9_999_999_999));
+    fn w(s: &str) -> Word {
+        s.parse().unwrap()
     }
 
     #[test]
-    fn minus_zero_shortcut_and_magnitudes() {
+    fn split_deposit_reads_back_and_joins_on_add() {
         let mut a = Accumulator::default();
-        a.set_magnitude(true, 0);
-        assert!(a.is_minus_zero() && a.is_negative());
-        assert!(a.add(Cell::new(true, 0), false).shortcut);
-        assert!(a.is_minus_zero());
-        a.set_magnitude(false, 12 * D10 as u128 + 5);
-        assert_eq!((a.upper, a.lower), (12, 5));
-        assert_eq!(a.magnitude(), 120_000_000_005);
+        a.deposit(w("5"), true);
+        a.deposit(w("-1"), false);
+        assert_eq!((a.upper(), a.lower()), (w("5"), w("-1")));
+        assert!(a.is_negative());
+        // AU −7: upper −2, lower −1 agree; no complement
+        let r = a.add(w("-7"), true).unwrap();
+        assert!(!r.complemented && !r.overflow);
+        assert_eq!((a.upper(), a.lower()), (w("-2"), w("-1")));
+        // upper +1, lower −1 brought together by AU +0: 0 | +9999999999, complemented
+        let mut a = Accumulator::default();
+        a.deposit(w("1"), true);
+        a.deposit(w("-1"), false);
+        let r = a.add(Word::ZERO, true).unwrap();
+        assert!(r.complemented);
+        assert_eq!((a.upper(), a.lower()), (Word::ZERO, w("9999999999")));
+    }
+
+    #[test]
+    fn minus_zero_deposit() {
+        let mut a = Accumulator::default();
+        a.deposit(Word::MINUS_ZERO, true);
+        assert_eq!((a.upper(), a.lower()), (Word::MINUS_ZERO, Word::MINUS_ZERO));
+        a.deposit(w("5"), false);
+        assert_eq!((a.upper(), a.lower()), (Word::ZERO, w("5")));
+        assert!(!a.is_negative());
+    }
+
+    #[test]
+    fn fault_positions() {
+        assert_eq!(
+            Fault::register(InvalidDigit {
+                position: 13,
+                code: 0
+            }),
+            (8003, 3)
+        );
+        assert_eq!(
+            Fault::register(InvalidDigit {
+                position: 4,
+                code: 0
+            }),
+            (8002, 4)
+        );
     }
 }

@@ -2,11 +2,11 @@
 //! index tagging, operand, execute, store), with SIMH's timing (MACHINE.md §3.2) and the stops
 //! of §4. Storage addressing helpers (what each address means) are here too.
 
-use crate::cell::Cell;
+use crate::drum::Decoded;
 use crate::stop::{Stop, StopKind};
 use crate::{Machine, RunReport};
 use biquinary::Word;
-use isa::{AddrClass, Family, Fields, OpInfo, OptionNeeded};
+use isa::{AddrClass, Family, OpInfo, OptionNeeded};
 
 /// Non-drum addresses an instruction can be fetched from (8000–8003, 8005–8007, IAS).
 const EXECUTABLE: AddrClass =
@@ -53,8 +53,9 @@ pub(crate) struct Instr {
     pub(crate) t: u64,
     /// Drum position at execution.
     pub(crate) p: u32,
-    /// The operand read from DA (R ops), already in the distributor.
-    pub(crate) operand: Cell,
+    /// The operand read from DA (R ops), already in the distributor. Not yet validity-checked
+    /// for the ops the arithmetic core executes (it checks), checked for the others.
+    pub(crate) operand: Word,
 }
 
 /// What an executed instruction asks of the control unit.
@@ -77,6 +78,31 @@ impl Done {
     }
 }
 
+/// The op families executed by the arithmetic core, which validity-checks the operand as part
+/// of its digit-serial work (so the control unit does not check it a second time).
+#[inline]
+fn checked_by_core(family: Family) -> bool {
+    matches!(
+        family,
+        Family::ResetAdd { .. }
+            | Family::Add { .. }
+            | Family::Multiply
+            | Family::Divide { .. }
+            | Family::FloatAdd(_)
+            | Family::FloatMultiply
+            | Family::FloatDivide
+    )
+}
+
+/// Validity stop for the word `w` read from `addr` (the highest-order bad position).
+#[cold]
+pub(crate) fn validity(addr: u16, w: &Word) -> StopKind {
+    StopKind::Validity {
+        address: addr,
+        position: w.check().err().map_or(10, |e| e.position),
+    }
+}
+
 /// Result of an execution step.
 pub(crate) type Exec = Result<Done, StopKind>;
 
@@ -84,7 +110,7 @@ impl Machine {
     /// True for an address of the drum or (with the 653) the IAS.
     #[inline]
     pub(crate) fn drum_or_ias(&self, addr: u16) -> bool {
-        addr < self.drum.cells.len() as u16 || self.is_ias(addr)
+        addr < self.drum.len() as u16 || self.is_ias(addr)
     }
 
     /// True for an IAS address on a machine with the 653.
@@ -96,7 +122,7 @@ impl Machine {
     /// The address classes `addr` belongs to on this machine.
     #[inline]
     pub(crate) fn class_of(&self, addr: u16) -> AddrClass {
-        if addr < self.drum.cells.len() as u16 {
+        if addr < self.drum.len() as u16 {
             return AddrClass::DRUM;
         }
         let su = self.config.storage_unit;
@@ -109,101 +135,76 @@ impl Machine {
         }
     }
 
-    /// Store a cell at a drum or IAS address (faulty cells keep their word from `read`'s map).
-    pub(crate) fn store_cell(&mut self, addr: u16, c: Cell) {
-        if (addr as usize) < self.drum.cells.len() {
-            self.drum.set(addr, c);
-        } else {
-            self.ias.set((addr - 9000) as usize, c);
-        }
-    }
-
-    /// Store a word (possibly invalid) at a drum or IAS address.
+    /// Store a word (valid or not) at a drum or IAS address (class-checked already).
+    #[inline]
     pub(crate) fn store_word(&mut self, addr: u16, w: Word) {
-        match Cell::from_word(w) {
-            Ok(c) => self.store_cell(addr, c),
-            Err(_) if (addr as usize) < self.drum.cells.len() => self.drum.set_faulty(addr, w),
-            Err(_) => self.ias.set_faulty((addr - 9000) as usize, w),
+        if (addr as usize) < self.drum.len() {
+            self.drum.set(addr, w);
+        } else {
+            self.ias.set((addr - 9000) as usize, w);
         }
     }
 
     /// The word at a drum or IAS address, invalid digits included.
+    #[inline]
     pub(crate) fn storage_word(&self, addr: u16) -> Word {
-        if (addr as usize) < self.drum.cells.len() {
-            self.drum.word(addr)
+        if (addr as usize) < self.drum.len() {
+            self.drum.get(addr)
         } else {
-            self.ias.word((addr - 9000) as usize)
-        }
-    }
-
-    /// Validity stop for the faulty drum/IAS word at `addr`.
-    pub(crate) fn validity(&self, addr: u16) -> StopKind {
-        let w = if (addr as usize) < self.drum.cells.len() {
-            self.drum.fault(addr)
-        } else {
-            self.ias.fault((addr - 9000) as usize)
-        };
-        let position = w.and_then(|w| w.check().err()).map_or(10, |e| e.position);
-        StopKind::Validity {
-            address: addr,
-            position,
+            self.ias.get((addr - 9000) as usize)
         }
     }
 
     /// A register as the machine reads it (8001–8003, 8005–8007), without side effects.
-    pub(crate) fn peek_register(&self, addr: u16) -> Option<Cell> {
+    pub(crate) fn peek_register(&self, addr: u16) -> Option<Word> {
         let su = self.config.storage_unit;
         match addr {
             8001 => Some(self.dist),
-            8002 => Some(self.acc.lower_cell()),
-            8003 => Some(self.acc.upper_cell()),
-            8005..=8007 if su => {
-                Some(Cell::from_i64(self.index.get((addr - 8005) as usize) as i64))
-            }
+            8002 => Some(self.acc.lower()),
+            8003 => Some(self.acc.upper()),
+            8005..=8007 if su => Word::from_i64(self.index.get((addr - 8005) as usize) as i64),
             _ => None,
         }
     }
 
-    /// Read a word for the machine: drum, IAS, console, registers; validity-checked.
+    /// The word at any readable address as it leaves storage, NOT yet validity-checked (the
+    /// arithmetic core checks operands as part of its digit-serial work). The console's
+    /// storage-entry switches never give −0 as data.
     #[inline]
-    pub(crate) fn read_cell(&self, addr: u16) -> Result<Cell, StopKind> {
-        let c = if (addr as usize) < self.drum.cells.len() {
-            self.drum.get(addr)
+    pub(crate) fn read_raw(&self, addr: u16) -> Result<Word, StopKind> {
+        if (addr as usize) < self.drum.len() {
+            Ok(self.drum.get(addr))
         } else if self.is_ias(addr) {
-            self.ias.get((addr - 9000) as usize)
+            Ok(self.ias.get((addr - 9000) as usize))
         } else if addr == 8000 {
-            return match Cell::from_word(self.console.storage_entry) {
-                Ok(c) => Ok(if c.is_minus_zero() { Cell::ZERO } else { c }),
-                Err(position) => Err(StopKind::Validity {
-                    address: 8000,
-                    position,
-                }),
-            };
+            let w = self.console.storage_entry;
+            Ok(if w.is_minus_zero() { Word::ZERO } else { w })
         } else {
-            return self.peek_register(addr).ok_or(StopKind::AddressError);
-        };
-        if c.is_faulty() {
-            Err(self.validity(addr))
-        } else {
-            Ok(c)
+            self.peek_register(addr).ok_or(StopKind::AddressError)
         }
     }
 
-    /// Write the distributor-style cell `c` at a drum or IAS address (class-checked already).
+    /// Read a word for the machine (drum, IAS, console, registers), validity-checked: an invalid
+    /// code stops with a validity check naming the address and the highest bad position.
     #[inline]
-    pub(crate) fn write_cell(&mut self, addr: u16, c: Cell) {
-        self.store_cell(addr, c);
+    pub(crate) fn read_checked(&self, addr: u16) -> Result<Word, StopKind> {
+        let w = self.read_raw(addr)?;
+        if w.is_valid() {
+            Ok(w)
+        } else {
+            Err(validity(addr, &w))
+        }
     }
 
     /// Make a stop value at iteration `t`.
     #[inline]
-    fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Cell>) -> Stop {
+    fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Word>) -> Stop {
         self.timing.now = t;
         Stop {
             kind,
             ic: self.ic,
             ar: self.ar,
-            instruction: word.map(Cell::to_word),
+            instruction: word,
         }
     }
 
@@ -242,37 +243,43 @@ impl Machine {
         }
     }
 
-    /// Fetch the instruction at AR: the iteration of the fetch and the word.
+    /// Fetch the instruction at AR: the iteration of the fetch, the word and its fields (from
+    /// the storage's decode cache when the word has been fetched before).
     #[inline]
-    fn fetch(&mut self) -> Result<(u64, Cell), Stop> {
+    fn fetch(&mut self) -> Result<(u64, Word, Decoded), Stop> {
         let ar = self.ar;
         let ready = self.timing.ready;
         let timing = self.config.timing;
-        let t = if (ar as usize) < self.drum.cells.len() {
-            if timing {
+        self.ic = ar;
+        let (t, word, decoded) = if (ar as usize) < self.drum.len() {
+            let t = if timing {
                 self.timing.align(ready, (ar % 50) as u32)
             } else {
                 ready
-            }
+            };
+            (t, self.drum.get(ar), self.drum.decoded(ar))
+        } else if self.is_ias(ar) {
+            let i = (ar - 9000) as usize;
+            (ready, self.ias.get(i), self.ias.decoded(i))
         } else if self.class_of(ar).intersects(EXECUTABLE) {
-            ready
+            match self.read_checked(ar) {
+                Ok(w) => (ready, w, Decoded::of(&w)),
+                Err(kind) => return Err(self.stop_at(ready, kind, None)),
+            }
         } else {
             self.counters.failed_fetches += 1;
-            self.ic = ar;
             return Err(self.stop_at(ready, StopKind::AddressError, None));
         };
-        self.ic = ar;
-        match self.read_cell(ar) {
-            Ok(c) => Ok((t, c)),
-            Err(kind) => Err(self.stop_at(t, kind, None)),
+        match decoded {
+            Some(d) => Ok((t, word, d)),
+            None => Err(self.stop_at(t, validity(ar, &word), None)),
         }
     }
 
     /// One instruction.
     #[inline]
     fn step(&mut self) -> Result<(), Stop> {
-        let (fetch_t, word) = self.fetch()?;
-        let f = Fields::from_magnitude(word.mag());
+        let (fetch_t, word, f) = self.fetch()?;
         self.prop = f.op;
         self.pr = word;
         let info = match self.ops.0[f.op as usize] {
@@ -287,7 +294,7 @@ impl Machine {
                 if self.config.timing {
                     e0 += tag.count() as u64;
                 }
-                self.pr = Cell::new(word.is_negative(), Fields { op: f.op, da, ia }.magnitude());
+                self.pr = Word::instruction(f.op, da, ia).with_sign(word.is_negative());
             }
         }
         self.ar = da;
@@ -299,13 +306,20 @@ impl Machine {
             e0 = e0.max(self.interlock_free(info.family));
         }
         let mut t = e0;
-        let mut operand = Cell::ZERO;
+        let mut operand = Word::ZERO;
+        let core_checks = info.reads && checked_by_core(info.family);
+        let saved_dist = self.dist;
         if info.reads {
-            if (da as usize) < self.drum.cells.len() && timing {
+            if (da as usize) < self.drum.len() && timing {
                 t = self.timing.align(e0, (da % 50) as u32);
             }
-            match self.read_cell(da) {
-                Ok(c) => operand = c,
+            let read = if core_checks {
+                self.read_raw(da)
+            } else {
+                self.read_checked(da)
+            };
+            match read {
+                Ok(w) => operand = w,
                 Err(kind) => return Err(self.stop_at(t, kind, Some(word))),
             }
             self.dist = operand;
@@ -324,6 +338,14 @@ impl Machine {
         let done = match self.execute(&x) {
             Ok(done) => done,
             Err(kind) => {
+                if core_checks
+                    && matches!(kind, StopKind::Validity { address, .. } if address == da)
+                {
+                    // The operand failed the check as it left storage: no instruction was
+                    // executed and the distributor was not loaded.
+                    self.dist = saved_dist;
+                    return Err(self.stop_at(t, kind, Some(word)));
+                }
                 self.counters.instructions += 1;
                 if kind == StopKind::Programmed {
                     self.resume = Some((self.ar, ia));
@@ -334,7 +356,7 @@ impl Machine {
         self.counters.instructions += 1;
         self.timing.ready = if !timing {
             t + 1
-        } else if info.writes && (da as usize) < self.drum.cells.len() {
+        } else if info.writes && (da as usize) < self.drum.len() {
             self.timing.align(t + done.s as u64, (da % 50) as u32) + 1
         } else {
             t + done.s as u64 + 1

@@ -1,68 +1,111 @@
 //! The magnetic drum: 1000, 2000 or 4000 words in bands of 50 (band = address div 50; the word
-//! at address a passes the heads when the drum position is a mod 50). Words whose bi-quinary
-//! code is invalid (fault injection, or a deposit of such a word) are kept whole in a side map so
-//! that dumps show them and the machine can stop with a validity check naming the address.
+//! at address a passes the heads when the drum position is a mod 50).
+//!
+//! Each word is held as the 650 holds it, a [`biquinary::Word`] of ten bi-quinary digits and a
+//! sign; a word with an invalid code (fault injection, or a deposit of such a word) is stored as
+//! it is and found by the validity check when it is read. Beside the words the drum keeps a
+//! [`Decoded`] cache per address: the instruction fields of the word, filled at its first fetch
+//! after a write (each write clears it), so that a loop does not re-check and re-decode its
+//! instructions on every pass.
 
-use crate::cell::Cell;
 use crate::DrumSize;
 use biquinary::Word;
-use std::collections::BTreeMap;
+
+/// The validity-checked instruction fields of a storage word, or "not decoded".
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) struct Decoded {
+    /// The word passed the validity check and the fields below are its op, DA and IA.
+    pub(crate) valid: bool,
+    pub(crate) op: u8,
+    pub(crate) da: u16,
+    pub(crate) ia: u16,
+}
+
+impl Decoded {
+    /// Not decoded (after a write).
+    pub(crate) const NONE: Decoded = Decoded {
+        valid: false,
+        op: 0,
+        da: 0,
+        ia: 0,
+    };
+
+    /// Check and decode a word; `None` if a digit is invalid.
+    #[inline]
+    pub(crate) fn of(w: &Word) -> Option<Decoded> {
+        let f = (
+            w.field(10, 9).ok()?,
+            w.field(8, 5).ok()?,
+            w.field(4, 1).ok()?,
+        );
+        Some(Decoded {
+            valid: true,
+            op: f.0 as u8,
+            da: f.1 as u16,
+            ia: f.2 as u16,
+        })
+    }
+}
 
 /// The drum.
-#[derive(Clone, PartialEq, Debug)]
+#[derive(Clone, Debug)]
 pub(crate) struct Drum {
-    pub(crate) cells: Vec<Cell>,
-    faults: BTreeMap<u16, Word>,
+    pub(crate) words: Vec<Word>,
+    decoded: Vec<Decoded>,
+}
+
+impl PartialEq for Drum {
+    /// Equal contents (the decode cache is not part of the state).
+    fn eq(&self, other: &Self) -> bool {
+        self.words == other.words
+    }
 }
 
 impl Drum {
     pub(crate) fn new(size: DrumSize) -> Drum {
+        let n = size.words() as usize;
         Drum {
-            cells: vec![Cell::ZERO; size.words() as usize],
-            faults: BTreeMap::new(),
+            words: vec![Word::ZERO; n],
+            decoded: vec![Decoded::NONE; n],
         }
+    }
+
+    /// Number of words.
+    #[inline]
+    pub(crate) fn len(&self) -> usize {
+        self.words.len()
     }
 
     /// Change the size, clearing the words above the new size.
     pub(crate) fn resize(&mut self, size: DrumSize) {
         let n = size.words() as usize;
-        self.cells.resize(n, Cell::ZERO);
-        self.faults.retain(|&a, _| (a as usize) < n);
+        self.words.resize(n, Word::ZERO);
+        self.decoded.resize(n, Decoded::NONE);
     }
 
-    /// The cell at `addr` (must be on the drum).
+    /// The word at `addr` (must be on the drum), as stored (not checked).
     #[inline]
-    pub(crate) fn get(&self, addr: u16) -> Cell {
-        self.cells[addr as usize]
+    pub(crate) fn get(&self, addr: u16) -> Word {
+        self.words[addr as usize]
     }
 
-    /// Store a valid cell.
+    /// Store a word (valid or not).
     #[inline]
-    pub(crate) fn set(&mut self, addr: u16, c: Cell) {
-        self.cells[addr as usize] = c;
-        if !self.faults.is_empty() {
-            self.faults.remove(&addr);
+    pub(crate) fn set(&mut self, addr: u16, w: Word) {
+        self.words[addr as usize] = w;
+        self.decoded[addr as usize] = Decoded::NONE;
+    }
+
+    /// The decoded instruction at `addr`, checking and decoding the word at its first fetch;
+    /// `None` for a word with an invalid digit.
+    #[inline]
+    pub(crate) fn decoded(&mut self, addr: u16) -> Option<Decoded> {
+        let d = self.decoded[addr as usize];
+        if d.valid {
+            return Some(d);
         }
-    }
-
-    /// Store a word with an invalid digit.
-    pub(crate) fn set_faulty(&mut self, addr: u16, w: Word) {
-        self.cells[addr as usize] = Cell::FAULTY;
-        self.faults.insert(addr, w);
-    }
-
-    /// The word at `addr`, faulty digits included.
-    pub(crate) fn word(&self, addr: u16) -> Word {
-        let c = self.get(addr);
-        if c.is_faulty() {
-            self.faults.get(&addr).copied().unwrap_or(Word::ZERO)
-        } else {
-            c.to_word()
-        }
-    }
-
-    /// The faulty word at `addr`, if any.
-    pub(crate) fn fault(&self, addr: u16) -> Option<Word> {
-        self.faults.get(&addr).copied()
+        let d = Decoded::of(&self.words[addr as usize])?;
+        self.decoded[addr as usize] = d;
+        Some(d)
     }
 }

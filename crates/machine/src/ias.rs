@@ -1,63 +1,59 @@
 //! The 653's immediate-access (magnetic-core) storage: 60 words at 9000–9059 in six blocks of
 //! ten, and its timing ring (0–59), the position used by block transfers and card transfers.
+//! Words are bi-quinary [`Word`]s, with the same per-word decode cache as the drum.
 
-use crate::cell::Cell;
+use crate::drum::Decoded;
 use biquinary::Word;
-use std::collections::BTreeMap;
 
 /// IAS words and the timing ring.
-#[derive(Clone, PartialEq, Debug)]
+#[derive(Clone, Debug)]
 pub(crate) struct Ias {
-    pub(crate) cells: [Cell; 60],
-    faults: BTreeMap<u16, Word>,
+    pub(crate) words: [Word; 60],
+    decoded: [Decoded; 60],
     /// Timing ring 0–59.
     pub(crate) ring: u8,
+}
+
+impl PartialEq for Ias {
+    /// Equal contents and ring (the decode cache is not part of the state).
+    fn eq(&self, other: &Self) -> bool {
+        self.words == other.words && self.ring == other.ring
+    }
 }
 
 impl Default for Ias {
     fn default() -> Self {
         Ias {
-            cells: [Cell::ZERO; 60],
-            faults: BTreeMap::new(),
+            words: [Word::ZERO; 60],
+            decoded: [Decoded::NONE; 60],
             ring: 0,
         }
     }
 }
 
 impl Ias {
-    /// The cell at IAS position `i` (0..60).
+    /// The word at IAS position `i` (0..60), as stored.
     #[inline]
-    pub(crate) fn get(&self, i: usize) -> Cell {
-        self.cells[i]
+    pub(crate) fn get(&self, i: usize) -> Word {
+        self.words[i]
     }
 
-    /// Store a valid cell at position `i`.
+    /// Store a word (valid or not) at position `i`.
     #[inline]
-    pub(crate) fn set(&mut self, i: usize, c: Cell) {
-        self.cells[i] = c;
-        if !self.faults.is_empty() {
-            self.faults.remove(&(i as u16));
+    pub(crate) fn set(&mut self, i: usize, w: Word) {
+        self.words[i] = w;
+        self.decoded[i] = Decoded::NONE;
+    }
+
+    /// The decoded instruction at position `i` (`None` for an invalid word).
+    #[inline]
+    pub(crate) fn decoded(&mut self, i: usize) -> Option<Decoded> {
+        let d = self.decoded[i];
+        if d.valid {
+            return Some(d);
         }
-    }
-
-    /// Store a word with an invalid digit.
-    pub(crate) fn set_faulty(&mut self, i: usize, w: Word) {
-        self.cells[i] = Cell::FAULTY;
-        self.faults.insert(i as u16, w);
-    }
-
-    /// The word at position `i`, faulty digits included.
-    pub(crate) fn word(&self, i: usize) -> Word {
-        let c = self.get(i);
-        if c.is_faulty() {
-            self.faults.get(&(i as u16)).copied().unwrap_or(Word::ZERO)
-        } else {
-            c.to_word()
-        }
-    }
-
-    /// The faulty word at position `i`, if any.
-    pub(crate) fn fault(&self, i: usize) -> Option<Word> {
-        self.faults.get(&(i as u16)).copied()
+        let d = Decoded::of(&self.words[i])?;
+        self.decoded[i] = d;
+        Some(d)
     }
 }

@@ -11,12 +11,21 @@
 //! of every word read from storage. Timing is SIMH's model of one loop iteration per word time,
 //! computed arithmetically ([`timing`]).
 //!
+//! Representation: every storage word and register (drum, IAS, distributor, program register,
+//! card buffers) is a [`biquinary::Word`] of ten bi-quinary digits and a sign, and the
+//! accumulator is the arithmetic core's [`biquinary::Accumulator`]; all arithmetic (add and
+//! subtract, multiply, divide, shifts, SCT, TLU's address insertion, floating point) is done by
+//! the `biquinary` crate's digit-serial routines. An invalid code stops the machine with a
+//! validity check naming the address (or register) and digit position. Instruction fields are
+//! decoded to numbers (as the hardware decodes addresses), once per stored word: the drum and IAS
+//! keep a decode cache that every write clears. The index registers are held as signed binary
+//! numbers (four digits and a sign; see `index`).
+//!
 //! Layout: one module per hardware unit (`drum`, `accumulator`, `console`, `ias`, `index`,
 //! `read_punch`, `timing`, `control` — the program/address registers and the instruction cycle —
 //! and `stop`), and one module per op-code family under `ops`.
 
 mod accumulator;
-mod cell;
 mod console;
 mod control;
 mod drum;
@@ -34,7 +43,6 @@ pub use stop::{Stop, StopKind};
 
 use accumulator::Accumulator;
 use biquinary::{Digit, Word};
-use cell::Cell;
 use drum::Drum;
 use ias::Ias;
 use index::IndexRegisters;
@@ -139,10 +147,10 @@ pub struct Machine {
     pub console: Console,
     drum: Drum,
     ias: Ias,
-    dist: Cell,
+    dist: Word,
     acc: Accumulator,
     /// Program register: the instruction being executed (with developed addresses).
-    pr: Cell,
+    pr: Word,
     /// Address register.
     ar: u16,
     /// Address the current instruction was fetched from (SIMH's IC).
@@ -167,9 +175,9 @@ impl Machine {
             console: Console::default(),
             drum: Drum::new(config.drum),
             ias: Ias::default(),
-            dist: Cell::ZERO,
+            dist: Word::ZERO,
             acc: Accumulator::default(),
-            pr: Cell::ZERO,
+            pr: Word::ZERO,
             ar: 0,
             ic: 0,
             prop: 0,
@@ -201,9 +209,9 @@ impl Machine {
     /// SIMH `RESET`: clears the distributor, accumulator, program and address registers,
     /// overflow, IC, the IAS timing ring and the index registers. Storage is kept.
     pub fn reset(&mut self) {
-        self.dist = Cell::ZERO;
+        self.dist = Word::ZERO;
         self.acc = Accumulator::default();
-        self.pr = Cell::ZERO;
+        self.pr = Word::ZERO;
         self.ar = 0;
         self.ic = 0;
         self.overflow = false;
@@ -225,52 +233,43 @@ impl Machine {
     }
     /// Distributor (8001).
     pub fn distributor(&self) -> Word {
-        self.dist.to_word()
+        self.dist
     }
     /// Set the distributor (`d dist`). Returns false (and changes nothing) for a word with an
     /// invalid digit.
     pub fn set_distributor(&mut self, w: Word) -> bool {
-        match Cell::from_word(w) {
-            Ok(c) => {
-                self.dist = c;
-                true
-            }
-            Err(_) => false,
+        if w.is_valid() {
+            self.dist = w;
         }
+        w.is_valid()
     }
     /// Upper accumulator (8003), as SIMH shows it (the common sign; −0 only if the whole
     /// accumulator is −0).
     pub fn upper(&self) -> Word {
-        self.acc.upper_cell().to_word()
+        self.acc.upper()
     }
     /// Lower accumulator (8002).
     pub fn lower(&self) -> Word {
-        self.acc.lower_cell().to_word()
+        self.acc.lower()
     }
     /// Set the upper half (`d accup`); its sign is kept as given, as in SIMH.
     /// Returns false (and changes nothing) for a word with an invalid digit.
     pub fn set_upper(&mut self, w: Word) -> bool {
-        match w.to_i64() {
-            Ok(v) => {
-                self.acc.deposit_upper(v, w.is_minus_zero());
-                true
-            }
-            Err(_) => false,
+        if w.is_valid() {
+            self.acc.deposit(w, true);
         }
+        w.is_valid()
     }
     /// Set the lower half (`d acclo`); returns false for a word with an invalid digit.
     pub fn set_lower(&mut self, w: Word) -> bool {
-        match w.to_i64() {
-            Ok(v) => {
-                self.acc.deposit_lower(v, w.is_minus_zero());
-                true
-            }
-            Err(_) => false,
+        if w.is_valid() {
+            self.acc.deposit(w, false);
         }
+        w.is_valid()
     }
     /// Program register (the last instruction, with developed addresses).
     pub fn program_register(&self) -> Word {
-        self.pr.to_word()
+        self.pr
     }
     /// SIMH's IC: the address the last instruction was fetched from.
     pub fn ic(&self) -> u16 {
@@ -309,7 +308,7 @@ impl Machine {
         match addr {
             8000 => Some(self.console.storage_entry),
             _ if self.drum_or_ias(addr) => Some(self.storage_word(addr)),
-            _ => self.peek_register(addr).map(Cell::to_word),
+            _ => self.peek_register(addr),
         }
     }
 

@@ -1,16 +1,17 @@
 //! Fixed-point arithmetic: reset-add, add/subtract (upper and lower), multiply, divide
-//! (MACHINE.md §2.1–2.3).
+//! (MACHINE.md §2.1–2.3), all done by the arithmetic core (`biquinary::Accumulator`) on the
+//! bi-quinary digits, which validity-checks the operand and the accumulator as it works.
 
-use crate::accumulator::D20;
-use crate::cell::{Cell, D10};
+use crate::accumulator::Fault;
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
 use crate::timing::{even, odd};
 use crate::Machine;
+use biquinary::{DivideError, Word};
 
 /// The operand as the op uses it: made absolute and/or negated.
 #[inline]
-fn transform(op: Cell, negate: bool, absolute: bool) -> Cell {
+fn transform(op: Word, negate: bool, absolute: bool) -> Word {
     let op = if absolute { op.abs() } else { op };
     if negate {
         op.negated()
@@ -19,17 +20,23 @@ fn transform(op: Cell, negate: bool, absolute: bool) -> Cell {
     }
 }
 
-/// Sum of the decimal digits of `v`.
-pub(crate) fn digit_sum(mut v: u64) -> u32 {
-    let mut s = 0;
-    while v != 0 {
-        s += (v % 10) as u32;
-        v /= 10;
-    }
-    s
-}
-
 impl Machine {
+    /// The validity stop for a digit the core found invalid: the operand's address (the DA) or
+    /// the accumulator register.
+    #[cold]
+    pub(crate) fn fault_stop(&self, da: u16, f: Fault) -> StopKind {
+        match f {
+            Fault::Operand(e) => StopKind::Validity {
+                address: da,
+                position: e.position,
+            },
+            Fault::Accumulator(e) => {
+                let (address, position) = Fault::register(e);
+                StopKind::Validity { address, position }
+            }
+        }
+    }
+
     /// RAU, RSU, RAL, RSL, RAM, RSM.
     #[inline]
     pub(super) fn reset_add(
@@ -40,7 +47,10 @@ impl Machine {
         absolute: bool,
     ) -> Exec {
         let op = transform(x.operand, negate, absolute);
-        self.acc.reset_add(op.signed(), upper);
+        let r = self.acc.apply(|a| a.reset_add(op, upper));
+        if let Err(e) = r {
+            return Err(self.fault_stop(x.da, Fault::locate(e, &op)));
+        }
         let parity = if upper { even(x.p) } else { odd(x.p) };
         Ok(Done::next(5 + parity))
     }
@@ -49,8 +59,11 @@ impl Machine {
     #[inline]
     pub(super) fn add(&mut self, x: &Instr, upper: bool, negate: bool, absolute: bool) -> Exec {
         let op = transform(x.operand, negate, absolute);
-        let r = self.acc.add(op, upper);
-        if r.shortcut {
+        let r = match self.acc.add(op, upper) {
+            Ok(r) => r,
+            Err(f) => return Err(self.fault_stop(x.da, f)),
+        };
+        if r.minus_zero_shortcut {
             return Ok(Done::next(0));
         }
         self.overflow |= r.overflow;
@@ -61,53 +74,28 @@ impl Machine {
     /// MPY: upper × operand, the original lower entering the product's upper half (§2.2).
     pub(super) fn multiply(&mut self, x: &Instr) -> Exec {
         let op = x.operand;
-        if self.acc.upper == 0 && self.acc.lower == 1 && !self.acc.minus_zero && op.is_minus_zero()
-        {
-            self.acc.set_magnitude(true, 0);
+        let out = match self.acc.apply(|a| a.multiply(op)) {
+            Ok(out) => out,
+            Err(e) => return Err(self.fault_stop(x.da, Fault::locate(e, &op))),
+        };
+        if out.minus_zero_shortcut {
             return Ok(Done::next(0));
         }
-        let negative = self.acc.is_negative() ^ op.is_negative();
-        let m = op.mag() as u128;
-        let top = D20 / 10;
-        let mut a = self.acc.magnitude();
-        let mut additions = 0u32;
-        for _ in 0..10 {
-            let d = (a / top) as u32;
-            a = (a % top) * 10;
-            if d == 0 {
-                continue;
-            }
-            let sum = a + d as u128 * m;
-            if sum >= D20 {
-                let k = (D20 - a).div_ceil(m);
-                additions += k as u32;
-                a = a + k * m - D20;
-                self.overflow = true;
-                break;
-            }
-            a = sum;
-            additions += d;
-        }
-        self.acc.set_magnitude(negative && a != 0, a);
-        Ok(Done::next(4 + odd(x.p) + 20 + 18 * additions))
+        self.overflow |= out.overflow;
+        Ok(Done::next(4 + odd(x.p) + 20 + 18 * out.additions))
     }
 
-    /// DIV / DVR: quotient to the lower half, remainder to the upper (§2.3).
+    /// DIV / DVR: quotient to the lower half, remainder to the upper (§2.3); a zero divisor or
+    /// |divisor| ≤ |upper| stops with overflow, the accumulator unchanged.
     pub(super) fn divide(&mut self, x: &Instr, reset_upper: bool) -> Exec {
-        let dv = x.operand.mag();
-        if dv == 0 || dv <= self.acc.upper.unsigned_abs() {
-            self.overflow = true;
-            return Err(StopKind::Overflow);
+        let op = x.operand;
+        match self.acc.apply(|a| a.divide(op, reset_upper)) {
+            Ok(out) => Ok(Done::next(64 + odd(x.p) + 18 * out.subtractions)),
+            Err(DivideError::Overflow) => {
+                self.overflow = true;
+                Err(StopKind::Overflow)
+            }
+            Err(DivideError::Invalid(e)) => Err(self.fault_stop(x.da, Fault::locate(e, &op))),
         }
-        let negative = self.acc.is_negative() ^ x.operand.is_negative();
-        let a = self.acc.magnitude();
-        let q = (a / dv as u128) as u64;
-        let r = (a % dv as u128) as u64;
-        let s: i64 = if negative { -1 } else { 1 };
-        self.acc.upper = if reset_upper { 0 } else { s * r as i64 };
-        self.acc.lower = s * q as i64;
-        self.acc.minus_zero = false;
-        debug_assert!(q < D10);
-        Ok(Done::next(64 + odd(x.p) + 18 * digit_sum(q)))
     }
 }

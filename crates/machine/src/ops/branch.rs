@@ -11,14 +11,14 @@ impl Machine {
     /// NZU: upper half ≠ 0 (−0 counts as zero).
     #[inline]
     pub(super) fn branch_upper_non_zero(&mut self, x: &Instr) -> Exec {
-        let taken = self.acc.upper != 0;
+        let taken = !self.acc.core().upper_is_zero();
         Ok(Done::branch(2 + odd(x.p) + taken as u32, taken))
     }
 
     /// NZE: either half ≠ 0.
     #[inline]
     pub(super) fn branch_non_zero(&mut self, x: &Instr) -> Exec {
-        let taken = !self.acc.is_zero();
+        let taken = !self.acc.core().is_zero();
         Ok(Done::branch(1 + even(x.p) + taken as u32, taken))
     }
 
@@ -46,9 +46,9 @@ impl Machine {
 
     /// BD: digit 8 in the distributor position → branch; 9 → next; anything else stops.
     pub(super) fn branch_digit_8(&mut self, position: u8) -> Exec {
-        match self.dist.digit(position as u32) {
-            8 => Ok(Done::branch(3, true)),
-            9 => Ok(Done::branch(2, false)),
+        match self.dist.digit(position).value() {
+            Some(8) => Ok(Done::branch(3, true)),
+            Some(9) => Ok(Done::branch(2, false)),
             _ => Err(StopKind::ExecutionError),
         }
     }

@@ -34,8 +34,8 @@ impl Machine {
     /// LDI (09), LIB (08).
     pub(super) fn ias_load(&mut self, x: &Instr, block: bool) -> Exec {
         self.ias_transfer(x, block, |m, d, r| {
-            let c = m.read_cell(d)?;
-            m.ias.set(r, c);
+            let w = m.read_checked(d)?;
+            m.ias.set(r, w);
             Ok(())
         })
     }
@@ -43,8 +43,8 @@ impl Machine {
     /// STI (29), SIB (28).
     pub(super) fn ias_store(&mut self, x: &Instr, block: bool) -> Exec {
         self.ias_transfer(x, block, |m, d, r| {
-            let c = m.read_cell(9000 + r as u16)?;
-            m.drum.set(d, c);
+            let w = m.read_checked(9000 + r as u16)?;
+            m.drum.set(d, w);
             Ok(())
         })
     }

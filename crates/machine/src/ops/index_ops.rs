@@ -1,6 +1,7 @@
 //! The 653's index-register arithmetic: RAx/RSx (load) and AXx/SXx (add) (MACHINE.md §2.9).
 //! A DA below 8000 is the operand itself (immediate); 8000–8003 and IAS addresses are read into
-//! the distributor and their four low digits (signed) are the operand.
+//! the distributor (validity-checked) and their four low digits (signed) are the operand. The
+//! registers themselves are binary (see `index`).
 
 use crate::control::{Done, Exec, Instr};
 use crate::Machine;
@@ -12,10 +13,13 @@ impl Machine {
         if x.da < 8000 {
             return Ok(x.da as i32);
         }
-        let c = self.read_cell(x.da)?;
-        self.dist = c;
-        let v = (c.mag() % 10_000) as i32;
-        Ok(if c.is_negative() { -v } else { v })
+        let w = self.read_checked(x.da)?;
+        self.dist = w;
+        let v = w.field(4, 1).map_err(|e| crate::stop::StopKind::Validity {
+            address: x.da,
+            position: e.position,
+        })? as i32;
+        Ok(if w.is_negative() { -v } else { v })
     }
 
     /// RAA, RSA, RAB, RSB, RAC, RSC.

@@ -7,7 +7,6 @@
 //! times; WR1 sets reader 1's for 6250 (SIMH's model, see docs/machine.md); WR2/WR3 the shared
 //! synchronizer-2/3 punch interlock.
 
-use crate::cell::Cell;
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
 use crate::timing::{PUNCH_INTERLOCK, PUNCH_TIME, READ_INTERLOCK, READ_TIME};
@@ -57,8 +56,7 @@ impl Machine {
         };
         let mut words = [Word::ZERO; 10];
         for (i, w) in words.iter_mut().take(n).enumerate() {
-            let c: Cell = self.read_cell(start + i as u16)?;
-            *w = c.to_word();
+            *w = self.read_checked(start + i as u16)?;
         }
         let out = cards::punch_card(wiring, &words);
         self.read_punch.stack(sync, out.card, out.print_line);

@@ -9,33 +9,35 @@ impl Machine {
     /// STL.
     #[inline]
     pub(super) fn store_lower(&mut self, x: &Instr) -> Exec {
-        self.dist = self.acc.lower_cell();
-        self.write_cell(x.da, self.dist);
+        self.dist = self.acc.lower();
+        self.store_word(x.da, self.dist);
         Ok(Done::next(5 + even(x.p)))
     }
 
     /// STU.
     #[inline]
     pub(super) fn store_upper(&mut self, x: &Instr) -> Exec {
-        self.dist = self.acc.upper_cell();
-        self.write_cell(x.da, self.dist);
+        self.dist = self.acc.upper();
+        self.store_word(x.da, self.dist);
         Ok(Done::next(5 + odd(x.p)))
     }
 
-    /// SDA (positions 8–5) / SIA (4–1): the lower half's digits into the distributor.
+    /// SDA (positions 8–5) / SIA (4–1): the lower half's digits replace those of the
+    /// distributor, which keeps its sign.
     #[inline]
-    pub(super) fn store_address(&mut self, x: &Instr, hi: u32, lo: u32) -> Exec {
-        self.dist = self
-            .dist
-            .with_field_of(self.acc.lower.unsigned_abs(), hi, lo);
-        self.write_cell(x.da, self.dist);
+    pub(super) fn store_address(&mut self, x: &Instr, hi: u8, lo: u8) -> Exec {
+        let lower = self.acc.lower();
+        for pos in lo..=hi {
+            self.dist = self.dist.with_digit(pos, lower.digit(pos));
+        }
+        self.store_word(x.da, self.dist);
         Ok(Done::next(4 + odd(x.p)))
     }
 
     /// STD.
     #[inline]
     pub(super) fn store_distributor(&mut self, x: &Instr) -> Exec {
-        self.write_cell(x.da, self.dist);
+        self.store_word(x.da, self.dist);
         Ok(Done::next(4))
     }
 }
