@@ -26,7 +26,11 @@ fn library() -> String {
         .split("programs/lib/")
         .skip(1)
         .filter_map(|rest| rest.split('"').next())
-        .filter(|n| n.ends_with(".soap"))
+        .filter(|n| {
+            n.ends_with(".soap")
+                && n.chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.')
+        })
         .collect();
     assert!(
         !names.is_empty(),
