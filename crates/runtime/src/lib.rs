@@ -24,19 +24,151 @@ pub use float::{
 pub use session::{CallResult, Session};
 
 use cards::{Card, Wiring};
+use mac::runtime::Routine;
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
-/// The library source files, in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 2] = [
-    (
-        "00_core.soap",
-        include_str!("../../../programs/lib/00_core.soap"),
-    ),
-    (
-        "01_explog.soap",
-        include_str!("../../../programs/lib/01_explog.soap"),
-    ),
+/// The library source files (`programs/lib/*.soap`), in assembly order.
+pub const LIBRARY_FILES: [(&str, &str); 10] = [
+    ("00_head.soap", include_str!("../../../programs/lib/00_head.soap")),
+    ("01_float.soap", include_str!("../../../programs/lib/01_float.soap")),
+    ("02_fix.soap", include_str!("../../../programs/lib/02_fix.soap")),
+    ("03_sqrt.soap", include_str!("../../../programs/lib/03_sqrt.soap")),
+    ("04_io.soap", include_str!("../../../programs/lib/04_io.soap")),
+    ("05_norm.soap", include_str!("../../../programs/lib/05_norm.soap")),
+    ("06_exp.soap", include_str!("../../../programs/lib/06_exp.soap")),
+    ("07_log.soap", include_str!("../../../programs/lib/07_log.soap")),
+    ("08_trig.soap", include_str!("../../../programs/lib/08_trig.soap")),
+    ("09_tan.soap", include_str!("../../../programs/lib/09_tan.soap")),
 ];
+
+/// The programmed-stop code of a vector word whose routine was not loaded.
+pub const NOT_LOADED_STOP: u16 = 199;
+
+/// Where each routine lives: (source files it needs besides `00_head`, exit word, entry).
+fn layout(r: Routine) -> (&'static [&'static str], &'static str, &'static str) {
+    use Routine::*;
+    match r {
+        Float => (&["01_float.soap"], "xflot", "flot1"),
+        Fix => (&["02_fix.soap"], "xfix", "fix1"),
+        Sqrt => (&["03_sqrt.soap"], "xsqrt", "sqrt1"),
+        Sin => (&["08_trig.soap"], "tgex", "sin1"),
+        Cos => (&["08_trig.soap"], "tgex", "cos1"),
+        Tan => (&["08_trig.soap", "09_tan.soap"], "tgex", "tan1"),
+        Arctan => (&["05_norm.soap", "10_atan.soap"], "xatan", "atan1"),
+        Atan2 => (&["05_norm.soap", "10_atan.soap", "11_atan2.soap"], "xatn2", "atn21"),
+        Exp => (&["06_exp.soap"], "xexp", "exp1"),
+        Log => (&["05_norm.soap", "07_log.soap"], "xlog", "log1"),
+        Pow => (
+            &["05_norm.soap", "06_exp.soap", "07_log.soap", "12_pow.soap"],
+            "xpow",
+            "pow1",
+        ),
+        RdNew => (&["04_io.soap"], "xrdnw", "rdnw1"),
+        RdVal => (&["04_io.soap"], "xrdvl", "rdvl1"),
+        PcVal => (&["04_io.soap"], "xpcvl", "pcvl1"),
+        PcEnd => (&["04_io.soap"], "xpcnd", "pcnd1"),
+        PrNew => (&["04_io.soap"], "xprnw", "prnw1"),
+    }
+}
+
+/// One SOAP II card image (columns 41-72) with absolute location/D/I fields.
+fn card(loc: &str, op: &str, d: &str, i: &str, remark: &str) -> String {
+    format!("{:40}  {loc:<5}{op:<3}{d:<5} {i:<5} {remark}", "")
+        .trim_end()
+        .to_string()
+}
+
+/// The generated prologue: reservation of the program area, the transfer vector and ARG2.
+fn prologue(_loaded: &[Routine]) -> String {
+    let mut s = String::new();
+    let lib = mac::runtime::LIB_FIRST;
+    let last_entry = Routine::ALL.iter().map(|r| r.entry()).max().unwrap_or(lib);
+    s.push_str(&card(".", "blr", &format!(" {:04}", 0), &format!(" {:04}", lib - 1), "program"));
+    s.push('\n');
+    s.push_str(&card(".", "blr", &format!(" {lib:04}"), &format!(" {last_entry:04}"), "vector"));
+    s.push('\n');
+    let a2 = mac::runtime::ARG2;
+    s.push_str(&card(".", "blr", &format!(" {a2:04}"), &format!(" {a2:04}"), "arg2"));
+    s.push('\n');
+    s.replace(".    ", "     ")
+}
+
+/// The generated transfer vector (after `00_head`, which defines the exit words by EQU).
+fn vector(loaded: &[Routine]) -> String {
+    let mut s = String::new();
+    for r in Routine::ALL {
+        let loc = format!(" {:04}", r.entry());
+        let remark = format!("{r:?}").to_lowercase();
+        let line = if loaded.contains(&r) {
+            let (_, exit, entry) = layout(r);
+            card(&loc, "std", exit, entry, &remark)
+        } else {
+            card(&loc, "hlt", &format!(" {NOT_LOADED_STOP:04}"), &loc, "not loaded")
+        };
+        s.push_str(&line);
+        s.push('\n');
+    }
+    s.replace(".    ", "     ")
+}
+
+/// The library source for a selection of routines: the generated prologue, `00_head`, and
+/// the files the routines need, in file order.
+pub fn library_source_for(routines: &[Routine]) -> String {
+    let mut files: Vec<&str> = vec!["00_head.soap"];
+    for &r in routines {
+        for f in layout(r).0 {
+            if !files.contains(f) {
+                files.push(f);
+            }
+        }
+    }
+    let mut s = prologue(routines);
+    let is_blr = |l: &str| l.get(47..50) == Some("blr");
+    // every reservation first, so that SOAP places no code in a table of a later file
+    for (name, text) in LIBRARY_FILES {
+        if files.contains(&name) {
+            for l in text.lines().filter(|l| is_blr(l)) {
+                s.push_str(l);
+                s.push('\n');
+            }
+        }
+    }
+    for (name, text) in LIBRARY_FILES {
+        if files.contains(&name) {
+            for l in text.lines().filter(|l| !is_blr(l)) {
+                s.push_str(l);
+                s.push('\n');
+            }
+            if name == "00_head.soap" {
+                s.push_str(&vector(routines));
+            }
+        }
+    }
+    s
+}
+
+/// The routines a compiled program uses, from the `EQU` cards for the library entry symbols
+/// that the compiler puts in its SOAP source (they are echoed in the punched deck).
+pub fn routines_used(program: &[Card]) -> Vec<Routine> {
+    let mut used = Vec::new();
+    for c in program {
+        let t = c.to_text();
+        let t: Vec<char> = t.chars().collect();
+        let field = |a: usize, b: usize| -> String {
+            t.get(a - 1..b.min(t.len())).map(|x| x.iter().collect::<String>()).unwrap_or_default()
+        };
+        if field(48, 50) != "equ" {
+            continue;
+        }
+        let sym = field(51, 55);
+        for r in Routine::ALL {
+            if sym.trim_end() == r.symbol() && !used.contains(&r) {
+                used.push(r);
+            }
+        }
+    }
+    used
+}
 
 /// Errors of this crate.
 #[derive(Debug, thiserror::Error)]
@@ -62,9 +194,9 @@ pub enum Error {
     Range(f64),
 }
 
-/// The concatenated library source (all `programs/lib/*.soap`, in order).
+/// The whole library source: the generated prologue and all `programs/lib/*.soap`, in order.
 pub fn library_source() -> String {
-    LIBRARY_FILES.iter().map(|(_, s)| *s).collect()
+    library_source_for(&Routine::ALL)
 }
 
 /// Assemble SOAP II source text into a deck of 1-word load cards.
@@ -95,9 +227,16 @@ pub fn assemble_deck(source: &str, what: &str) -> Result<Vec<Card>, Error> {
     Ok(asm.deck.iter().map(|l| Card::from_text(l)).collect())
 }
 
-/// The library as a load deck (assembled with the host SOAP II).
+/// The whole library as a load deck (assembled with the host SOAP II). All routines together
+/// need more than the 600-word library area: this fails with SOAP's drum-full halt; use
+/// [`library_deck_for`] with the routines a program uses (docs/runtime.md, "Space").
 pub fn library_deck() -> Result<Vec<Card>, Error> {
-    assemble_deck(&library_source(), "programs/lib")
+    library_deck_for(&Routine::ALL)
+}
+
+/// The library with only the given routines (and what they need) as a load deck.
+pub fn library_deck_for(routines: &[Routine]) -> Result<Vec<Card>, Error> {
+    assemble_deck(&library_source_for(routines), "programs/lib")
 }
 
 /// Limits and options of a run.
@@ -182,7 +321,7 @@ pub fn load_deck(m: &mut Machine, deck: &[Card], what: &str) -> Result<(), Error
 /// data cards (8WORD) and the punch (8WORD), start at [`mac::runtime::PROGRAM_ENTRY`] and run
 /// to the stop.
 pub fn run_program(program: &[Card], data: &[Card], limits: &Limits) -> Result<RunOutput, Error> {
-    let lib = library_deck()?;
+    let lib = library_deck_for(&routines_used(program))?;
     let mut m = new_machine(limits.timing);
     load_deck(&mut m, &lib, "the library deck")?;
     load_deck(&mut m, program, "the program deck")?;

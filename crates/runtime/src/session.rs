@@ -7,7 +7,7 @@ use biquinary::Word;
 use mac::runtime::{Routine, ARG2};
 use machine::{Machine, Stop, StopKind};
 
-use crate::{library_deck, load_deck, new_machine, Error};
+use crate::{library_deck_for, load_deck, new_machine, Error};
 
 /// What one call did.
 #[derive(Clone, Copy, Debug)]
@@ -49,10 +49,10 @@ pub struct Session {
 pub const C_SENTINEL: i32 = 1234;
 
 impl Session {
-    /// Assemble and load the library into a fresh machine.
-    pub fn new(timing: bool) -> Result<Session, Error> {
+    /// Assemble the library with the given routines and load it into a fresh machine.
+    pub fn new(timing: bool, routines: &[Routine]) -> Result<Session, Error> {
         let mut machine = new_machine(timing);
-        load_deck(&mut machine, &library_deck()?, "the library deck")?;
+        load_deck(&mut machine, &library_deck_for(routines)?, "the library deck")?;
         Ok(Session { machine })
     }
 

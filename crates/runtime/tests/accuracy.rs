@@ -20,41 +20,71 @@ fn check(name: &str, st: &Stats) {
 
 #[test]
 fn sqrt_accuracy() {
-    let mut s = Session::new(true).unwrap();
+    let mut s = Session::new(true, &[Routine::Sqrt]).unwrap();
     let xs = points(3000, 1, |g| g.log_uniform(1e-45, 1e45, false));
     check(
         "SQRT 1e-45..1e45",
-        &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt),
+        &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt, |x| 0.5 / x.sqrt()),
     );
     let xs = points(2000, 2, |g| g.uniform(0.0, 100.0));
-    check("SQRT 0..100", &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt));
+    check("SQRT 0..100", &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt, |x| 0.5 / x.sqrt()));
 }
 
 #[test]
 fn exp_accuracy() {
-    let mut s = Session::new(true).unwrap();
+    let mut s = Session::new(true, &[Routine::Exp]).unwrap();
     let xs = points(3000, 3, |g| g.uniform(-117.4, 112.8));
     check(
         "EXP -117.4..112.8",
-        &sweep(&mut s, Routine::Exp, &xs, f64::exp),
+        &sweep(&mut s, Routine::Exp, &xs, f64::exp, f64::exp),
     );
     let xs = points(3000, 4, |g| g.log_uniform(1e-12, 10.0, true));
     check(
         "EXP |x| 1e-12..10",
-        &sweep(&mut s, Routine::Exp, &xs, f64::exp),
+        &sweep(&mut s, Routine::Exp, &xs, f64::exp, f64::exp),
     );
 }
 
 #[test]
 fn log_accuracy() {
-    let mut s = Session::new(true).unwrap();
+    let mut s = Session::new(true, &[Routine::Log]).unwrap();
     let xs = points(3000, 5, |g| g.log_uniform(1e-50, 1e49, false));
     check(
         "LOG 1e-50..1e49",
-        &sweep(&mut s, Routine::Log, &xs, f64::ln),
+        &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x),
     );
     let xs = points(3000, 6, |g| 1.0 + g.log_uniform(1e-8, 0.2, true));
-    check("LOG near 1", &sweep(&mut s, Routine::Log, &xs, f64::ln));
+    check("LOG near 1", &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x));
     let xs = points(2000, 7, |g| g.uniform(0.05, 20.0));
-    check("LOG 0.05..20", &sweep(&mut s, Routine::Log, &xs, f64::ln));
+    check("LOG 0.05..20", &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x));
+}
+
+fn trig_points(seed: u64) -> Vec<Vec<f64>> {
+    vec![
+        points(2000, seed, |g| g.uniform(-10.0, 10.0)),
+        points(2000, seed + 1, |g| g.log_uniform(1e-12, 1e6, true)),
+        points(1000, seed + 2, |g| {
+            let k = (g.uniform(-2000.0, 2000.0)).round();
+            k * std::f64::consts::FRAC_PI_2 * (1.0 + g.log_uniform(1e-9, 1e-6, true))
+        }),
+    ]
+}
+
+#[test]
+fn sin_cos_accuracy() {
+    let mut s = Session::new(true, &[Routine::Sin, Routine::Cos]).unwrap();
+    let names = ["-10..10", "|x| 1e-12..1e6", "near k pi/2"];
+    for (xs, n) in trig_points(11).iter().zip(names) {
+        check(&format!("SIN {n}"), &sweep(&mut s, Routine::Sin, xs, f64::sin, f64::cos));
+        check(&format!("COS {n}"), &sweep(&mut s, Routine::Cos, xs, f64::cos, |x| -x.sin()));
+    }
+}
+
+#[test]
+fn tan_accuracy() {
+    let mut s = Session::new(true, &[Routine::Tan]).unwrap();
+    let names = ["-10..10", "|x| 1e-12..1e6", "near k pi/2"];
+    for (xs, n) in trig_points(21).iter().zip(names) {
+        check(&format!("TAN {n}"), &sweep(&mut s, Routine::Tan, xs, f64::tan, |x| 1.0 / (x.cos() * x.cos())));
+    }
 }

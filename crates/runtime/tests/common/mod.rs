@@ -67,22 +67,52 @@ pub fn as_word(x: f64) -> (Word, f64) {
     (w, decode_float_word(w))
 }
 
-/// Call a one-argument routine on each x and compare with `f`.
-pub fn sweep(s: &mut Session, r: Routine, xs: &[f64], f: impl Fn(f64) -> f64) -> Stats {
-    sweep2(
-        s,
-        r,
-        &xs.iter().map(|&x| (x, None)).collect::<Vec<_>>(),
-        |x, _| f(x),
-    )
+/// The difference between the decimal value of a floating word and the nearest f64 `x8`
+/// (decimal - binary), computed exactly enough with an FMA.
+pub fn decimal_residual(w: Word, x8: f64) -> f64 {
+    let mag = w.magnitude().unwrap_or(0);
+    let (m, c) = ((mag / 100) as f64, (mag % 100) as i32);
+    let e = c - 58;
+    let sign = if w.is_negative() { -1.0 } else { 1.0 };
+    if !(-22..0).contains(&e) {
+        return 0.0;
+    }
+    let p10 = 10f64.powi(-e); // exact for -e <= 22
+    let ax = x8.abs();
+    let prod = ax * p10;
+    let err = ax.mul_add(p10, -prod);
+    sign * ((m - prod) - err) / p10
 }
 
-/// Call a routine on (x, arg2) pairs and compare with `f`.
+/// Call a one-argument routine on each x and compare with `f` at the exact decimal argument
+/// (first-order correction with the derivative `df`).
+pub fn sweep(
+    s: &mut Session,
+    r: Routine,
+    xs: &[f64],
+    f: impl Fn(f64) -> f64,
+    df: impl Fn(f64) -> f64,
+) -> Stats {
+    let pairs: Vec<_> = xs.iter().map(|&x| (x, None)).collect();
+    sweep_words(s, r, &pairs, |x, _, dx| f(x) + df(x) * dx)
+}
+
+/// Call a routine on (x, arg2) pairs and compare with `f` (at the binary values).
 pub fn sweep2(
     s: &mut Session,
     r: Routine,
     xs: &[(f64, Option<f64>)],
     f: impl Fn(f64, f64) -> f64,
+) -> Stats {
+    sweep_words(s, r, xs, |x, y, _| f(x, y))
+}
+
+/// The sweep itself; `f(x, y, dx)` with dx the decimal residual of x.
+pub fn sweep_words(
+    s: &mut Session,
+    r: Routine,
+    xs: &[(f64, Option<f64>)],
+    f: impl Fn(f64, f64, f64) -> f64,
 ) -> Stats {
     let mut st = Stats::default();
     for &(x, y) in xs {
@@ -94,7 +124,7 @@ pub fn sweep2(
             }
             None => (None, 0.0),
         };
-        let exact = f(x8, y8);
+        let exact = f(x8, y8, decimal_residual(wx, x8));
         let res = s.call(r, wx, Word::ZERO, wy);
         assert!(
             res.returned(),

@@ -1,0 +1,175 @@
+. blr 1435 1445 ; tables
+. blr 1450 1471
+. blr 1503 1505
+* log: natural logarithm, x = 0.m x 10**e > 0. tlu on the bounds
+* 10**((j-9.5)/10) (1450-1460) picks j = 0..10 with m near a(j) =
+* 10**((j-10)/10) (a(j) e9 rounded in 1435-1445). n = 10e + j - 10. then
+* ln x = n ln10/10 + delta(j) + 2 atanh(s), s = (m-a)/(m+a), |s| < 0.058,
+* delta(j) = ln a(j) - (j-10) ln10/10 for the rounded a(j) (1461-1471, e10).
+* 2 atanh(s) = 2s (1 + w), w = z/3 + z*z/5 + z**3/7, z = s*s (error 1e-11).
+* all in fixed point e10, then norm. n = 0 (x in 0.891..1.122): no cancelling
+* terms; s = (x-1)/(x+1) with x-1 exact and scaled up by sct before the
+* division, so the result keeps its relative precision. x <= 0: hlt 0107.
+log1 nzu lg1 . ; x = 0
+. hlt 0107 xlog
+lg1 bmi lger .
+. srt 0002 ; upper m
+. stu t0
+. ram 8002
+. srt 0008 ; lower c
+. stl t1
+. rau t0
+. slt 0002 ; m x 100
+. stu t2
+. ral zero
+. ldd t2 ; search argument
+. tlu 1450 ; lower 8-5 = 1450+j
+. srt 0004
+. raa 8002 ; a = 1450+j
+. ral t1
+. slt 0001 ; 10c
+. alo 8005 ; + 1450 + j
+. slo kk960
+. stl t3 ; n = 10e+j-10
+. nze lgg lgz ; n = 0: near 1
+lgg sxa 1450 ; a = j
+. ral 8005
+. stl t13 ; j
+. ral sixty
+. stl nmb ; scale e10
+. ral t0
+. slt 0001 ; m e9
+. stl t4
+. alo 1435/a
+. stl t5 ; m + a
+. ral t4
+. slo 1435/a ; m - a
+. rau 8002
+. dvr t5 ; q = s e10
+. stl t6
+. ldd lgr1 lgat
+lgr1 stu t7 ; q(1+w)
+. rau t3
+. mpy lgk ; n k
+. alo 1461/a ; + delta
+. alo t7
+. alo t7 ; + 2 atanh
+. bmi lgng .
+lgps ldd lgr2 norm ; r e10 > 0
+lgr2 nop 0000 xlog
+lgng stu t8 ; r < 0: negate
+. stl t9
+. rsu t8
+. slo t9
+. ldd lgr3 norm
+lgr3 rsu 8003 xlog
+lger hlt 0107 xlog ; x <= 0
+* near 1: x e9 = m e9 (c=50) or m e10 (c=51), d = x e9 - 1e9 exact.
+lgz ral t1
+. raa 8002
+. sxa 0049 ; a = 1 or 2
+. ral t0
+. slt 0000/a ; x e9
+. stl t4
+. alo ten9
+. stl t5 ; x+1
+. ral t4
+. slo ten9 ; d = x-1
+. nze lgz2 .
+. rau zero xlog ; x = 1
+lgz2 stl t10
+. ram t10
+. rau 8002 ; upper |d|
+. sct 0000 ; k shifts
+. stl t11
+. rau 8003
+. srt 0001
+. dvr t5 ; q = |s| e(9+k)
+. stl t6
+. ral t11
+. raa 8002
+. axa 8002 ; a = 2k
+. sxa 0010 ; a = 2k-10
+. rau t6
+. mpy t6 ; q*q
+. srt 0008
+. bma lgz3 . ; 2k < 10
+. srd 0000 ; 10 more
+. srt 0000/a lgz6
+lgz3 axa 0010
+. srt 0000/a lgz6 ; z e10
+lgz6 stl hz
+. raa 1505 ; w(z)
+. rab 0002
+. ldd lgr4 hor
+lgr4 rau 8003
+. mpy t6
+. rau 8003
+. aup t6 ; v = q(1+w)
+. ral 8003
+lgz4 stl t7
+. ral sixty ; 2v x 10**(-9-k)
+. alo one
+. slo t11
+. stl nmb ; nmb = 61-k
+. ral t7
+. alo t7 ; 2v
+. ldd lgr5 norm
+lgr5 stu t7
+. ral t10
+. bmi lgz5 .
+. rau t7 xlog
+lgz5 rsu t7 xlog
+* lgat (internal): lower = q = s e10 (|s| < 0.06). returns upper = q(1+w).
+lgat std lgax
+. stl t6
+. rau t6
+. mpy t6
+. rau 8003 ; z e10
+. stu hz
+. raa 1505 ; w(z)
+. rab 0002
+. ldd lgr6 hor
+lgr6 rau 8003
+. mpy t6
+. rau 8003
+. aup t6 lgax ; q(1+w)
+1503 = +3333333333 ; w(z) = z/3
+1504 = +2000000000 ; + z**2/5
+1505 = +1428571429 ; + z**3/7
+lgk = +2302585093 ; ln10/10
+kk960 = +0000001960
+ten9 = +1000000000
+1435 = +0100000000 ; a(0) e9
+1436 = +0125892541
+1437 = +0158489319
+1438 = +0199526231
+1439 = +0251188643
+1440 = +0316227766
+1441 = +0398107171
+1442 = +0501187234
+1443 = +0630957344
+1444 = +0794328235
+1445 = +1000000000 ; a(10) e9
+1450 = +1122018455 ; tlu bound 0
+1451 = +1412537545
+1452 = +1778279411
+1453 = +2238721139
+1454 = +2818382932
+1455 = +3548133893
+1456 = +4466835922
+1457 = +5623413252
+1458 = +7079457844
+1459 = +8912509382
+1460 = +9999999999 ; bound 10
+1461 = +0000000000 ; delta(0) e10
+1462 = -0000000014
+1463 = -0000000016
+1464 = -0000000025
+1465 = -0000000006
+1466 = -0000000001
+1467 = +0000000011
+1468 = +0000000007
+1469 = -0000000008
+1470 = +0000000003
+1471 = +0000000000 ; delta(10)
