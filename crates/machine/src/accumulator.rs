@@ -134,11 +134,38 @@ impl Accumulator {
             .reset_add(first, into_upper)
             .and_then(|()| a.add(operand, into_upper))
             .map_err(|e| Fault::locate(e, &operand))?;
+        if r.overflow && a.is_zero() {
+            // The upper reached exactly 10^10 against a lower of the other sign: SIMH's complement
+            // comes before its overflow test, so the unit borrowed by the lower keeps the upper
+            // in range. Join the halves first; the operand then adds without overflow.
+            return self.join_then_add(operand);
+        }
         let j = a.add(other, !into_upper).map_err(Fault::Accumulator)?;
         self.core = a;
         self.split = None;
         Ok(AddOutcome {
             overflow: r.overflow || j.overflow,
+            complemented: j.complemented,
+            minus_zero_shortcut: false,
+        })
+    }
+
+    /// A split accumulator joined (lower, then upper added in: the complement), then the operand
+    /// added into the upper.
+    #[cold]
+    fn join_then_add(&mut self, operand: Word) -> Result<AddOutcome, Fault> {
+        let mut a = biquinary::Accumulator::ZERO;
+        let j = a
+            .reset_add(self.lower(), false)
+            .and_then(|()| a.add(self.upper(), true))
+            .map_err(Fault::Accumulator)?;
+        let r = a
+            .add(operand, true)
+            .map_err(|e| Fault::locate(e, &operand))?;
+        self.core = a;
+        self.split = None;
+        Ok(AddOutcome {
+            overflow: r.overflow,
             complemented: j.complemented,
             minus_zero_shortcut: false,
         })
