@@ -1,14 +1,13 @@
-//! The example programs run end to end: compiled (mac), assembled (soap) together with the
-//! runtime library `programs/lib/*.soap` (assembled the same way, loaded first), run on the
-//! project's 650 (machine), the punched cards compared with the golden decks
+//! The example programs run end to end: compiled (mac), assembled (soap), run on the
+//! project's 650 with the runtime library loaded first (the `runtime` crate's
+//! `run_program`), the punched cards compared with the golden decks
 //! `programs/examples/*.out.dck`, and every golden value checked against an independent f64
 //! computation with a stated tolerance.
 //!
 //! `MAC_UPDATE_GOLDEN=1 cargo test -p mac --test run_examples` rewrites the golden decks (then
 //! the f64 checks still have to pass).
 
-use biquinary::Word;
-use machine::{Card, Config, DrumSize, Machine, StopKind, Wiring};
+use machine::{Card, StopKind};
 use std::path::PathBuf;
 
 fn repo(rel: &str) -> PathBuf {
@@ -17,72 +16,38 @@ fn repo(rel: &str) -> PathBuf {
         .join(rel)
 }
 
-/// The library source: the files the `runtime` crate assembles (its `LIBRARY_FILES`, read
-/// from its source so that both use the same library while it is being written), in order, as
-/// one assembly.
-fn library() -> String {
-    let lib_rs = std::fs::read_to_string(repo("crates/runtime/src/lib.rs")).expect("runtime");
-    let names: Vec<&str> = lib_rs
-        .split("programs/lib/")
-        .skip(1)
-        .filter_map(|rest| rest.split('"').next())
-        .filter(|n| {
-            n.ends_with(".soap")
-                && n.chars()
-                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.')
-        })
-        .collect();
-    assert!(
-        !names.is_empty(),
-        "no library files listed in crates/runtime/src/lib.rs"
-    );
-    names
-        .iter()
-        .map(|n| std::fs::read_to_string(repo(&format!("programs/lib/{n}"))).expect("library file"))
-        .collect()
-}
-
-fn load(m: &mut Machine, soap_src: &str, what: &str) {
-    let asm = soap::assemble(soap_src, &soap::Options::default());
-    assert!(!asm.has_errors(), "{what}: {:#?}", asm.diagnostics);
-    let cards: Vec<Card> = asm.deck.iter().map(|l| Card::from_text(l)).collect();
-    m.load_reader(cards, Wiring::EightWord);
-    m.console.storage_entry = Word::instruction(70, 1951, 9999);
-    m.set_ar(8000);
-    let r = m.go(1_000_000);
-    assert_eq!(r.stop.kind, StopKind::HopperEmpty, "loading {what}: {r:?}");
-}
-
-/// Run an example; returns the punched cards as text lines.
+/// Run an example with the runtime library (`runtime::run_program` loads the library deck
+/// and the program into a fresh 2K 650 with the 653); returns the punched cards as text.
 fn run(name: &str, data: Option<&str>) -> Vec<String> {
     let src = std::fs::read_to_string(repo(&format!("programs/examples/{name}.mac"))).unwrap();
     let c = mac::compile(&src, name).unwrap_or_else(|d| panic!("{d:#?}"));
-    let mut m = Machine::new(Config {
-        drum: DrumSize::K2,
-        storage_unit: true,
-        table_lookup_equal: false,
-        timing: false,
-    });
-    load(&mut m, &library(), "the library");
-    load(&mut m, &c.soap, name);
+    let asm = soap::assemble(&c.soap, &soap::Options::default());
+    assert!(!asm.has_errors(), "{name}: {:#?}", asm.diagnostics);
+    let program: Vec<Card> = asm.deck.iter().map(|l| Card::from_text(l)).collect();
     let data: Vec<Card> = data
         .map(|d| {
             let text = std::fs::read_to_string(repo(&format!("programs/examples/{d}"))).unwrap();
             text.lines().map(Card::from_text).collect()
         })
         .unwrap_or_default();
-    m.load_reader(data, Wiring::EightWord);
-    m.set_punch(Wiring::EightWord);
-    m.set_ar(c.entry);
-    let r = m.go(20_000_000);
-    assert_eq!(r.stop.kind, StopKind::Programmed, "{name}: {r:?}");
+    let limits = runtime::Limits {
+        instructions: 20_000_000,
+        timing: false,
+    };
+    let out = runtime::run_program(&program, &data, &limits).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(
-        r.stop.ar,
+        out.stop.kind,
+        StopKind::Programmed,
+        "{name}: {:?}",
+        out.stop
+    );
+    assert_eq!(
+        out.stop.ar,
         mac::runtime::STOP_CODE,
         "{name} stopped with code {}",
-        r.stop.ar
+        out.stop.ar
     );
-    m.take_punched().iter().map(|c| c.to_text()).collect()
+    out.punched.iter().map(|c| c.to_text()).collect()
 }
 
 /// Compare with (or write) the golden deck.
