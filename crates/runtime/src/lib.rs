@@ -28,7 +28,7 @@ use mac::runtime::Routine;
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files (`programs/lib/*.soap`), in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 10] = [
+pub const LIBRARY_FILES: [(&str, &str); 13] = [
     ("00_head.soap", include_str!("../../../programs/lib/00_head.soap")),
     ("01_float.soap", include_str!("../../../programs/lib/01_float.soap")),
     ("02_fix.soap", include_str!("../../../programs/lib/02_fix.soap")),
@@ -39,6 +39,9 @@ pub const LIBRARY_FILES: [(&str, &str); 10] = [
     ("07_log.soap", include_str!("../../../programs/lib/07_log.soap")),
     ("08_trig.soap", include_str!("../../../programs/lib/08_trig.soap")),
     ("09_tan.soap", include_str!("../../../programs/lib/09_tan.soap")),
+    ("10_atan.soap", include_str!("../../../programs/lib/10_atan.soap")),
+    ("11_atan2.soap", include_str!("../../../programs/lib/11_atan2.soap")),
+    ("12_pow.soap", include_str!("../../../programs/lib/12_pow.soap")),
 ];
 
 /// The programmed-stop code of a vector word whose routine was not loaded.
@@ -51,11 +54,15 @@ fn layout(r: Routine) -> (&'static [&'static str], &'static str, &'static str) {
         Float => (&["01_float.soap"], "xflot", "flot1"),
         Fix => (&["02_fix.soap"], "xfix", "fix1"),
         Sqrt => (&["03_sqrt.soap"], "xsqrt", "sqrt1"),
-        Sin => (&["08_trig.soap"], "tgex", "sin1"),
-        Cos => (&["08_trig.soap"], "tgex", "cos1"),
-        Tan => (&["08_trig.soap", "09_tan.soap"], "tgex", "tan1"),
+        Sin => (&["05_norm.soap", "08_trig.soap"], "tgex", "sin1"),
+        Cos => (&["05_norm.soap", "08_trig.soap"], "tgex", "cos1"),
+        Tan => (&["05_norm.soap", "08_trig.soap", "09_tan.soap"], "tgex", "tan1"),
         Arctan => (&["05_norm.soap", "10_atan.soap"], "xatan", "atan1"),
-        Atan2 => (&["05_norm.soap", "10_atan.soap", "11_atan2.soap"], "xatn2", "atn21"),
+        Atan2 => (
+            &["05_norm.soap", "10_atan.soap", "11_atan2.soap"],
+            "xatn2",
+            "atn21",
+        ),
         Exp => (&["06_exp.soap"], "xexp", "exp1"),
         Log => (&["05_norm.soap", "07_log.soap"], "xlog", "log1"),
         Pow => (
@@ -83,12 +90,30 @@ fn prologue(_loaded: &[Routine]) -> String {
     let mut s = String::new();
     let lib = mac::runtime::LIB_FIRST;
     let last_entry = Routine::ALL.iter().map(|r| r.entry()).max().unwrap_or(lib);
-    s.push_str(&card(".", "blr", &format!(" {:04}", 0), &format!(" {:04}", lib - 1), "program"));
+    s.push_str(&card(
+        ".",
+        "blr",
+        &format!(" {:04}", 0),
+        &format!(" {:04}", lib - 1),
+        "program",
+    ));
     s.push('\n');
-    s.push_str(&card(".", "blr", &format!(" {lib:04}"), &format!(" {last_entry:04}"), "vector"));
+    s.push_str(&card(
+        ".",
+        "blr",
+        &format!(" {lib:04}"),
+        &format!(" {last_entry:04}"),
+        "vector",
+    ));
     s.push('\n');
     let a2 = mac::runtime::ARG2;
-    s.push_str(&card(".", "blr", &format!(" {a2:04}"), &format!(" {a2:04}"), "arg2"));
+    s.push_str(&card(
+        ".",
+        "blr",
+        &format!(" {a2:04}"),
+        &format!(" {a2:04}"),
+        "arg2",
+    ));
     s.push('\n');
     s.replace(".    ", "     ")
 }
@@ -103,7 +128,13 @@ fn vector(loaded: &[Routine]) -> String {
             let (_, exit, entry) = layout(r);
             card(&loc, "std", exit, entry, &remark)
         } else {
-            card(&loc, "hlt", &format!(" {NOT_LOADED_STOP:04}"), &loc, "not loaded")
+            card(
+                &loc,
+                "hlt",
+                &format!(" {NOT_LOADED_STOP:04}"),
+                &loc,
+                "not loaded",
+            )
         };
         s.push_str(&line);
         s.push('\n');
@@ -155,7 +186,9 @@ pub fn routines_used(program: &[Card]) -> Vec<Routine> {
         let t = c.to_text();
         let t: Vec<char> = t.chars().collect();
         let field = |a: usize, b: usize| -> String {
-            t.get(a - 1..b.min(t.len())).map(|x| x.iter().collect::<String>()).unwrap_or_default()
+            t.get(a - 1..b.min(t.len()))
+                .map(|x| x.iter().collect::<String>())
+                .unwrap_or_default()
         };
         if field(48, 50) != "equ" {
             continue;

@@ -52,7 +52,11 @@ impl Session {
     /// Assemble the library with the given routines and load it into a fresh machine.
     pub fn new(timing: bool, routines: &[Routine]) -> Result<Session, Error> {
         let mut machine = new_machine(timing);
-        load_deck(&mut machine, &library_deck_for(routines)?, "the library deck")?;
+        load_deck(
+            &mut machine,
+            &library_deck_for(routines)?,
+            "the library deck",
+        )?;
         Ok(Session { machine })
     }
 

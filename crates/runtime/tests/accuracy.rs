@@ -27,7 +27,10 @@ fn sqrt_accuracy() {
         &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt, |x| 0.5 / x.sqrt()),
     );
     let xs = points(2000, 2, |g| g.uniform(0.0, 100.0));
-    check("SQRT 0..100", &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt, |x| 0.5 / x.sqrt()));
+    check(
+        "SQRT 0..100",
+        &sweep(&mut s, Routine::Sqrt, &xs, f64::sqrt, |x| 0.5 / x.sqrt()),
+    );
 }
 
 #[test]
@@ -54,9 +57,15 @@ fn log_accuracy() {
         &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x),
     );
     let xs = points(3000, 6, |g| 1.0 + g.log_uniform(1e-8, 0.2, true));
-    check("LOG near 1", &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x));
+    check(
+        "LOG near 1",
+        &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x),
+    );
     let xs = points(2000, 7, |g| g.uniform(0.05, 20.0));
-    check("LOG 0.05..20", &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x));
+    check(
+        "LOG 0.05..20",
+        &sweep(&mut s, Routine::Log, &xs, f64::ln, |x| 1.0 / x),
+    );
 }
 
 fn trig_points(seed: u64) -> Vec<Vec<f64>> {
@@ -75,8 +84,14 @@ fn sin_cos_accuracy() {
     let mut s = Session::new(true, &[Routine::Sin, Routine::Cos]).unwrap();
     let names = ["-10..10", "|x| 1e-12..1e6", "near k pi/2"];
     for (xs, n) in trig_points(11).iter().zip(names) {
-        check(&format!("SIN {n}"), &sweep(&mut s, Routine::Sin, xs, f64::sin, f64::cos));
-        check(&format!("COS {n}"), &sweep(&mut s, Routine::Cos, xs, f64::cos, |x| -x.sin()));
+        check(
+            &format!("SIN {n}"),
+            &sweep(&mut s, Routine::Sin, xs, f64::sin, f64::cos),
+        );
+        check(
+            &format!("COS {n}"),
+            &sweep(&mut s, Routine::Cos, xs, f64::cos, |x| -x.sin()),
+        );
     }
 }
 
@@ -85,6 +100,42 @@ fn tan_accuracy() {
     let mut s = Session::new(true, &[Routine::Tan]).unwrap();
     let names = ["-10..10", "|x| 1e-12..1e6", "near k pi/2"];
     for (xs, n) in trig_points(21).iter().zip(names) {
-        check(&format!("TAN {n}"), &sweep(&mut s, Routine::Tan, xs, f64::tan, |x| 1.0 / (x.cos() * x.cos())));
+        check(
+            &format!("TAN {n}"),
+            &sweep(&mut s, Routine::Tan, xs, f64::tan, |x| {
+                1.0 / (x.cos() * x.cos())
+            }),
+        );
     }
+}
+
+#[test]
+fn arctan_accuracy() {
+    let mut s = Session::new(true, &[Routine::Arctan]).unwrap();
+    let xs = points(3000, 31, |g| g.uniform(-3.0, 3.0));
+    check("ARCTAN -3..3", &sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| 1.0 / (1.0 + x * x)));
+    let xs = points(3000, 32, |g| g.log_uniform(1e-40, 1e40, true));
+    check("ARCTAN |x| 1e-40..1e40", &sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| 1.0 / (1.0 + x * x)));
+}
+
+#[test]
+fn atan2_accuracy() {
+    let mut s = Session::new(true, &[Routine::Atan2]).unwrap();
+    let mut g = Lcg(41);
+    let pairs: Vec<_> = (0..4000)
+        .map(|_| (g.log_uniform(1e-6, 1e6, true), Some(g.log_uniform(1e-6, 1e6, true))))
+        .collect();
+    check("ATAN2 |y|,|x| 1e-6..1e6", &sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2));
+}
+
+#[test]
+fn pow_accuracy() {
+    let mut s = Session::new(true, &[Routine::Pow]).unwrap();
+    let mut g = Lcg(51);
+    let pairs: Vec<_> = (0..3000)
+        .map(|_| (g.log_uniform(1e-3, 1e3, false), Some(g.uniform(-3.0, 3.0))))
+        .collect();
+    let st = sweep2(&mut s, Routine::Pow, &pairs, f64::powf);
+    println!("{}", st.report("POW x 1e-3..1e3, y -3..3"));
+    assert!(st.max_ulp < 100.0, "{}", st.report("POW"));
 }

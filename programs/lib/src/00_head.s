@@ -80,6 +80,8 @@ fone = +1000000051 ; 1.0
 ten = +0000000010
 mone = -0000000001
 nine = +0000000009
+fifty = +0000000050
+ten9 = +1000000000
 *
 * pack (internal): lower acc = y, 1e9 <= y < 1e10, upper acc 0, pkc = a
 * characteristic. returns upper = 0.yyyyyyyy x 10**(pkc-50), the mantissa

@@ -1,3 +1,5 @@
+* part 1b: helpers (norm, nrmx, mdiv).
+*
 * norm (internal): acc (20 digits) = v > 0, 1e8 <= v < 1e19, standing for
 * v x 10**(nmb-70). returns the rounded float in the upper acc, lower 0:
 * slt 1, sct (k shifts), c = nmb-1-k, pack. call: ldd ret / norm.
@@ -16,3 +18,40 @@ norm std nmx
 . ral nmy
 . ldd nmr pack
 nmr nop 0000 nmx
+* nrmx (internal): acc = v > 0 (20 digits). returns upper = v shifted left
+* until digit 10 is non-zero, lower 0, nxk = the number of shifts (0-19).
+nrmx std nxx
+. nzu nx1 .
+. slt 0009 ; upper 0: shift 10
+. slt 0001
+. ldd ten
+. std nxb nx2
+nx1 ldd zero
+. std nxb nx2
+nx2 sct 0000
+. stu nxy
+. slt 0008
+. ral 8002
+. srt 0008 ; sct count
+. alo nxb
+. stl nxk
+. rau nxy nxx
+* mdiv (internal): 0.t23 x 10**(t24-50) / 0.t25 x 10**(t26-50), both 10-digit
+* normalised positive; 10-digit quotient (dvr), packed: upper = result.
+mdiv std mdx
+. ral t24
+. slo t26
+. alo fifty
+. stl pkc ; cn-cd+50
+. ral t23
+. slo t25
+. bmi md1 . ; yn < yd
+. ral pkc
+. alo one
+. stl pkc
+. rau t23
+. srt 0001 md2
+md1 rau t23
+md2 dvr t25 ; quotient
+. ldd mdr pack
+mdr nop 0000 mdx

@@ -16,9 +16,12 @@
 * |x| > 1e6: hlt 0103 (sin, cos), hlt 0104 (tan). |x| < 1e-10: sin x = x,
 * cos x = 1.
 sin1 ldd zero
-. std t0 trig ; offset 0
+. std t0 ; offset 0
+. std t27 trig ; not tan
 cos1 ldd one
-. std t0 trig ; offset 1
+. std t0 ; offset 1
+. ldd zero
+. std t27 trig
 trig stu t1 ; x
 . rau tgmax
 . fsm t1 ; 1e6 - |x|
@@ -108,6 +111,8 @@ tgr3 stu t17 ; rm
 . ral s51
 . slo nxk
 . stl t18 ; c(r)
+. ral t27
+. nze tnmn . ; tan (09_tan)
 . ral t4 ; quadrant
 . alo t0
 . alo k4m
@@ -130,7 +135,13 @@ tq1 ral one ; +c
 . stl t20 tqc
 tq3 rsl one ; -c
 . stl t20 tqc
-tqs raa 1497 ; ps(z)
+tqs ldd tqsr ksin
+tqsr nop 0000 tgfin
+tqc ldd tqcr kcos
+tqcr nop 0000 tgfin
+* ksin (internal): sin r = 0.t21 x 10**(pkc-50), t21 10 digits.
+ksin std ksx
+. raa 1497 ; ps(z)
 . rab 0003
 . ldd ksr0 hor
 ksr0 mpy t17 ; rm ps
@@ -139,8 +150,10 @@ ksr0 mpy t17 ; rm ps
 ksr stu t21
 . ral t18
 . slo nxk
-. stl pkc tgfin ; c(r)-shifts
-tqc raa 1502 ; pc(z)
+. stl pkc ksx ; c(r)-shifts
+* kcos (internal): cos r = 0.t21 x 10**(pkc-50).
+kcos std kcx
+. raa 1502 ; pc(z)
 . rab 0004
 . ldd kcr0 hor
 kcr0 ral 8003
@@ -149,7 +162,7 @@ kcr0 ral 8003
 kcr stu t21
 . ral sixty
 . slo nxk
-. stl pkc tgfin ; 60-shifts
+. stl pkc kcx ; 60-shifts
 tgfin ral t21
 . ldd tgfr pack
 tgfr stu t22 ; apply sign
@@ -157,25 +170,10 @@ tgfr stu t22 ; apply sign
 . bmi tgfn .
 . rau t22 tgex
 tgfn rsu t22 tgex
-tger hlt 0103 tgex ; |x| > 1e6
-* nrmx (internal): acc = v > 0 (20 digits). returns upper = v shifted left
-* until digit 10 is non-zero, lower 0, nxk = the number of shifts (0-19).
-nrmx std nxx
-. nzu nx1 .
-. slt 0009 ; upper 0: shift 10
-. slt 0001
-. ldd ten
-. std nxb nx2
-nx1 ldd zero
-. std nxb nx2
-nx2 sct 0000
-. stu nxy
-. slt 0008
-. ral 8002
-. srt 0008 ; sct count
-. alo nxb
-. stl nxk
-. rau nxy nxx
+tger ral t27 ; |x| > 1e6
+. nze tge4 .
+. hlt 0103 tgex ; sin, cos
+tge4 hlt 0104 tgex ; tan
 tgmax = +1000000057 ; 1e6
 tgp4 = +7853981650 ; pi/4
 tgtp = +6366197724 ; 2/pi
