@@ -99,3 +99,13 @@ snap!(
 );
 snap!(integrate_steps_and_reset, "      INTEGER N\n      INTEGRATE T STEP H STEPS N: X, V\n         A = -W*X\n         D X = V,  D V = A\n      END\n      RESET\n");
 snap!(min_max, "  Y = MIN(A, B) + MAX(A*2, 3)\n");
+
+#[test]
+fn listing() {
+    let c = mac::compile(
+        "C A LISTING\n      X = 1\nE          2\nM     Y = X  + 1\n      IF Y > 1 GO TO 5\n    5 STOP\n",
+        "l.mac",
+    )
+    .unwrap();
+    insta::assert_snapshot!("listing", c.listing);
+}
