@@ -3,7 +3,7 @@
 //!
 //! SOAP II places a card with a blank location at the word its predecessor chose (ORBAL). When
 //! a card's I address is given, that chain is broken (the next blank location would be the D
-//! word or a stale one, SOAP.md §7.5), so [`finish`] gives every instruction that follows a
+//! word or a stale one, SOAP.md §7.5), so [`Emitter::finish`] gives every instruction that follows a
 //! card with a given I an explicit generated label.
 
 use crate::runtime::Routine;
