@@ -198,13 +198,13 @@ impl Machine {
 
     /// Make a stop value at iteration `t`.
     #[inline]
-    fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Word>) -> Stop {
+    fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Decoded>) -> Stop {
         self.timing.now = t;
         Stop {
             kind,
             ic: self.ic,
             ar: self.ar,
-            instruction: word,
+            instruction: word.map(|d| d.word()),
         }
     }
 
@@ -243,27 +243,25 @@ impl Machine {
         }
     }
 
-    /// Fetch the instruction at AR: the iteration of the fetch, the word and its fields (from
-    /// the storage's decode cache when the word has been fetched before).
+    /// Fetch the instruction at AR: the iteration of the fetch and the word's checked fields
+    /// (from the storage's decode cache when the word has been fetched before).
     #[inline]
-    fn fetch(&mut self) -> Result<(u64, Word, Decoded), Stop> {
+    fn fetch(&mut self) -> Result<(u64, Decoded), Stop> {
         let ar = self.ar;
         let ready = self.timing.ready;
-        let timing = self.config.timing;
         self.ic = ar;
-        let (t, word, decoded) = if (ar as usize) < self.drum.len() {
-            let t = if timing {
+        let (t, decoded) = if (ar as usize) < self.drum.len() {
+            let t = if self.config.timing {
                 self.timing.align(ready, (ar % 50) as u32)
             } else {
                 ready
             };
-            (t, self.drum.get(ar), self.drum.decoded(ar))
+            (t, self.drum.decoded(ar))
         } else if self.is_ias(ar) {
-            let i = (ar - 9000) as usize;
-            (ready, self.ias.get(i), self.ias.decoded(i))
+            (ready, self.ias.decoded((ar - 9000) as usize))
         } else if self.class_of(ar).intersects(EXECUTABLE) {
             match self.read_checked(ar) {
-                Ok(w) => (ready, w, Decoded::of(&w)),
+                Ok(w) => (ready, Decoded::of(&w)),
                 Err(kind) => return Err(self.stop_at(ready, kind, None)),
             }
         } else {
@@ -271,17 +269,21 @@ impl Machine {
             return Err(self.stop_at(ready, StopKind::AddressError, None));
         };
         match decoded {
-            Some(d) => Ok((t, word, d)),
-            None => Err(self.stop_at(t, validity(ar, &word), None)),
+            Some(d) => Ok((t, d)),
+            None => {
+                let kind = validity(ar, &self.storage_word(ar));
+                Err(self.stop_at(t, kind, None))
+            }
         }
     }
 
     /// One instruction.
     #[inline]
     fn step(&mut self) -> Result<(), Stop> {
-        let (fetch_t, word, f) = self.fetch()?;
+        let (fetch_t, f) = self.fetch()?;
+        let word = f;
         self.prop = f.op;
-        self.pr = word;
+        self.pr = f;
         let info = match self.ops.0[f.op as usize] {
             Some(info) => info,
             None => return Err(self.stop_at(fetch_t, StopKind::UnknownOpcode, Some(word))),
@@ -294,7 +296,7 @@ impl Machine {
                 if self.config.timing {
                     e0 += tag.count() as u64;
                 }
-                self.pr = Word::instruction(f.op, da, ia).with_sign(word.is_negative());
+                self.pr = Decoded { da, ia, ..f };
             }
         }
         self.ar = da;

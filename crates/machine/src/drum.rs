@@ -11,11 +11,13 @@
 use crate::DrumSize;
 use biquinary::Word;
 
-/// The validity-checked instruction fields of a storage word, or "not decoded".
+/// The validity-checked instruction fields of a storage word (which determine a valid word
+/// completely: op, DA and IA are its ten digits), or "not decoded".
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
 pub(crate) struct Decoded {
-    /// The word passed the validity check and the fields below are its op, DA and IA.
+    /// The word passed the validity check and the fields below are its op, DA, IA and sign.
     pub(crate) valid: bool,
+    pub(crate) negative: bool,
     pub(crate) op: u8,
     pub(crate) da: u16,
     pub(crate) ia: u16,
@@ -25,6 +27,7 @@ impl Decoded {
     /// Not decoded (after a write).
     pub(crate) const NONE: Decoded = Decoded {
         valid: false,
+        negative: false,
         op: 0,
         da: 0,
         ia: 0,
@@ -40,6 +43,7 @@ impl Decoded {
         );
         Some(Decoded {
             valid: true,
+            negative: w.is_negative(),
             op: f.0 as u8,
             da: f.1 as u16,
             ia: f.2 as u16,
@@ -107,5 +111,12 @@ impl Drum {
         let d = Decoded::of(&self.words[addr as usize])?;
         self.decoded[addr as usize] = d;
         Some(d)
+    }
+}
+
+impl Decoded {
+    /// The word these fields make up (+0 for "not decoded").
+    pub(crate) fn word(&self) -> Word {
+        Word::instruction(self.op, self.da, self.ia).with_sign(self.negative)
     }
 }

@@ -149,8 +149,9 @@ pub struct Machine {
     ias: Ias,
     dist: Word,
     acc: Accumulator,
-    /// Program register: the instruction being executed (with developed addresses).
-    pr: Word,
+    /// Program register: the instruction being executed (with developed addresses), held as its
+    /// checked fields.
+    pr: drum::Decoded,
     /// Address register.
     ar: u16,
     /// Address the current instruction was fetched from (SIMH's IC).
@@ -177,7 +178,7 @@ impl Machine {
             ias: Ias::default(),
             dist: Word::ZERO,
             acc: Accumulator::default(),
-            pr: Word::ZERO,
+            pr: drum::Decoded::NONE,
             ar: 0,
             ic: 0,
             prop: 0,
@@ -211,7 +212,7 @@ impl Machine {
     pub fn reset(&mut self) {
         self.dist = Word::ZERO;
         self.acc = Accumulator::default();
-        self.pr = Word::ZERO;
+        self.pr = drum::Decoded::NONE;
         self.ar = 0;
         self.ic = 0;
         self.overflow = false;
@@ -269,7 +270,7 @@ impl Machine {
     }
     /// Program register (the last instruction, with developed addresses).
     pub fn program_register(&self) -> Word {
-        self.pr
+        self.pr.word()
     }
     /// SIMH's IC: the address the last instruction was fetched from.
     pub fn ic(&self) -> u16 {
