@@ -98,6 +98,15 @@ impl Gen<'_> {
         None
     }
 
+    /// Report a message only the first time it occurs (a misspelt name used on many cards
+    /// gives one error, not one per card).
+    pub fn once<T>(&mut self, pos: Pos, msg: String) -> Option<T> {
+        if self.reported.insert(msg.clone()) {
+            self.sink.error(pos, msg);
+        }
+        None
+    }
+
     fn int_literal(&mut self, s: &str, pos: Pos) -> Option<Lx> {
         match s.parse::<i64>() {
             Ok(v) if v <= 9_999_999_999 => Some(boxed(Lk::Int(v), Ty::Int)),
@@ -108,7 +117,7 @@ impl Gen<'_> {
     /// The storage and type of a scalar name.
     pub fn scalar(&mut self, name: &str, pos: Pos) -> Option<(Addr, Ty)> {
         if self.names.arrays.contains_key(name) {
-            return self.err(pos, format!("array {name} needs subscripts ({name}$I)"));
+            return self.once(pos, format!("array {name} needs subscripts ({name}$I)"));
         }
         if self.names.functions.contains_key(name) {
             return self.err(pos, format!("statement function {name} needs arguments"));
@@ -156,7 +165,7 @@ impl Gen<'_> {
         pos: Pos,
     ) -> Option<(Addr, Option<char>)> {
         let Some(info) = self.names.arrays.get(name).cloned() else {
-            return self.err(
+            return self.once(
                 pos,
                 format!("{name} is not an array (declare it with ARRAY {name}(n))"),
             );
@@ -255,7 +264,7 @@ impl Gen<'_> {
             _ => n == 1,
         };
         let Some((_, count)) = crate::runtime::BUILTINS.iter().find(|(b, _)| *b == name) else {
-            return self.err(pos, format!("unknown function {name}"));
+            return self.once(pos, format!("unknown function {name}"));
         };
         if !arity_ok(args.len()) {
             return self.err(

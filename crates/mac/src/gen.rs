@@ -39,6 +39,8 @@ pub struct Gen<'a> {
     pub inlining: Vec<String>,
     /// The INTEGRATE block whose body is being compiled.
     pub gill_vars: Option<crate::names::GillInfo>,
+    /// Messages reported with [`Gen::once`].
+    pub reported: std::collections::HashSet<String>,
 }
 
 /// What the back end produces.
@@ -80,6 +82,7 @@ impl<'a> Gen<'a> {
             params: Vec::new(),
             inlining: Vec::new(),
             gill_vars: None,
+            reported: Default::default(),
         }
     }
 
@@ -213,8 +216,7 @@ impl<'a> Gen<'a> {
     fn check_target(&mut self, n: u32, pos: Pos) -> bool {
         match self.names.labels.get(&n) {
             None => {
-                self.sink
-                    .error(pos, format!("statement number {n} is not defined"));
+                let _: Option<()> = self.once(pos, format!("statement number {n} is not defined"));
                 false
             }
             Some(ctx) if *ctx != self.ctx => {

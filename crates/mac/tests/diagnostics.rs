@@ -617,3 +617,12 @@ diag_test!(
     16,
     "the limit of a FOR needs an integer value"
 );
+
+#[test]
+fn a_misspelt_name_is_reported_once() {
+    let d = diagnose("  X = B$1\n  Y = B$2 + SINE(X)\n  Z = SINE(Y)\n  GO TO 9\n  GO TO 9\n");
+    let msgs: Vec<&str> = d.iter().map(|x| x.message.as_str()).collect();
+    assert_eq!(d.len(), 3, "{msgs:#?}");
+    // Card 2 stops at B (already reported), so SINE is first reported on card 3.
+    assert_eq!((d[0].pos.card, d[1].pos.card, d[2].pos.card), (1, 3, 4));
+}
