@@ -33,3 +33,87 @@ fn timing_examples_of_section_3_2() {
         assert_eq!(r.word_times, expect, "STL {da}");
     }
 }
+
+#[test]
+fn a_stored_instruction_replaces_the_decoded_one() {
+    // 0000 LDD 0100; 0001 STD 0002; 0002 HLT (first 0100 0000 0000, then the word from 0100)
+    let mut m = machine(
+        Config::default(),
+        &[
+            (0, "6901000001"),
+            (1, "2400020002"),
+            (2, "0100000000"),
+            (100, "0112340000-"),
+        ],
+        2,
+    );
+    assert_eq!(m.go(10).stop.ar, 0);
+    m.set_ar(0);
+    let r = m.go(10);
+    assert_eq!((r.stop.kind, r.stop.ar), (StopKind::Programmed, 1234));
+    assert_eq!(m.program_register(), w("0112340000-"));
+    assert_eq!(r.stop.instruction, Some(w("0112340000-")));
+}
+
+#[test]
+fn program_register_holds_developed_addresses() {
+    let config = Config {
+        storage_unit: true,
+        ..Config::default()
+    };
+    let mut m = machine(config, &[(0, "0121000000")], 0);
+    m.set_index_register(IndexReg::A, 5);
+    let r = m.go(10);
+    assert_eq!((r.stop.kind, r.stop.ar), (StopKind::Programmed, 105));
+    assert_eq!(m.program_register(), w("0101050000"));
+    assert_eq!(r.stop.instruction, Some(w("0121000000")));
+}
+
+#[test]
+fn invalid_accumulator_digit_names_the_register() {
+    use crate::accumulator::Fault;
+    let m = Machine::new(Config::default());
+    let e = biquinary::InvalidDigit {
+        position: 20,
+        code: 0,
+    };
+    assert_eq!(
+        m.fault_stop(100, Fault::Accumulator(e)),
+        StopKind::Validity {
+            address: 8003,
+            position: 10
+        }
+    );
+}
+
+#[test]
+fn an_operand_the_core_finds_invalid_stops_before_the_instruction_counts() {
+    for (op, config) in [
+        (10u8, Config::default()),
+        (19, Config::default()),
+        (14, Config::default()),
+        (
+            32,
+            Config {
+                storage_unit: true,
+                ..Config::default()
+            },
+        ),
+    ] {
+        let ins = format!("{op:02}01000002");
+        let mut m = machine(config, &[(1, &ins), (2, "0100000000"), (100, "55")], 1);
+        m.inject_fault(100, 2, 0b1100000).unwrap();
+        m.set_distributor(w("7"));
+        let r = m.go(10);
+        assert_eq!(
+            r.stop.kind,
+            StopKind::Validity {
+                address: 100,
+                position: 2
+            },
+            "op {op}"
+        );
+        assert_eq!((r.instructions, r.stop.ic), (0, 1), "op {op}");
+        assert_eq!(m.distributor(), w("7"), "op {op}");
+    }
+}
