@@ -77,8 +77,11 @@ pub(crate) struct Soap<'o> {
     pub drum_full: bool,
     /// Stop 0111 still armed (it stops once, then is disarmed until BOP).
     pub sym_stop_armed: bool,
-    /// The last card read was PAT (SOAP II then reads the next card from its PAT routine).
-    pub last_pat: bool,
+    /// Where SOAP II's read of the next card is (the IC of SIMH's "I/O Error" when the deck is
+    /// exhausted): 1950 normally; 1196 after PAT (its own read); 8003 after a comment and the
+    /// pseudo-ops BLR, BLA, RBR, REG, REL, HED and BOP, which return through the read
+    /// instruction kept in the upper accumulator (observed with SOAP II on the emulator).
+    pub read_ic: u16,
 }
 
 /// Which address field.
@@ -138,7 +141,7 @@ impl<'o> Soap<'o> {
             freed: Vec::new(),
             drum_full: false,
             sym_stop_armed: true,
-            last_pat: false,
+            read_ic: 1950,
         }
     }
 
@@ -223,8 +226,8 @@ impl<'o> Soap<'o> {
         self.out.simh_end = match &self.out.halt {
             Some(h) => h.kind.simh_stop().map(str::to_string),
             None => Some(format!(
-                "I/O Error, IC: {} ( 7019991998+   RD    1999  1998 )",
-                if self.last_pat { "01196" } else { "01950" }
+                "I/O Error, IC: {:05} ( 7019991998+   RD    1999  1998 )",
+                self.read_ic
             )),
         };
         (self.finish(), refs, free, frees)
@@ -291,7 +294,7 @@ impl<'o> Soap<'o> {
 
     /// Processes one card.
     fn card(&mut self, image: &CardImage) -> Result<(), Halt> {
-        self.last_pat = false;
+        self.read_ic = 1950;
         if image.read.load_card {
             self.load_availability(image);
             return Ok(());
@@ -303,6 +306,7 @@ impl<'o> Soap<'o> {
             1 => {
                 let echo = Echo::of(&card, false);
                 self.emit_non_generating(&card, echo.print_comment(), CardKind::Comment);
+                self.read_ic = 8003;
                 Ok(())
             }
             2 => self.type2(&card),

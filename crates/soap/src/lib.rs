@@ -268,8 +268,8 @@ pub struct Assembly {
     /// Programmed stops the operator continued from ([`Options::continue_after_halt`]).
     pub stops: Vec<Halt>,
     /// The stop message SIMH prints at the end of the assembly step of `run_soap.ini`: the
-    /// "I/O Error" of the read after the last card (IC 01950, or 01196 when the last card was
-    /// PAT) or the programmed stop; `None` for stops SOAP II does not make in a defined way.
+    /// "I/O Error" of the read after the last card (IC 01950; 01196 when the last card was
+    /// PAT; 08003 after a comment or BLR, BLA, RBR, REG, REL, HED, BOP) or the programmed stop; `None` for stops SOAP II does not make in a defined way.
     pub simh_end: Option<String>,
     /// Errors, warnings and notes.
     pub diagnostics: Vec<Diagnostic>,

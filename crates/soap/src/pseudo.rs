@@ -53,13 +53,14 @@ impl Soap<'_> {
             }
             Pseudo::Equ | Pseudo::Syn | Pseudo::Req => return self.equivalence(card, p),
             Pseudo::Pat => {
-                self.last_pat = true;
+                self.read_ic = 1196;
                 self.emit_pseudo(card);
                 self.punch_availability();
                 return Ok(());
             }
         }
         self.emit_pseudo(card);
+        self.read_ic = 8003;
         Ok(())
     }
 

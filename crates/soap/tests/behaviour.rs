@@ -645,3 +645,48 @@ fn operator_continues_after_symbol_table_full() {
     assert_eq!(a.listing[401].kind, CardKind::Bypass);
     assert_eq!(word_at(&a, 403), (0, 60, 3, 7));
 }
+
+/// Found by the differential test against SOAP II on the emulator (tests/soap_differential.rs):
+/// the 4-8 punch (`'`, `@`) reads as code 49, a second minus that SOAP II keeps apart from 30.
+#[test]
+fn four_eight_punch_is_code_49() {
+    let a = run(&[card("x", "alf", "a'b@c", "")]);
+    assert_eq!(a.listing[0].word, Some(6149624963));
+    assert!(a.deck[0].contains("614962496C"), "{}", a.deck[0]);
+    assert!(a.deck[0].ends_with("x    alfa-b-c soap2"), "{}", a.deck[0]);
+    let a = run(&[card("a'b", "rau", "a-b", ""), card("a-b", "ral", "a'b", "")]);
+    assert_eq!(a.symbols.len(), 2);
+}
+
+/// Found by the differential test: after a comment and after BLR, BLA, REG, HED, BOP, REL,
+/// SOAP II reads the next card with the read instruction held in the upper accumulator, so the
+/// end of the deck is SIMH's "I/O Error" at IC 08003.
+#[test]
+fn read_after_non_generating_pseudo_ops_is_at_8003() {
+    let end = |last: String| {
+        run(&[card("x", "rau", " 0100", ""), last])
+            .simh_end
+            .unwrap()
+    };
+    let at = |ic: &str| format!("I/O Error, IC: {ic} ( 7019991998+   RD    1999  1998 )");
+    for last in [
+        card("", "blr", " 0100", " 0100"),
+        card("", "bla", " 0100", " 0100"),
+        card("", "reg", "p0100", " 0110"),
+        card("", "hed", "j", ""),
+        card("", "bop", "", ""),
+        card("", "rel", " 0100", " 0010"),
+        format!("{:40}1 comment", ""),
+    ] {
+        assert_eq!(end(last.clone()), at("08003"), "{last}");
+    }
+    for last in [
+        card("", "equ", "y", " 0100"),
+        card("", "syn", "y", " 0100"),
+        card("y", "alf", "hello", ""),
+        card("", "rau", " 0100", ""),
+    ] {
+        assert_eq!(end(last.clone()), at("01950"), "{last}");
+    }
+    assert_eq!(end(card("", "pat", "", "")), at("01196"));
+}
