@@ -2,7 +2,8 @@
 //!
 //! A source file is a deck of card images, one per line, at most 80 columns. Column 1 tags the
 //! card: blank = an ordinary one-line statement, `C` = comment, `E` = exponent line, `M` = main
-//! line, `S` = subscript line. An `E` card stands directly above its `M` card and an `S` card
+//! line, `S` = subscript line, `+` = continuation (its columns 2–80 are appended to the
+//! statement before it). An `E` card stands directly above its `M` card and an `S` card
 //! directly below it. The merge turns each E/M/S group into the one-line form: a run of
 //! characters on the E card (no blanks inside) becomes `**run` after the M token it stands over,
 //! a run on the S card becomes `$run` after the M name it stands under (wrapped in parentheses
@@ -45,6 +46,7 @@ enum Tag {
     Exponent,
     Main,
     Subscript,
+    Continuation,
 }
 
 struct RawCard {
@@ -91,6 +93,7 @@ fn read_cards(source: &str, sink: &mut Sink) -> Vec<RawCard> {
             'E' | 'e' => Tag::Exponent,
             'M' | 'm' => Tag::Main,
             'S' | 's' => Tag::Subscript,
+            '+' => Tag::Continuation,
             other => {
                 sink.error(
                     Pos::new(number, 1),
@@ -141,6 +144,19 @@ pub fn logical_lines(source: &str, sink: &mut Sink) -> Vec<Line> {
                 first_mark(card),
                 "orphan subscript (S) card: it must stand directly below a main (M) card",
             ),
+            Tag::Continuation => match lines.last_mut() {
+                Some(line) => {
+                    line.chars.push(SrcChar {
+                        ch: ' ',
+                        pos: Pos::new(card.number, 1),
+                    });
+                    line.chars.extend(plain_line(card).chars);
+                }
+                None => sink.error(
+                    Pos::new(card.number, 1),
+                    "continuation (+) card with no statement before it",
+                ),
+            },
         }
         i += 1;
     }

@@ -626,3 +626,10 @@ fn a_misspelt_name_is_reported_once() {
     // Card 2 stops at B (already reported), so SINE is first reported on card 3.
     assert_eq!((d[0].pos.card, d[1].pos.card, d[2].pos.card), (1, 3, 4));
 }
+diag_test!(
+    orphan_continuation,
+    "+ X = 1\n",
+    1,
+    1,
+    "continuation (+) card with no statement before it"
+);

@@ -167,3 +167,16 @@ fn the_first_program_in_both_forms() {
     assert!(blocks[1].contains("P = 2*X**3"), "{}", blocks[1]);
     assert_eq!(soap(blocks[0]), soap(blocks[1]));
 }
+
+#[test]
+fn continuation_cards_extend_the_statement_before_them() {
+    assert_eq!(
+        merged("      Y = A + B\nC a comment between is allowed\n+       + C*D\n+     - E\n"),
+        vec!["Y = A + B        + C*D      - E"]
+    );
+    let (three, one) = (
+        "E          2\nM     Y = X  + 1\n+     + Z\n",
+        "      Y = X**2 + 1 + Z\n",
+    );
+    assert_eq!(soap(three), soap(one));
+}
