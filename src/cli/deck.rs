@@ -6,7 +6,7 @@
 //! * `deck split SRC (--count N | --last N | --by 5cd|pat) --into F1 F2` — SIMH `carddeck split`
 //!   (an empty F2 is not written).
 //!
-//! A place for `deck disasm` (added later with the disassembler) is marked in [`DeckCommand`].
+//! * `deck disasm FILE` — a 1-word SOAP load deck as SOAP-style symbolic lines (crates/soap).
 
 use cards::{Deck, Wiring};
 use clap::{Args, Subcommand, ValueEnum};
@@ -58,7 +58,11 @@ pub enum DeckCommand {
         #[arg(long, num_args = 2, value_names = ["FIRST", "SECOND"], required = true)]
         into: Vec<PathBuf>,
     },
-    // ---- `deck disasm FILE` goes here (added with the disassembler).
+    /// List a 1-word SOAP load deck as SOAP-style symbolic lines.
+    Disasm {
+        /// The deck file.
+        file: PathBuf,
+    },
 }
 
 /// What `split --by` moves.
@@ -89,6 +93,7 @@ pub fn run(args: &DeckArgs) -> i32 {
             by,
             into,
         } => split(file, *count, *last, *by, into),
+        DeckCommand::Disasm { file } => super::soap::disasm(file),
     };
     match result {
         Ok(()) => 0,

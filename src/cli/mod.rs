@@ -10,8 +10,8 @@ use clap::{Parser, Subcommand};
 
 pub mod deck;
 pub mod run;
+pub mod soap;
 // Subcommands added later by other parts of the project (one module each):
-// pub mod soap;        // `ibm650 soap ...`       — SOAP II on the host (crates/soap)
 // pub mod mac;         // `ibm650 mac ...`        — the MAC-like compiler (crates/mac)
 // pub mod trajectory;  // `ibm650 trajectory ...` — the 1961 trajectory study (crates/harness)
 
@@ -31,9 +31,9 @@ pub enum Command {
     Run(run::RunArgs),
     /// Card-deck tools: list, join, split.
     Deck(deck::DeckArgs),
+    /// Assemble SOAP II source on the host, byte-identical to SOAP II's own deck.
+    Soap(soap::SoapArgs),
     // ---- later subcommands go here, e.g.:
-    // /// Assemble SOAP II source on the host.
-    // Soap(soap::SoapArgs),
     // /// Compile a MAC-like program.
     // Mac(mac::MacArgs),
     // /// Run the trajectory study.
@@ -46,6 +46,7 @@ pub fn main() -> i32 {
     match cli.command {
         Command::Run(args) => run::run(&args),
         Command::Deck(args) => deck::run(&args),
+        Command::Soap(args) => soap::run(&args),
     }
 }
 
