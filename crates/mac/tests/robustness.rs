@@ -27,7 +27,8 @@ fn card() -> impl Strategy<Value = String> {
         Just("E"),
         Just("M"),
         Just("S"),
-        Just("C")
+        Just("C"),
+        Just("+")
     ];
     let body = proptest::collection::vec(
         prop_oneof![
