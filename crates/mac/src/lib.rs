@@ -57,6 +57,13 @@ pub fn parse(source: &str, file_name: &str) -> Result<Vec<ast::Node>, Vec<Diagno
 }
 
 /// Compile MAC source text to SOAP II source.
+///
+/// ```
+/// let c = mac::compile("      Y = X**2 + 1\n", "t.mac").unwrap();
+/// assert!(c.soap.lines().any(|l| l.ends_with("fmpx")));
+/// let e = mac::compile("      Y = X +\n", "t.mac").unwrap_err();
+/// assert_eq!(e[0].to_string(), "t.mac: card 1, column 14: expected an operand, found end of card");
+/// ```
 pub fn compile(source: &str, file_name: &str) -> Result<Compiled, Vec<Diagnostic>> {
     let mut sink = diag::Sink::new(file_name);
     let lines = card::logical_lines(source, &mut sink);
