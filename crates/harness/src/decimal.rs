@@ -22,6 +22,9 @@ pub struct F8(pub Float8);
 
 thread_local! {
     static FAULTS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+    /// Constants converted so far (a program's constants are few; the conversion is slow).
+    static CONSTANTS: std::cell::RefCell<std::collections::HashMap<u64, F8>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
 }
 
 impl F8 {
@@ -88,7 +91,17 @@ impl Neg for F8 {
 
 impl Arith for F8 {
     fn from_f64(x: f64) -> Self {
-        F8::ok(Float8::from_f64(x))
+        if let Some(v) = CONSTANTS.with(|c| c.borrow().get(&x.to_bits()).copied()) {
+            return v;
+        }
+        let v = F8::ok(Float8::from_f64(x));
+        CONSTANTS.with(|c| {
+            let mut c = c.borrow_mut();
+            if c.len() < 4096 {
+                c.insert(x.to_bits(), v);
+            }
+        });
+        v
     }
     fn to_f64(self) -> f64 {
         self.0.to_f64()

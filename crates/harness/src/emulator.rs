@@ -18,6 +18,15 @@ pub struct Build {
     pub load_deck: String,
 }
 
+/// The program compiled and assembled once per process (see [`build`]).
+pub fn cached_build() -> Result<&'static Build, Error> {
+    static BUILD: std::sync::OnceLock<Result<Build, String>> = std::sync::OnceLock::new();
+    match BUILD.get_or_init(|| build().map_err(|e| e.to_string())) {
+        Ok(b) => Ok(b),
+        Err(e) => Err(Error::Emulator(e.clone())),
+    }
+}
+
 /// Compile and assemble `programs/trajectory.mac`.
 pub fn build() -> Result<Build, Error> {
     let compiled = mac::compile(TRAJECTORY_MAC, TRAJECTORY_MAC_NAME).map_err(|d| {
@@ -65,9 +74,9 @@ pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Err
              use --engine native or native-f64 for the as-printed model"
         )));
     }
-    let build = build()?;
+    let build = cached_build()?;
     let data = data_deck(inputs, model)?;
-    let (punched, sims) = execute(&build, &data, inputs.len())?;
+    let (punched, sims) = execute(build, &data, inputs.len())?;
     let trajs = deck::parse_punched(&punched)?;
     if trajs.len() != inputs.len() {
         return Err(Error::Deck(format!(

@@ -515,6 +515,7 @@ pub fn reproduction_section() -> Result<String, Error> {
          case and quantity (reconstructed model), tilt-end stars at the same T; emulator vs native \
          decimal ≤ 1e-6 for every punched value.\n\n",
     );
+    s.push_str(PROGRAM_NOTES);
     let f64r = engine_report(Engine::NativeF64)?;
     s.push_str("### Native reference, f64, reconstructed model, vs Table V\n\n");
     s.push_str(&table_v_markdown(&f64r.runs));
@@ -546,12 +547,37 @@ pub fn reproduction_section() -> Result<String, Error> {
             }
             s.push_str("\nThe thesis (Chapter 5): \"computing an average trajectory in about ten minutes\".\n");
         }
-        Err(e) => {
-            let _ = writeln!(s, "Not available in this build: {e}");
+        Err(_) => {
+            s.push_str(
+                "Not available: the emulator engine failed in the build that generated this \
+                 section (`ibm650 trajectory` prints the reason).\n",
+            );
         }
     }
     Ok(s)
 }
+
+/// How the 650 program and the engines implement the model (part of the generated section).
+const PROGRAM_NOTES: &str = "### The 650 program and the engines
+
+- `programs/trajectory.mac` is the trajectory program in the project's MAC-like language (three-line
+  notation for the squares, INTEGRATE for Gill's method), compiled by `mac`, assembled by `soap`
+  and run with the runtime library on the emulated 650. It implements the reconstructed model
+  (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.295779 deg/rad,
+  c = 9652.215, K = 1.27E-5, DU/DT = .03491 rad/s, the C_D0 slopes 1.2200091, −.29197009,
+  −.014305272.
+- Data deck (`programs/table_v.dck`): one card per trajectory, n_i, Tv and **Um in radians to 4
+  digits** (0.3491, 0.4538, 0.3142, 0.2094), then a blank card that stops the program. Um punched
+  by hand in radians is the natural 1961 origin of the 4-digit radian rule.
+- Punched cards: per interval T, V, Y, X, γ (at the interval start), E, V_D, V_G; after the starred
+  interval a tilt-end card (−1, T, U, α); after the last interval a burnout card (−2, T, V, Y, X,
+  γ at burnout itself, E, number of intervals).
+- Engines: `native-f64` is `reference::run` in f64; `native` (decimal) is the program mirrored
+  statement for statement in Rust (`crates/harness/src/mirror.rs`) in the 653's floating point
+  (`biquinary::Float8`, the emulator's own FAD/FMP/FDV routines), with the elementary functions
+  as f64 rounded to 8 digits; `emulator` is the program itself.
+
+";
 
 /// `doc` with the text between the markers replaced by `section` (markers appended if absent).
 pub fn splice_docs(doc: &str, section: &str) -> String {
