@@ -78,9 +78,10 @@ pub(crate) struct Soap<'o> {
     /// Stop 0111 still armed (it stops once, then is disarmed until BOP).
     pub sym_stop_armed: bool,
     /// Where SOAP II's read of the next card is (the IC of SIMH's "I/O Error" when the deck is
-    /// exhausted): 1950 normally; 1196 after PAT (its own read); 8003 after a comment and the
-    /// pseudo-ops BLR, BLA, RBR, REG, REL, HED and BOP, which return through the read
-    /// instruction kept in the upper accumulator (observed with SOAP II on the emulator).
+    /// exhausted): 1950 normally; 1196 after PAT (its own read); 8003 after a comment and a
+    /// non-bypassed pseudo-op (BLR, BLA, RBR, REG, REL, HED, BOP, EQU, SYN, REQ), which return
+    /// through the read instruction kept in the upper accumulator (observed with SOAP II on the
+    /// emulator).
     pub read_ic: u16,
 }
 

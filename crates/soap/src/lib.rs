@@ -269,7 +269,8 @@ pub struct Assembly {
     pub stops: Vec<Halt>,
     /// The stop message SIMH prints at the end of the assembly step of `run_soap.ini`: the
     /// "I/O Error" of the read after the last card (IC 01950; 01196 when the last card was
-    /// PAT; 08003 after a comment or BLR, BLA, RBR, REG, REL, HED, BOP) or the programmed stop; `None` for stops SOAP II does not make in a defined way.
+    /// PAT; 08003 after a comment or a pseudo-op other than ALF and PAT that
+    /// was not bypassed) or the programmed stop; `None` for stops SOAP II does not make in a defined way.
     pub simh_end: Option<String>,
     /// Errors, warnings and notes.
     pub diagnostics: Vec<Diagnostic>,

@@ -53,21 +53,22 @@ impl Soap<'_> {
             }
             Pseudo::Equ | Pseudo::Syn | Pseudo::Req => return self.equivalence(card, p),
             Pseudo::Pat => {
-                self.read_ic = 1196;
                 self.emit_pseudo(card);
                 self.punch_availability();
+                self.read_ic = 1196;
                 return Ok(());
             }
         }
         self.emit_pseudo(card);
-        self.read_ic = 8003;
         Ok(())
     }
 
-    /// Punches and prints a pseudo-op card (non-generating).
+    /// Punches and prints a pseudo-op card (non-generating). SOAP II then reads the next card
+    /// through the read instruction in the upper accumulator (IC 8003), except after PAT.
     fn emit_pseudo(&mut self, card: &SourceCard) {
         let print = Echo::of(card, false).print_source();
         self.emit_non_generating(card, print, CardKind::Pseudo);
+        self.read_ic = 8003;
     }
 
     /// BLR, BLA, REG, RBR: set the availability of numeric D (+ offset) … numeric I.

@@ -658,8 +658,8 @@ fn four_eight_punch_is_code_49() {
     assert_eq!(a.symbols.len(), 2);
 }
 
-/// Found by the differential test: after a comment and after BLR, BLA, REG, HED, BOP, REL,
-/// SOAP II reads the next card with the read instruction held in the upper accumulator, so the
+/// Found by the differential test: after a comment and after a pseudo-op that is not bypassed
+/// (ALF and PAT excepted), SOAP II reads the next card with the read instruction held in the upper accumulator, so the
 /// end of the deck is SIMH's "I/O Error" at IC 08003.
 #[test]
 fn read_after_non_generating_pseudo_ops_is_at_8003() {
@@ -677,12 +677,17 @@ fn read_after_non_generating_pseudo_ops_is_at_8003() {
         card("", "bop", "", ""),
         card("", "rel", " 0100", " 0010"),
         format!("{:40}1 comment", ""),
+        card("", "equ", "y", "x"),
+        card("", "syn", "y", "x"),
+        card("", "equ", "y", ""),
+        card("", "equ", "y", " 0100"),
+        card("", "syn", "y", " 0100"),
     ] {
         assert_eq!(end(last.clone()), at("08003"), "{last}");
     }
     for last in [
-        card("", "equ", "y", " 0100"),
-        card("", "syn", "y", " 0100"),
+        card("", "equ", "y", "undef"),
+        card("", "syn", "y", "undef"),
         card("y", "alf", "hello", ""),
         card("", "rau", " 0100", ""),
     ] {
