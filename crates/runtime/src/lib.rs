@@ -29,19 +29,58 @@ use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files (`programs/lib/*.soap`), in assembly order.
 pub const LIBRARY_FILES: [(&str, &str); 13] = [
-    ("00_head.soap", include_str!("../../../programs/lib/00_head.soap")),
-    ("01_float.soap", include_str!("../../../programs/lib/01_float.soap")),
-    ("02_fix.soap", include_str!("../../../programs/lib/02_fix.soap")),
-    ("03_sqrt.soap", include_str!("../../../programs/lib/03_sqrt.soap")),
-    ("04_io.soap", include_str!("../../../programs/lib/04_io.soap")),
-    ("05_norm.soap", include_str!("../../../programs/lib/05_norm.soap")),
-    ("06_exp.soap", include_str!("../../../programs/lib/06_exp.soap")),
-    ("07_log.soap", include_str!("../../../programs/lib/07_log.soap")),
-    ("08_trig.soap", include_str!("../../../programs/lib/08_trig.soap")),
-    ("09_tan.soap", include_str!("../../../programs/lib/09_tan.soap")),
-    ("10_atan.soap", include_str!("../../../programs/lib/10_atan.soap")),
-    ("11_atan2.soap", include_str!("../../../programs/lib/11_atan2.soap")),
-    ("12_pow.soap", include_str!("../../../programs/lib/12_pow.soap")),
+    (
+        "00_head.soap",
+        include_str!("../../../programs/lib/00_head.soap"),
+    ),
+    (
+        "01_float.soap",
+        include_str!("../../../programs/lib/01_float.soap"),
+    ),
+    (
+        "02_fix.soap",
+        include_str!("../../../programs/lib/02_fix.soap"),
+    ),
+    (
+        "03_sqrt.soap",
+        include_str!("../../../programs/lib/03_sqrt.soap"),
+    ),
+    (
+        "04_io.soap",
+        include_str!("../../../programs/lib/04_io.soap"),
+    ),
+    (
+        "05_norm.soap",
+        include_str!("../../../programs/lib/05_norm.soap"),
+    ),
+    (
+        "06_exp.soap",
+        include_str!("../../../programs/lib/06_exp.soap"),
+    ),
+    (
+        "07_log.soap",
+        include_str!("../../../programs/lib/07_log.soap"),
+    ),
+    (
+        "08_trig.soap",
+        include_str!("../../../programs/lib/08_trig.soap"),
+    ),
+    (
+        "09_tan.soap",
+        include_str!("../../../programs/lib/09_tan.soap"),
+    ),
+    (
+        "10_atan.soap",
+        include_str!("../../../programs/lib/10_atan.soap"),
+    ),
+    (
+        "11_atan2.soap",
+        include_str!("../../../programs/lib/11_atan2.soap"),
+    ),
+    (
+        "12_pow.soap",
+        include_str!("../../../programs/lib/12_pow.soap"),
+    ),
 ];
 
 /// The programmed-stop code of a vector word whose routine was not loaded.
@@ -56,7 +95,11 @@ fn layout(r: Routine) -> (&'static [&'static str], &'static str, &'static str) {
         Sqrt => (&["03_sqrt.soap"], "xsqrt", "sqrt1"),
         Sin => (&["05_norm.soap", "08_trig.soap"], "tgex", "sin1"),
         Cos => (&["05_norm.soap", "08_trig.soap"], "tgex", "cos1"),
-        Tan => (&["05_norm.soap", "08_trig.soap", "09_tan.soap"], "tgex", "tan1"),
+        Tan => (
+            &["05_norm.soap", "08_trig.soap", "09_tan.soap"],
+            "tgex",
+            "tan1",
+        ),
         Arctan => (&["05_norm.soap", "10_atan.soap"], "xatan", "atan1"),
         Atan2 => (
             &["05_norm.soap", "10_atan.soap", "11_atan2.soap"],
@@ -222,6 +265,12 @@ pub enum Error {
         /// The stop.
         stop: String,
     },
+    /// The selected routines need more drum than the library area (1400-1999) has.
+    #[error("the runtime routines {routines:?} do not fit together in the library area 1400-1999 (SOAP II: drum full); see docs/runtime.md, \"Space\"")]
+    TooLarge {
+        /// The routines asked for.
+        routines: Vec<Routine>,
+    },
     /// A value cannot be written as a 653 floating word.
     #[error("{0} cannot be written as an 8-digit 653 floating word (range 1e-51 .. 1e49)")]
     Range(f64),
@@ -269,7 +318,29 @@ pub fn library_deck() -> Result<Vec<Card>, Error> {
 
 /// The library with only the given routines (and what they need) as a load deck.
 pub fn library_deck_for(routines: &[Routine]) -> Result<Vec<Card>, Error> {
+    let asm = soap::assemble(&library_source_for(routines), &soap::Options::default());
+    if matches!(
+        asm.halt.as_ref().map(|h| &h.kind),
+        Some(soap::HaltKind::DrumPacked)
+    ) {
+        return Err(Error::TooLarge {
+            routines: routines.to_vec(),
+        });
+    }
     assemble_deck(&library_source_for(routines), "programs/lib")
+}
+
+/// The number of drum words (inside 1400-1999, bands excluded) the library for these routines
+/// loads, or the error if it does not fit.
+pub fn library_words(routines: &[Routine]) -> Result<usize, Error> {
+    let deck = library_deck_for(routines)?;
+    Ok(deck
+        .iter()
+        .filter(|c| {
+            let w = cards::read_card(Wiring::EightWord, c).words;
+            w[0].magnitude().ok() == Some(6_919_541_953)
+        })
+        .count())
 }
 
 /// Limits and options of a run.

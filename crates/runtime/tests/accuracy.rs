@@ -113,9 +113,19 @@ fn tan_accuracy() {
 fn arctan_accuracy() {
     let mut s = Session::new(true, &[Routine::Arctan]).unwrap();
     let xs = points(3000, 31, |g| g.uniform(-3.0, 3.0));
-    check("ARCTAN -3..3", &sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| 1.0 / (1.0 + x * x)));
+    check(
+        "ARCTAN -3..3",
+        &sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| {
+            1.0 / (1.0 + x * x)
+        }),
+    );
     let xs = points(3000, 32, |g| g.log_uniform(1e-40, 1e40, true));
-    check("ARCTAN |x| 1e-40..1e40", &sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| 1.0 / (1.0 + x * x)));
+    check(
+        "ARCTAN |x| 1e-40..1e40",
+        &sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| {
+            1.0 / (1.0 + x * x)
+        }),
+    );
 }
 
 #[test]
@@ -123,9 +133,17 @@ fn atan2_accuracy() {
     let mut s = Session::new(true, &[Routine::Atan2]).unwrap();
     let mut g = Lcg(41);
     let pairs: Vec<_> = (0..4000)
-        .map(|_| (g.log_uniform(1e-6, 1e6, true), Some(g.log_uniform(1e-6, 1e6, true))))
+        .map(|_| {
+            (
+                g.log_uniform(1e-6, 1e6, true),
+                Some(g.log_uniform(1e-6, 1e6, true)),
+            )
+        })
         .collect();
-    check("ATAN2 |y|,|x| 1e-6..1e6", &sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2));
+    check(
+        "ATAN2 |y|,|x| 1e-6..1e6",
+        &sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2),
+    );
 }
 
 #[test]

@@ -4,7 +4,8 @@ use runtime::*;
 
 #[test]
 fn smoke() {
-    let mut s = Session::new(true, &[Routine::Float, Routine::Fix, Routine::Sqrt]).expect("library");
+    let mut s =
+        Session::new(true, &[Routine::Float, Routine::Fix, Routine::Sqrt]).expect("library");
     for n in [1i64, -7, 123456789, 9999999999, 100] {
         let r = s.call(Routine::Float, Word::ZERO, Word::from_i64(n).unwrap(), None);
         println!(
