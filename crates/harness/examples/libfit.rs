@@ -9,7 +9,12 @@ fn main() {
         Err(e) => println!("{e}"),
     }
     use mac::runtime::Routine::*;
-    for set in [vec![Sqrt, Sin, Cos, Arctan, Exp, RdNew, RdVal, PcVal, PcEnd], vec![Sqrt, Sin, Cos, Arctan, Exp, RdNew, RdVal, PcVal, PcEnd, Float]] {
+    for set in [
+        vec![Sqrt, Sin, Cos, Arctan, Exp, RdNew, RdVal, PcVal, PcEnd],
+        vec![
+            Sqrt, Sin, Cos, Arctan, Exp, RdNew, RdVal, PcVal, PcEnd, Float,
+        ],
+    ] {
         let r = runtime::library_deck_for(&set);
         println!(
             "{set:?}: {}",

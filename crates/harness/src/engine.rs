@@ -3,10 +3,10 @@
 
 use std::time::Duration;
 
-use reference::{Case, Model, Params, Phase, Row, Trajectory, F64};
+use reference::decimal::overflow_count;
+use reference::{Case, Decimal653, Model, Params, Phase, Row, Trajectory, F64};
 use serde::Serialize;
 
-use crate::decimal::F8;
 use crate::deck::{self, PunchedTrajectory};
 use crate::{Engine, Error};
 
@@ -103,10 +103,10 @@ pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, 
             sim: None,
         });
     }
-    let faults = F8::faults();
+    let faults = overflow_count();
     let c = if model == Model::Reconstructed {
         let (ni, tv, um) = inputs.card_words(model);
-        let m = crate::mirror::run::<F8>(ni, tv, um);
+        let m = crate::mirror::run::<Decimal653>(ni, tv, um);
         Computed {
             trajectory: m.trajectory,
             gamma_burnout: Some(m.gamma_burnout),
@@ -114,16 +114,16 @@ pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, 
         }
     } else {
         Computed {
-            trajectory: reference::try_run::<F8>(&p, model)?,
+            trajectory: reference::try_run::<Decimal653>(&p, model)?,
             gamma_burnout: None,
             sim: None,
         }
     };
-    if F8::faults() != faults {
+    if overflow_count() != faults {
         return Err(Error::Unsupported(format!(
             "the trajectory leaves the 653's floating-point range ({} operations overflowed, \
              underflowed or divided by zero)",
-            F8::faults() - faults
+            overflow_count() - faults
         )));
     }
     Ok(c)

@@ -16,8 +16,8 @@
 //! ```
 //!
 //! Modules: [`options`] (what to run), [`engine`] (native and emulated computation),
-//! [`emulator`] (build and run the 650 program), [`deck`] (card formats), [`decimal`] (the
-//! 653's arithmetic as a host type), [`mirror`] (the program as a native program), [`agree`] (trajectory vs trajectory), [`report`] (rendering,
+//! [`emulator`] (build and run the 650 program), [`deck`] (card formats), [`decimal`] (decimal
+//! helpers), [`mirror`] (the program as a native program), [`agree`] (trajectory vs trajectory), [`report`] (rendering,
 //! the docs section), [`limits`] (the acceptance thresholds).
 
 pub mod agree;

@@ -1,5 +1,5 @@
 //! `programs/trajectory.mac`, statement for statement, as a native program generic over the
-//! arithmetic: the native-decimal engine runs it in the 653's floating point ([`crate::decimal::F8`])
+//! arithmetic: the native-decimal engine runs it in the 653's floating point (`reference::Decimal653`)
 //! so that it rounds where the compiled program rounds.
 //!
 //! It is the reference model (`crates/reference`, same rules, same constants) in the compiled
@@ -107,7 +107,7 @@ impl<A: Arith> Program<A> {
             }
         }
         let [_, _, vx, vy] = self.s;
-        let gamma_burnout = (vy.atan2(vx) * k(57.295779)).to_f64();
+        let gamma_burnout = (vy.atan2(vx) * k(57.29578)).to_f64();
         if let Some(last) = self.rows.last_mut() {
             last.burnout = true;
         }
@@ -237,7 +237,7 @@ impl<A: Arith> Program<A> {
     /// The interval card.
     fn punch(&mut self, g: A) {
         let v = self.speed();
-        let gd = g * k(57.295779);
+        let gd = g * k(57.29578);
         let e = k::<A>(0.5) * v * v + k::<A>(32.17405) * self.s[1];
         self.n = self.n + k(1.0);
         let phase = match self.phase {

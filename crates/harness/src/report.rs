@@ -90,7 +90,9 @@ pub fn fmt8(x: f64) -> String {
 }
 
 fn fmt_rel(x: f64) -> String {
-    if x.is_infinite() {
+    if x.is_nan() {
+        "-".into()
+    } else if x.is_infinite() {
         "missing".into()
     } else {
         format!("{x:.1e}")
@@ -563,7 +565,7 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
 - `programs/trajectory.mac` is the trajectory program in the project's MAC-like language (three-line
   notation for the squares, INTEGRATE for Gill's method), compiled by `mac`, assembled by `soap`
   and run with the runtime library on the emulated 650. It implements the reconstructed model
-  (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.295779 deg/rad,
+  (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.29578 deg/rad,
   c = 9652.215, K = 1.27E-5, DU/DT = .03491 rad/s, the C_D0 slopes 1.2200091, −.29197009,
   −.014305272.
 - Data deck (`programs/table_v.dck`): one card per trajectory, n_i, Tv and **Um in radians to 4
@@ -574,7 +576,7 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
   γ at burnout itself, E, number of intervals).
 - Engines: `native-f64` is `reference::run` in f64; `native` (decimal) is the program mirrored
   statement for statement in Rust (`crates/harness/src/mirror.rs`) in the 653's floating point
-  (`biquinary::Float8`, the emulator's own FAD/FMP/FDV routines), with the elementary functions
+  (`reference::Decimal653`: the arithmetic core's FAD/FMP/FDV, the emulator's own routines), with the elementary functions
   as f64 rounded to 8 digits; `emulator` is the program itself.
 
 ";
