@@ -138,7 +138,7 @@ mod tests {
         assert!(w.is_negative());
         assert_eq!(decode_float_word(w), -0.012345678);
         assert_eq!(
-            try_encode_float_word(3.141592653589793)
+            try_encode_float_word(std::f64::consts::PI)
                 .unwrap()
                 .magnitude()
                 .unwrap(),

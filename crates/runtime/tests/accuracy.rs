@@ -153,7 +153,21 @@ fn pow_accuracy() {
     let pairs: Vec<_> = (0..3000)
         .map(|_| (g.log_uniform(1e-3, 1e3, false), Some(g.uniform(-3.0, 3.0))))
         .collect();
+    check(
+        "POW x 1e-3..1e3, y -3..3",
+        &sweep2(&mut s, Routine::Pow, &pairs, f64::powf),
+    );
+    let pairs: Vec<_> = (0..3000)
+        .map(|_| {
+            (
+                g.log_uniform(1e-10, 1e10, false),
+                Some(g.uniform(-4.8, 4.8)),
+            )
+        })
+        .collect();
+    // |y ln x| up to 110: w = y ln x reaches exp with a 10-digit mantissa, so the result
+    // carries a relative error up to about |w| 1e-10 (docs/runtime.md): measured, not 1 unit.
     let st = sweep2(&mut s, Routine::Pow, &pairs, f64::powf);
-    println!("{}", st.report("POW x 1e-3..1e3, y -3..3"));
-    assert!(st.max_ulp < 100.0, "{}", st.report("POW"));
+    println!("{}", st.report("POW x 1e-10..1e10, y -4.8..4.8"));
+    assert!(st.max_ulp < 6.0, "{}", st.report("POW wide"));
 }

@@ -1,7 +1,7 @@
 . blr 1425 1434 ; tables
 . blr 1488 1493
 * exp: e**x. y = x log10(e) is formed exactly enough in fixed point: the 8-digit
-* mantissa times log10(e) = 0.4342944819 (mpy, 18 digits) shifted right 58-c
+* mantissa (as 10 digits) times log10(e) = 0.4342944819 (mpy, 20 digits) shifted right 60-c
 * places gives y e10; adding 60 e10 makes it positive: upper = n+60 with n =
 * floor(y), lower = f e10, f in [0,1). j = first digit of f, u = the other nine
 * digits (e10). 10**f = t(j) (1 + q(u)), t(j) = 10**(j/10)/10 (table 1425-1434,
@@ -21,18 +21,23 @@ exa rau t0
 . stu t1
 . ram 8002
 . srt 0008 ; lower c
-. rsa 8002
-. axa 0058 ; a = 58-c
-. sxa 0017
+. stl t3
+. rau t1
+. slt 0002
+. stu t1 ; +-m e2 (10 digits)
+. ral t3 exq
+exq rsa 8002 ; t1 = 10-digit mantissa, lower = c (pow enters here)
+. axa 0060 ; a = 60-c
+. sxa 0019
 . bma exb . ; c > 41
 . rau fone xexp ; tiny x: 1.0
-exb axa 0007 ; a = 48-c
+exb axa 0009 ; a = 50-c
 . rau t1
 . mpy exl ; m log10 e
 . bma exc . ; shift < 10
 . srd 0000 ; shift 10
-. srt 0000/a exd ; and 48-c more
-exc axa 0010 ; a = 58-c
+. srt 0000/a exd ; and 50-c more
+exc axa 0010 ; a = 60-c
 . srt 0000/a exd
 exd aup sixty ; (y+60) e10
 . stu t3 ; n+60

@@ -4,7 +4,7 @@
 * log: natural logarithm, x = 0.m x 10**e > 0. tlu on the bounds
 * 10**((j-9.5)/10) (1450-1460) picks j = 0..10 with m near a(j) =
 * 10**((j-10)/10) (a(j) e9 rounded in 1435-1445). n = 10e + j - 10. then
-* ln x = n ln10/10 + delta(j) + 2 atanh(s), s = (m-a)/(m+a), |s| < 0.058,
+* ln x = n ln10/10 (20 digits, two words) + delta(j) + 2 atanh(s), s = (m-a)/(m+a), |s| < 0.058,
 * delta(j) = ln a(j) - (j-10) ln10/10 for the rounded a(j) (1461-1471, e10).
 * 2 atanh(s) = 2s (1 + w), w = z/3 + z*z/5 + z**3/7, z = s*s (error 1e-11).
 * all in fixed point e10, then norm. n = 0 (x in 0.891..1.122): no cancelling
@@ -52,7 +52,12 @@ lgr1 stu t7 ; q(1+w)
 . ral t13
 . raa 8002 ; a = j again
 . rau t3
+. mpy lgkl ; n k(low part)
+. ral 8003
+. stl t14
+. rau t3
 . mpy lgk ; n k
+. alo t14
 . alo 1461/a ; + delta
 . alo t7
 . alo t7 ; + 2 atanh
@@ -139,7 +144,8 @@ lgr6 rau 8003
 1503 = +3333333333 ; w(z) = z/3
 1504 = +2000000000 ; + z**2/5
 1505 = +1428571429 ; + z**3/7
-lgk = +2302585093 ; ln10/10
+lgk = +2302585092 ; ln10/10 e10
+lgkl = +9940456840 ; and the rest e20
 kk960 = +0000001960
 1435 = +0100000000 ; a(0) e9
 1436 = +0125892541
