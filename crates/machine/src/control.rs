@@ -1,6 +1,10 @@
 //! The control unit: program register, address register and the instruction cycle (fetch,
 //! index tagging, operand, execute, store), with SIMH's timing (MACHINE.md §3.2) and the stops
 //! of §4. Storage addressing helpers (what each address means) are here too.
+//!
+//! Words leave storage validity-checked: instructions at their fetch (once per stored word,
+//! through the drum's and IAS's decode cache), operands of the arithmetic ops by the
+//! `biquinary` core as it works on them, every other word by [`Machine::read_checked`].
 
 use crate::drum::Decoded;
 use crate::stop::{Stop, StopKind};
@@ -310,7 +314,7 @@ impl Machine {
         let mut t = e0;
         let mut operand = Word::ZERO;
         let core_checks = info.reads && checked_by_core(info.family);
-        let saved_dist = self.dist;
+        let (saved_dist, saved_ring) = (self.dist, self.ias.ring);
         if info.reads {
             if (da as usize) < self.drum.len() && timing {
                 t = self.timing.align(e0, (da % 50) as u32);
@@ -344,8 +348,9 @@ impl Machine {
                     && matches!(kind, StopKind::Validity { address, .. } if address == da)
                 {
                     // The operand failed the check as it left storage: no instruction was
-                    // executed and the distributor was not loaded.
+                    // executed, the distributor was not loaded, the IAS ring did not move.
                     self.dist = saved_dist;
+                    self.ias.ring = saved_ring;
                     return Err(self.stop_at(t, kind, Some(word)));
                 }
                 self.counters.instructions += 1;

@@ -117,3 +117,22 @@ fn an_operand_the_core_finds_invalid_stops_before_the_instruction_counts() {
         assert_eq!(m.distributor(), w("7"), "op {op}");
     }
 }
+
+#[test]
+fn an_invalid_ias_operand_leaves_the_ring() {
+    let config = Config {
+        storage_unit: true,
+        ..Config::default()
+    };
+    let mut m = machine(config, &[(1, "6090070002"), (2, "0100000000")], 1);
+    m.inject_fault(9007, 4, 0).unwrap();
+    let r = m.go(10);
+    assert_eq!(
+        r.stop.kind,
+        StopKind::Validity {
+            address: 9007,
+            position: 4
+        }
+    );
+    assert_eq!(m.ias_ring(), 0);
+}
