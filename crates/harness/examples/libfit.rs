@@ -9,16 +9,19 @@ fn main() {
         Err(e) => println!("{e}"),
     }
     use mac::runtime::Routine::*;
-    for set in [
-        vec![Sqrt, Sin, Cos, Arctan, Exp, RdNew, RdVal, PcVal, PcEnd],
-        vec![
-            Sqrt, Sin, Cos, Arctan, Exp, RdNew, RdVal, PcVal, PcEnd, Float,
-        ],
-    ] {
-        let r = runtime::library_deck_for(&set);
+    let io = [RdNew, RdVal, PcVal, PcEnd];
+    let sets: Vec<Vec<mac::runtime::Routine>> = vec![
+        [&[Sqrt, Sin, Cos, Exp][..], &io].concat(),
+        [&[Sqrt, Sin, Cos, Atan2][..], &io].concat(),
+        [&[Sqrt, Sin, Cos, Arctan][..], &io].concat(),
+        [&[Sqrt, Exp, Atan2][..], &io].concat(),
+        [&[Sin, Cos, Exp][..], &io].concat(),
+    ];
+    for set in sets {
+        let r = runtime::library_words(&set);
         println!(
             "{set:?}: {}",
-            r.map(|d| format!("{} cards", d.len()))
+            r.map(|d| format!("{d} words"))
                 .unwrap_or_else(|e| e.to_string())
         );
     }

@@ -10,7 +10,8 @@
 //!   fl(h+t0); per stage and variable k = fl(h×f), r = fl(a×fl(k − fl(b×q))), y' = fl(y+r),
 //!   r' = fl(y' − y) (Gill's trick: the increment actually made), q = fl(fl(fl(3×r') −
 //!   fl(c×k)) + q), with a, b, c rounded to 8 digits;
-//! - the phase logic, the step schedule and the cards of the program.
+//! - the phase logic, the step schedule and the cards of the program;
+//! - the program's SUBROUTINE GAMMA (arctangent by reduction and series) instead of ATAN2.
 //!
 //! Run in `f64` it agrees with `reference::run::<F64>` to roundoff (a test checks it), which
 //! ties the MAC program to the reference model.
@@ -107,7 +108,7 @@ impl<A: Arith> Program<A> {
             }
         }
         let [_, _, vx, vy] = self.s;
-        let gamma_burnout = (vy.atan2(vx) * k(57.29578)).to_f64();
+        let gamma_burnout = (gamma(vy, vx) * k(57.29578)).to_f64();
         if let Some(last) = self.rows.last_mut() {
             last.burnout = true;
         }
@@ -122,7 +123,7 @@ impl<A: Arith> Program<A> {
         #[allow(clippy::approx_constant)] // the program's 8-digit π/2, on purpose
         let pi_2: A = k(1.5707963);
         let [_, _, vx, vy] = self.s;
-        let g = if vx.is_zero() { pi_2 } else { vy.atan2(vx) };
+        let g = if vx.is_zero() { pi_2 } else { gamma(vy, vx) };
         let mut al = A::zero();
         let mut h;
         if self.phase == 1 && self.t >= self.tv {
@@ -259,6 +260,37 @@ impl<A: Arith> Program<A> {
             phase,
         });
     }
+}
+
+/// SUBROUTINE GAMMA: arctan(VY/VX) for VX > 0 by argument reduction and the series (the
+/// program's own, as the library ARCTAN does not fit beside the other routines).
+#[allow(clippy::approx_constant)] // the program's 8-digit π/6 and π/2, on purpose
+pub fn gamma<A: Arith>(vy: A, vx: A) -> A {
+    let mut z = (vy / vx).abs();
+    let mut ga = A::zero();
+    let mut sw = false;
+    if z > k(1.0) {
+        z = k::<A>(1.0) / z;
+        sw = true;
+    }
+    if z > k(0.26794919) {
+        z = (k::<A>(1.7320508) * z - k(1.0)) / (k::<A>(1.7320508) + z);
+        ga = k(0.52359878);
+    }
+    let z2 = z * z;
+    let mut g = k::<A>(0.090909091) - z2 * k(0.076923077);
+    g = k::<A>(0.11111111) - z2 * g;
+    g = k::<A>(0.14285714) - z2 * g;
+    g = k::<A>(0.2) - z2 * g;
+    g = k::<A>(0.33333333) - z2 * g;
+    g = z - z * z2 * g + ga;
+    if sw {
+        g = k::<A>(1.5707963) - g;
+    }
+    if vy < A::zero() {
+        g = -g;
+    }
+    g
 }
 
 /// Statements 41–44: the density ratio of Table VI.
