@@ -28,7 +28,7 @@ use mac::runtime::Routine;
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files (`programs/lib/*.soap`), in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 13] = [
+pub const LIBRARY_FILES: [(&str, &str); 14] = [
     (
         "00_head.soap",
         include_str!("../../../programs/lib/00_head.soap"),
@@ -81,6 +81,10 @@ pub const LIBRARY_FILES: [(&str, &str); 13] = [
         "12_pow.soap",
         include_str!("../../../programs/lib/12_pow.soap"),
     ),
+    (
+        "13_arctan.soap",
+        include_str!("../../../programs/lib/13_arctan.soap"),
+    ),
 ];
 
 /// The programmed-stop code of a vector word whose routine was not loaded.
@@ -100,7 +104,11 @@ fn layout(r: Routine) -> (&'static [&'static str], &'static str, &'static str) {
             "tgex",
             "tan1",
         ),
-        Arctan => (&["05_norm.soap", "10_atan.soap"], "xatan", "atan1"),
+        Arctan => (
+            &["05_norm.soap", "10_atan.soap", "13_arctan.soap"],
+            "xatan",
+            "atan1",
+        ),
         Atan2 => (
             &["05_norm.soap", "10_atan.soap", "11_atan2.soap"],
             "xatn2",

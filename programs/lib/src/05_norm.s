@@ -1,4 +1,4 @@
-* part 1b: helpers (norm, nrmx, mdiv).
+* part 1b: helpers (norm, nrmx).
 *
 * norm (internal): acc (20 digits) = v > 0, 1e8 <= v < 1e19, standing for
 * v x 10**(nmb-70). returns the rounded float in the upper acc, lower 0:
@@ -36,22 +36,3 @@ nx2 sct 0000
 . alo nxb
 . stl nxk
 . rau nxy nxx
-* mdiv (internal): 0.t23 x 10**(t24-50) / 0.t25 x 10**(t26-50), both 10-digit
-* normalised positive; 10-digit quotient (dvr), packed: upper = result.
-mdiv std mdx
-. ral t24
-. slo t26
-. alo fifty
-. stl pkc ; cn-cd+50
-. ral t23
-. slo t25
-. bmi md1 . ; yn < yd
-. ral pkc
-. alo one
-. stl pkc
-. rau t23
-. srt 0001 md2
-md1 rau t23
-md2 dvr t25 ; quotient
-. ldd mdr pack
-mdr nop 0000 mdx

@@ -37,4 +37,23 @@ tnod rsl t13 ; odd: -c/s
 . std t24 tndv
 tndv ldd tndr mdiv
 tndr nop 0000 tgfr
+* mdiv (internal): 0.t23 x 10**(t24-50) / 0.t25 x 10**(t26-50), both 10-digit
+* normalised positive; 10-digit quotient (dvr), packed: upper = result.
+mdiv std mdx
+. ral t24
+. slo t26
+. alo fifty
+. stl pkc ; cn-cd+50
+. ral t23
+. slo t25
+. bmi md1 . ; yn < yd
+. ral pkc
+. alo one
+. stl pkc
+. rau t23
+. srt 0001 md2
+md1 rau t23
+md2 dvr t25 ; quotient
+. ldd mdr pack
+mdr nop 0000 mdx
 half = +5000000000 ; 0.5

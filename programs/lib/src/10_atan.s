@@ -1,5 +1,5 @@
 . blr 1506 1510 ; tables
-* part 5: arctan. t = |x| as a 10-digit mantissa tm and characteristic ct
+* part 5: the arctan core (used by arctan and atan2). t = |x| as a 10-digit mantissa tm and characteristic ct
 * (also the entry for atan2's quotient). the core atc gives theta = atan t:
 * t < 0.2679491924 (2 - sqrt 3): theta = t (1 + w(t*t)), w a 5-term chebyshev
 * fit of atan(t)/t - 1 on z = t*t <= 0.0718 (1506-1510, error 2e-11), kept in
@@ -7,23 +7,6 @@
 * theta = pi/6 + atan q; t = 1: pi/4; t > 1: u = 1/t (dvr), theta = pi/2 -
 * atan u or pi/3 - atan q(u). fixed point e10, 20-digit sums, then norm.
 * returns upper = theta packed (positive), t26/t27 = theta e10 (20 digits).
-atan1 nzu at1 .
-. rau zero xatan ; atan 0 = 0
-at1 stu t20
-. srt 0002
-. stu t21 ; signed m
-. ram 8002
-. srt 0008
-. stl t24 ; ct
-. ram t21
-. slt 0002
-. stl t23 ; tm
-. ldd atr0 atc
-atr0 stu t22 ; theta
-. ral t20
-. bmi at2 .
-. rau t22 xatan
-at2 rsu t22 xatan
 * atc (internal): the core.
 atc std atx
 . ldd sixty
