@@ -9,10 +9,10 @@
 use clap::{Parser, Subcommand};
 
 pub mod deck;
+pub mod mac;
 pub mod run;
 pub mod soap;
 // Subcommands added later by other parts of the project (one module each):
-// pub mod mac;         // `ibm650 mac ...`        — the MAC-like compiler (crates/mac)
 // pub mod trajectory;  // `ibm650 trajectory ...` — the 1961 trajectory study (crates/harness)
 
 /// IBM 650 emulator, SOAP II assembler, MAC-like compiler and the 1961 trajectory study.
@@ -33,9 +33,9 @@ pub enum Command {
     Deck(deck::DeckArgs),
     /// Assemble SOAP II source on the host, byte-identical to SOAP II's own deck.
     Soap(soap::SoapArgs),
+    /// Compile a MAC-like program to a 650 load deck, or compile and run it (--run).
+    Mac(mac::MacArgs),
     // ---- later subcommands go here, e.g.:
-    // /// Compile a MAC-like program.
-    // Mac(mac::MacArgs),
     // /// Run the trajectory study.
     // Trajectory(trajectory::TrajectoryArgs),
 }
@@ -47,6 +47,7 @@ pub fn main() -> i32 {
         Command::Run(args) => run::run(&args),
         Command::Deck(args) => deck::run(&args),
         Command::Soap(args) => soap::run(&args),
+        Command::Mac(args) => mac::run(&args),
     }
 }
 
