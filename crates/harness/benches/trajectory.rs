@@ -60,22 +60,29 @@ fn main() {
         n * 4
     );
 
-    let one = [Inputs::of_case(Case::A)];
-    match harness::engine::compute(Engine::Emulator, &one, Model::Reconstructed) {
+    let first = Instant::now();
+    match harness::engine::compute(Engine::Emulator, &inputs[..1], Model::Reconstructed) {
         Ok(_) => {
-            let (rate, n) = per_second(
-                || {
-                    black_box(
-                        harness::engine::compute(Engine::Emulator, &one, Model::Reconstructed)
-                            .unwrap(),
-                    );
-                },
-                budget,
-            );
             println!(
-                "emulator: {:.2} ms per trajectory (case A, build included, {n} runs; target <= 20 ms)",
-                1e3 / rate
+                "emulator: first trajectory {:.1} ms (compile, assemble, load library and program, run)",
+                first.elapsed().as_secs_f64() * 1e3
             );
+            for (k, c) in Case::ALL.iter().enumerate() {
+                let one = &inputs[k..k + 1];
+                let (rate, n) = per_second(
+                    || {
+                        black_box(
+                            harness::engine::compute(Engine::Emulator, one, Model::Reconstructed)
+                                .unwrap(),
+                        );
+                    },
+                    budget / 4,
+                );
+                println!(
+                    "emulator: case {c}: {:.2} ms per trajectory (run and read back, {n} runs; target <= 20 ms)",
+                    1e3 / rate
+                );
+            }
         }
         Err(e) => println!("emulator: unavailable ({e})"),
     }

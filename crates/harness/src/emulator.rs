@@ -103,46 +103,58 @@ pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Err
 /// the stop card), so that the simulated time is per trajectory.
 #[cfg(feature = "emulator")]
 fn execute(build: &Build, data: &Deck, n: usize) -> Result<(Deck, Vec<SimTime>), Error> {
-    let program: Vec<cards::Card> = build
-        .load_deck
-        .lines()
-        .map(cards::Card::from_text)
-        .collect();
+    let loaded = loaded_machine(build)?;
     let mut punched = Vec::new();
     let mut sims = Vec::new();
     for card in data.cards.iter().take(n) {
-        let cards = [*card, cards::Card::BLANK];
-        let out = runtime::run_program(&program, &cards, &runtime::Limits::default())
-            .map_err(|e| Error::Emulator(e.to_string()))?;
-        if !out.stopped_normally() {
-            let why = match out.domain_error() {
-                Some(r) => format!(" (library routine {r:?} domain error)"),
-                None => String::new(),
-            };
+        let mut m = loaded.clone();
+        m.load_reader(vec![*card, cards::Card::BLANK], cards::Wiring::EightWord);
+        m.set_punch(cards::Wiring::EightWord);
+        m.set_ar(mac::runtime::PROGRAM_ENTRY);
+        let r = m.go(runtime::Limits::default().instructions);
+        let out = m.take_punched();
+        let normal =
+            r.stop.kind == machine::StopKind::Programmed && r.stop.ar == mac::runtime::STOP_CODE;
+        let last = out.last().map(runtime::decode_card);
+        let burnout = last.is_some_and(|v| v.first() == Some(&-2.0));
+        if !normal || !burnout {
             return Err(Error::Emulator(format!(
-                "the program stopped with {}{why} after {} instructions and {} cards",
-                out.stop,
-                out.instructions,
-                out.punched.len()
+                "the program stopped ({}) after {} instructions with {} cards punched{}",
+                r.stop,
+                r.instructions,
+                out.len(),
+                if burnout { "" } else { ", no burnout card" }
             )));
         }
-        let burnout = out.values.last().is_some_and(|v| v.first() == Some(&-2.0));
-        if !burnout {
-            return Err(Error::Emulator(format!(
-                "the program stopped ({}) after {} instructions without punching a burnout card \
-                 ({} cards punched)",
-                out.stop,
-                out.instructions,
-                out.punched.len()
-            )));
-        }
-        punched.extend(out.punched);
+        punched.extend(out);
         sims.push(SimTime {
-            instructions: out.instructions,
-            word_times: out.word_times,
+            instructions: r.instructions,
+            word_times: r.word_times,
         });
     }
     Ok((Deck { cards: punched }, sims))
+}
+
+/// A machine with the runtime library (the routines the program uses) and the program loaded,
+/// built once per process and cloned for every trajectory.
+#[cfg(feature = "emulator")]
+fn loaded_machine(build: &Build) -> Result<&'static machine::Machine, Error> {
+    static LOADED: std::sync::OnceLock<Result<machine::Machine, String>> =
+        std::sync::OnceLock::new();
+    let r = LOADED.get_or_init(|| {
+        let program: Vec<cards::Card> = build
+            .load_deck
+            .lines()
+            .map(cards::Card::from_text)
+            .collect();
+        let lib = runtime::library_deck_for(&runtime::routines_used(&program))
+            .map_err(|e| e.to_string())?;
+        let mut m = runtime::new_machine(runtime::Limits::default().timing);
+        runtime::load_deck(&mut m, &lib, "the library deck").map_err(|e| e.to_string())?;
+        runtime::load_deck(&mut m, &program, "the program deck").map_err(|e| e.to_string())?;
+        Ok(m)
+    });
+    r.as_ref().map_err(|e| Error::Emulator(e.clone()))
 }
 
 #[cfg(not(feature = "emulator"))]
