@@ -71,7 +71,10 @@ pub fn decode_op(op: &[u8; 3]) -> OpField {
     if op[0] == b' ' {
         return match (op[1], op[2]) {
             (a @ b'0'..=b'9', b @ b'0'..=b'9') => OpField::Machine((a - b'0') * 10 + (b - b'0')),
-            (a @ b'0'..=b'9', b' ') => OpField::Machine((a - b'0') * 10),
+            // ` 0 ` is not op 00: SOAP II on the emulator stops with an Opcode Execution Error
+            // (BD1 at 1778), found by the differential test
+            (b'0', b' ') => OpField::Garbage,
+            (a @ b'1'..=b'9', b' ') => OpField::Machine((a - b'0') * 10),
             _ => OpField::Garbage,
         };
     }
@@ -268,6 +271,8 @@ mod tests {
         assert_eq!(decode_op(b" 69"), OpField::Machine(69));
         assert_eq!(decode_op(b" 1 "), OpField::Machine(10));
         assert_eq!(decode_op(b" 5 "), OpField::Machine(50));
+        assert_eq!(decode_op(b" 0 "), OpField::Garbage);
+        assert_eq!(decode_op(b" 00"), OpField::Machine(0));
         assert_eq!(decode_op(b"RAU"), OpField::Machine(60));
         assert_eq!(decode_op(b"BDO"), OpField::Machine(90));
         assert_eq!(decode_op(b"WR1"), OpField::Machine(71));

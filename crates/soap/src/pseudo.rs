@@ -55,6 +55,10 @@ impl Soap<'_> {
             Pseudo::Pat => {
                 self.emit_pseudo(card);
                 self.punch_availability();
+                // PAT builds its cards in the assembled-word register, which keeps the 7th word
+                // of the last one (position 49, words 1549-1999): a following illegal op keeps
+                // op 00 and, on a BLANK D/I, D 1549 / I 1999 (found by the differential test)
+                self.w = 15_491_999;
                 self.read_ic = 1196;
                 return Ok(());
             }

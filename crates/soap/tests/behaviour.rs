@@ -695,3 +695,33 @@ fn read_after_non_generating_pseudo_ops_is_at_8003() {
     }
     assert_eq!(end(card("", "pat", "", "")), at("01196"));
 }
+
+/// Found by the differential test: an illegal op keeps the op digits of the word SOAP II built
+/// last, and after PAT that is 00 1549 1999 (PAT builds its availability cards in the same
+/// register; its last position word stays), seen whole with BLANK D and BLANK I.
+#[test]
+fn illegal_op_after_pat_keeps_pats_last_word() {
+    let a = run(&[
+        card("", "sib", " 0100", " 0200"),
+        card("", "pat", "", ""),
+        card("", "xyz", " 0300", " 0400"),
+        card("", "pat", "", ""),
+        card("", "xyz", "q0001", "q0002"),
+    ]);
+    let xyz: Vec<_> = a
+        .listing
+        .iter()
+        .filter(|e| e.source.contains("XYZ"))
+        .collect();
+    let e = xyz[0];
+    assert!(e.flags.blank_op);
+    assert_eq!(e.word, Some(300_0400));
+    let e = xyz[1];
+    assert!(e.flags.blank_op && e.flags.blank_d && e.flags.blank_i);
+    assert_eq!(e.word, Some(15_491_999));
+    let a = run(&[
+        card("", "sib", " 0100", " 0200"),
+        card("", "xyz", " 0300", " 0400"),
+    ]);
+    assert_eq!(a.listing.last().unwrap().word, Some(28_0300_0400));
+}
