@@ -28,7 +28,7 @@ use mac::runtime::Routine;
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files (`programs/lib/*.soap`), in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 14] = [
+pub const LIBRARY_FILES: [(&str, &str); 17] = [
     (
         "00_head.soap",
         include_str!("../../../programs/lib/00_head.soap"),
@@ -85,39 +85,85 @@ pub const LIBRARY_FILES: [(&str, &str); 14] = [
         "13_arctan.soap",
         include_str!("../../../programs/lib/13_arctan.soap"),
     ),
+    (
+        "14_atanfp.soap",
+        include_str!("../../../programs/lib/14_atanfp.soap"),
+    ),
+    (
+        "15_nrmx.soap",
+        include_str!("../../../programs/lib/15_nrmx.soap"),
+    ),
+    (
+        "16_arctanfp.soap",
+        include_str!("../../../programs/lib/16_arctanfp.soap"),
+    ),
 ];
+
+/// Which implementation of ARCTAN and ATAN2 a library build uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Variant {
+    /// The fixed-point routines (within 1 unit of the correctly rounded result).
+    #[default]
+    Accurate,
+    /// The compact floating-point ARCTAN/ATAN2 (`14_atanfp`, about 2 units), used when a
+    /// selection does not fit with the accurate ones.
+    CompactArctan,
+}
 
 /// The programmed-stop code of a vector word whose routine was not loaded.
 pub const NOT_LOADED_STOP: u16 = 199;
 
 /// Where each routine lives: (source files it needs besides `00_head`, exit word, entry).
-fn layout(r: Routine) -> (&'static [&'static str], &'static str, &'static str) {
+fn layout(r: Routine, variant: Variant) -> (&'static [&'static str], &'static str, &'static str) {
     use Routine::*;
+    match (r, variant) {
+        (Arctan, Variant::CompactArctan) => {
+            return (&["14_atanfp.soap", "16_arctanfp.soap"], "xatan", "as11")
+        }
+        (Atan2, Variant::CompactArctan) => return (&["14_atanfp.soap"], "xatn2", "as21"),
+        _ => {}
+    }
     match r {
         Float => (&["01_float.soap"], "xflot", "flot1"),
         Fix => (&["02_fix.soap"], "xfix", "fix1"),
         Sqrt => (&["03_sqrt.soap"], "xsqrt", "sqrt1"),
-        Sin => (&["05_norm.soap", "08_trig.soap"], "tgex", "sin1"),
-        Cos => (&["05_norm.soap", "08_trig.soap"], "tgex", "cos1"),
+        Sin => (&["15_nrmx.soap", "08_trig.soap"], "tgex", "sin1"),
+        Cos => (&["15_nrmx.soap", "08_trig.soap"], "tgex", "cos1"),
         Tan => (
-            &["05_norm.soap", "08_trig.soap", "09_tan.soap"],
+            &["15_nrmx.soap", "08_trig.soap", "09_tan.soap"],
             "tgex",
             "tan1",
         ),
         Arctan => (
-            &["05_norm.soap", "10_atan.soap", "13_arctan.soap"],
+            &[
+                "05_norm.soap",
+                "15_nrmx.soap",
+                "10_atan.soap",
+                "13_arctan.soap",
+            ],
             "xatan",
             "atan1",
         ),
         Atan2 => (
-            &["05_norm.soap", "10_atan.soap", "11_atan2.soap"],
+            &[
+                "05_norm.soap",
+                "15_nrmx.soap",
+                "10_atan.soap",
+                "11_atan2.soap",
+            ],
             "xatn2",
             "atn21",
         ),
         Exp => (&["06_exp.soap"], "xexp", "exp1"),
         Log => (&["05_norm.soap", "07_log.soap"], "xlog", "log1"),
         Pow => (
-            &["05_norm.soap", "06_exp.soap", "07_log.soap", "12_pow.soap"],
+            &[
+                "05_norm.soap",
+                "15_nrmx.soap",
+                "06_exp.soap",
+                "07_log.soap",
+                "12_pow.soap",
+            ],
             "xpow",
             "pow1",
         ),
@@ -170,13 +216,13 @@ fn prologue(_loaded: &[Routine]) -> String {
 }
 
 /// The generated transfer vector (after `00_head`, which defines the exit words by EQU).
-fn vector(loaded: &[Routine]) -> String {
+fn vector(loaded: &[Routine], variant: Variant) -> String {
     let mut s = String::new();
     for r in Routine::ALL {
         let loc = format!(" {:04}", r.entry());
         let remark = format!("{r:?}").to_lowercase();
         let line = if loaded.contains(&r) {
-            let (_, exit, entry) = layout(r);
+            let (_, exit, entry) = layout(r, variant);
             card(&loc, "std", exit, entry, &remark)
         } else {
             card(
@@ -196,9 +242,14 @@ fn vector(loaded: &[Routine]) -> String {
 /// The library source for a selection of routines: the generated prologue, `00_head`, and
 /// the files the routines need, in file order.
 pub fn library_source_for(routines: &[Routine]) -> String {
+    library_source_variant(routines, Variant::Accurate)
+}
+
+/// [`library_source_for`] with a choice of implementation.
+pub fn library_source_variant(routines: &[Routine], variant: Variant) -> String {
     let mut files: Vec<&str> = vec!["00_head.soap"];
     for &r in routines {
-        for f in layout(r).0 {
+        for f in layout(r, variant).0 {
             if !files.contains(f) {
                 files.push(f);
             }
@@ -222,7 +273,7 @@ pub fn library_source_for(routines: &[Routine]) -> String {
                 s.push('\n');
             }
             if name == "00_head.soap" {
-                s.push_str(&vector(routines));
+                s.push_str(&vector(routines, variant));
             }
         }
     }
@@ -324,9 +375,33 @@ pub fn library_deck() -> Result<Vec<Card>, Error> {
     library_deck_for(&Routine::ALL)
 }
 
-/// The library with only the given routines (and what they need) as a load deck.
+/// The library with only the given routines (and what they need) as a load deck: the
+/// accurate routines if they fit, else with the compact ARCTAN/ATAN2 ([`Variant`]), else
+/// [`Error::TooLarge`].
 pub fn library_deck_for(routines: &[Routine]) -> Result<Vec<Card>, Error> {
-    let asm = soap::assemble(&library_source_for(routines), &soap::Options::default());
+    library_build(routines).map(|(deck, _)| deck)
+}
+
+/// [`library_deck_for`] and the variant it chose.
+pub fn library_build(routines: &[Routine]) -> Result<(Vec<Card>, Variant), Error> {
+    let mut variants = vec![Variant::Accurate];
+    if routines.contains(&Routine::Arctan) || routines.contains(&Routine::Atan2) {
+        variants.push(Variant::CompactArctan);
+    }
+    for v in variants {
+        if let Ok(deck) = library_deck_variant(routines, v) {
+            return Ok((deck, v));
+        }
+    }
+    Err(Error::TooLarge {
+        routines: routines.to_vec(),
+    })
+}
+
+/// The library for a selection with a given variant, or [`Error::TooLarge`].
+pub fn library_deck_variant(routines: &[Routine], variant: Variant) -> Result<Vec<Card>, Error> {
+    let src = library_source_variant(routines, variant);
+    let asm = soap::assemble(&src, &soap::Options::default());
     if matches!(
         asm.halt.as_ref().map(|h| &h.kind),
         Some(soap::HaltKind::DrumPacked)
@@ -335,7 +410,7 @@ pub fn library_deck_for(routines: &[Routine]) -> Result<Vec<Card>, Error> {
             routines: routines.to_vec(),
         });
     }
-    assemble_deck(&library_source_for(routines), "programs/lib")
+    assemble_deck(&src, "programs/lib")
 }
 
 /// The number of drum words (inside 1400-1999, bands excluded) the library for these routines

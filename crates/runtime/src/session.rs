@@ -7,7 +7,7 @@ use biquinary::Word;
 use mac::runtime::{Routine, ARG2};
 use machine::{Machine, Stop, StopKind};
 
-use crate::{library_deck_for, load_deck, new_machine, Error};
+use crate::{library_deck_for, library_deck_variant, load_deck, new_machine, Error, Variant};
 
 /// What one call did.
 #[derive(Clone, Copy, Debug)]
@@ -57,6 +57,18 @@ impl Session {
             &library_deck_for(routines)?,
             "the library deck",
         )?;
+        Ok(Session { machine })
+    }
+
+    /// A session with a given implementation variant (for testing the compact routines).
+    pub fn with_variant(
+        timing: bool,
+        routines: &[Routine],
+        variant: Variant,
+    ) -> Result<Session, Error> {
+        let mut machine = new_machine(timing);
+        let deck = library_deck_variant(routines, variant)?;
+        load_deck(&mut machine, &deck, "the library deck")?;
         Ok(Session { machine })
     }
 

@@ -171,3 +171,31 @@ fn pow_accuracy() {
     println!("{}", st.report("POW x 1e-10..1e10, y -4.8..4.8"));
     assert!(st.max_ulp < 6.0, "{}", st.report("POW wide"));
 }
+
+#[test]
+fn compact_arctan_accuracy() {
+    let mut s = Session::with_variant(
+        true,
+        &[Routine::Arctan, Routine::Atan2],
+        runtime::Variant::CompactArctan,
+    )
+    .unwrap();
+    let xs = points(3000, 61, |g| g.uniform(-3.0, 3.0));
+    let st = sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| {
+        1.0 / (1.0 + x * x)
+    });
+    println!("{}", st.report("compact ARCTAN -3..3"));
+    assert!(st.max_ulp < 5.0);
+    let mut g = Lcg(62);
+    let pairs: Vec<_> = (0..4000)
+        .map(|_| {
+            (
+                g.log_uniform(1e-6, 1e6, true),
+                Some(g.log_uniform(1e-6, 1e6, true)),
+            )
+        })
+        .collect();
+    let st = sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2);
+    println!("{}", st.report("compact ATAN2 |y|,|x| 1e-6..1e6"));
+    assert!(st.max_ulp < 5.0);
+}

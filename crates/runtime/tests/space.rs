@@ -38,3 +38,14 @@ fn the_whole_library_does_not_fit() {
         Err(Error::TooLarge { .. })
     ));
 }
+
+#[test]
+fn the_trajectory_selection_fits_with_the_compact_arctan() {
+    use Routine::*;
+    let sel = [
+        RdNew, RdVal, PcVal, PcEnd, PrNew, Float, Fix, Sqrt, Sin, Cos, Exp, Atan2,
+    ];
+    let (deck, v) = runtime::library_build(&sel).unwrap();
+    assert_eq!(v, runtime::Variant::CompactArctan);
+    println!("trajectory selection: {} cards, {v:?}", deck.len());
+}

@@ -38,7 +38,7 @@
 . equ t25 9025
 . equ t26 9026
 . equ t27 9027
-. equ t28 9028
+. equ pcp 9028
 . equ hz 9029
 . equ pkc 9030
 . equ pkx 9031
@@ -69,6 +69,7 @@
 . equ xpcvl 9056
 . equ xpcnd 9057
 . equ xprnw 9058
+. equ pbase 9059
 * constants shared by all routines
 zero = +0000000000 ; 0
 one = +0000000001 ; 1
@@ -80,8 +81,6 @@ fone = +1000000051 ; 1.0
 ten = +0000000010
 mone = -0000000001
 nine = +0000000009
-fifty = +0000000050
-ten9 = +1000000000
 *
 * pack (internal): lower acc = y, 1e9 <= y < 1e10, upper acc 0, pkc = a
 * characteristic. returns upper = 0.yyyyyyyy x 10**(pkc-50), the mantissa

@@ -1,4 +1,4 @@
-* part 1b: helpers (norm, nrmx).
+* part 1b: the helper norm.
 *
 * norm (internal): acc (20 digits) = v > 0, 1e8 <= v < 1e19, standing for
 * v x 10**(nmb-70). returns the rounded float in the upper acc, lower 0:
@@ -18,21 +18,3 @@ norm std nmx
 . ral nmy
 . ldd nmr pack
 nmr nop 0000 nmx
-* nrmx (internal): acc = v > 0 (20 digits). returns upper = v shifted left
-* until digit 10 is non-zero, lower 0, nxk = the number of shifts (0-19).
-nrmx std nxx
-. nzu nx1 .
-. slt 0009 ; upper 0: shift 10
-. slt 0001
-. ldd ten
-. std nxb nx2
-nx1 ldd zero
-. std nxb nx2
-nx2 sct 0000
-. stu nxy
-. slt 0008
-. ral 8002
-. srt 0008 ; sct count
-. alo nxb
-. stl nxk
-. rau nxy nxx

@@ -1,4 +1,7 @@
-. blr 1472 1479 ; tables
+. blr 1472 1472 ; tables
+. blr 1474 1474
+. blr 1477 1477
+. blr 1479 1479
 . blr 1494 1502
 * part 3: sin, cos (one routine; the vector entries share the exit word tgex)
 * and tan (= sin/cos by two passes and one fdv).

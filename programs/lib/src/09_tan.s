@@ -57,3 +57,4 @@ md2 dvr t25 ; quotient
 . ldd mdr pack
 mdr nop 0000 mdx
 half = +5000000000 ; 0.5
+fifty = +0000000050
