@@ -5,7 +5,8 @@
 //! of the read after the last card, or the programmed stops 0111 / 0222).
 //!
 //! `SOAP_DIFF_SEEDS=n` changes the number of seeds (default 250), `SOAP_DIFF_FIRST=k` the first
-//! seed; a failure prints the seed, the source and the first differing line.
+//! seed, `SOAP_DIFF_TIMING=1` runs the emulator with drum timing on; a failure prints the seed,
+//! the source and the first differing line.
 
 #[path = "support/soapgen.rs"]
 mod soapgen;
@@ -128,8 +129,9 @@ fn env(name: &str, default: u64) -> u64 {
 #[test]
 fn generated_sources_assemble_like_soap_ii_on_the_emulator() {
     kit::require!("soap2_example1/input/soap/soapII.dck");
-    // SOAP II's results do not depend on drum timing; SIMH FAST mode is quicker to emulate.
-    let Some(loaded) = soap_machine(false) else {
+    // SOAP II's results do not depend on drum timing; SIMH FAST mode is quicker to emulate
+    // (SOAP_DIFF_TIMING=1 turns drum timing on).
+    let Some(loaded) = soap_machine(env("SOAP_DIFF_TIMING", 0) == 1) else {
         return;
     };
     let seeds = env("SOAP_DIFF_SEEDS", 250);
