@@ -25,6 +25,8 @@ pub mod decimal;
 pub mod deck;
 pub mod emulator;
 pub mod engine;
+#[cfg(feature = "emulator")]
+pub mod libarith;
 pub mod limits;
 pub mod mirror;
 pub mod options;

@@ -533,6 +533,7 @@ pub fn reproduction_section() -> Result<String, Error> {
             s.push_str(&table_v_markdown(&emu.runs));
             s.push_str("\n#### vs native decimal (every interval)\n\n");
             s.push_str(&agreement_markdown(&emu.runs, Engine::Native));
+            s.push_str(DIGITS_NOTE);
             s.push_str("\n#### vs native f64 (every interval)\n\n");
             s.push_str(&agreement_markdown(&emu.runs, Engine::NativeF64));
             s.push_str("\n#### Simulated 650 time\n\n| case | instructions | word times | simulated time |\n|---|---|---|---|\n");
@@ -579,6 +580,18 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
   (`reference::Decimal653`: the arithmetic core's FAD/FMP/FDV, the emulator's own routines), with the elementary functions
   as f64 rounded to 8 digits; `emulator` is the program itself.
 
+";
+
+/// What limits the emulator vs native-decimal agreement (measured with `examples/libdiff.rs`).
+const DIGITS_NOTE: &str = "
+Digits reached: the emulator and the native decimal mirror punch the same 8 digits for every
+value of cases A, B and C. In case D one value differs by one unit of the 8th digit from T = 96
+on (V, then E, ...; 1.7e-7 at most). The cause is the library's SIN, not the arithmetic or the
+order of operations: over the four trajectories it rounds three arguments whose exact sine lies
+just below a half unit (e.g. sin 1.0800941 = 0.88200215498: library 0.88200216, native
+0.88200215), i.e. errors of 0.50–0.52 units, within its documented 0.58. With the library's own
+SIN, COS, EXP and SQRT called on the emulator (`cargo run -p harness --example libdiff`) the
+mirror reproduces the emulator's cards digit for digit in all four cases.
 ";
 
 /// `doc` with the text between the markers replaced by `section` (markers appended if absent).

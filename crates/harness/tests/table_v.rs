@@ -153,6 +153,34 @@ mod emulator {
     }
 
     #[test]
+    fn mirror_with_the_library_functions_is_the_emulator_to_the_last_digit() {
+        // the compiled order of operations is mirrored exactly: with the library's own SQRT,
+        // SIN, COS and EXP the native program punches the emulator's digits, every value
+        use harness::libarith::Lib653;
+        let r = report(Engine::Emulator);
+        for run in &r.runs {
+            let (n, t, u) = run.inputs.card_words(reference::Model::Reconstructed);
+            let m = harness::mirror::run::<Lib653>(n, t, u);
+            let cards = |t: &reference::Trajectory| -> Vec<[f64; 9]> {
+                t.rows
+                    .iter()
+                    .map(|r| {
+                        let mark = f64::from(u8::from(r.tilt_end));
+                        [r.t, r.v, r.y, r.x, r.gamma_deg, r.e, r.v_d, r.v_g, mark]
+                    })
+                    .collect()
+            };
+            assert_eq!(
+                cards(&m.trajectory),
+                cards(&run.computed.trajectory),
+                "case {:?}",
+                run.inputs.case
+            );
+            assert_eq!(Some(m.gamma_burnout), run.computed.gamma_burnout);
+        }
+    }
+
+    #[test]
     fn simulated_time_is_of_the_thesis_order() {
         // "about ten minutes" per trajectory: the emulated program should take minutes, not
         // seconds or hours (it is not the 1961 code, so only the order is checked)
