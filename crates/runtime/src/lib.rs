@@ -8,7 +8,14 @@
 //! programmed stops with the routine's error code, and the READ/PUNCH/PRINT card formats.
 //! `docs/runtime.md` describes every routine's algorithm, constants and measured accuracy.
 //!
-//! This crate assembles the library with the host SOAP II ([`library_deck`]), loads it and a
+//! All routines at full accuracy do not fit the 600-word library area together, so a program
+//! gets only the routines it uses ([`routines_used`] reads them from the compiler's `EQU`
+//! cards), with temporaries and exit words in the 653's immediate-access storage, and — when a
+//! selection with ARCTAN/ATAN2 still does not fit — the compact floating-point ARCTAN/ATAN2
+//! ([`Variant`]). A vector word of a routine that is not loaded stops with
+//! [`NOT_LOADED_STOP`].
+//!
+//! This crate assembles the library with the host SOAP II ([`library_deck_for`]), loads it and a
 //! compiled program into a fresh 2K machine with the 653 ([`run_program`]), and converts
 //! between host floats and 653 floating words ([`decode_float_word`], [`encode_float_word`]).
 //! [`Session`] keeps a machine with the library loaded for calling single routines (the
