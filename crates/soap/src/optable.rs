@@ -101,8 +101,29 @@ pub fn mnemonic(code: u8) -> Option<&'static str> {
 /// True if the op's D address is a drum operand whose timing matters: the data word of a
 /// D-based op (not the band of an I/O op) or the target of a branch. False for NOP/HLT, shifts
 /// (D is a count), index-register ops (D is a value) and tape/disk ops.
+///
+/// Derived from the one op-code table ([`isa::OPS`]): ops that read or write their D, the
+/// branches the emulator executes, the IAS block transfers (D is the drum band) and TLU (SOAP II
+/// has no TLE).
 pub fn d_is_timed(code: u8) -> bool {
-    matches!(code, 2 | 8..=24 | 28 | 29 | 32..=34 | 37..=49 | 60..=69 | 84 | 90..=99)
+    use isa::Family as F;
+    isa::op(code).is_some_and(|o| {
+        o.reads
+            || o.writes
+            || matches!(
+                o.family,
+                F::BranchUpperNonZero
+                    | F::BranchNonZero
+                    | F::BranchMinus
+                    | F::BranchOverflow
+                    | F::BranchIndexNonZero(_)
+                    | F::BranchIndexMinus(_)
+                    | F::BranchDigit8 { .. }
+                    | F::IasLoad { .. }
+                    | F::IasStore { .. }
+                    | F::TableLookup { equal: false }
+            )
+    })
 }
 
 /// The timing word used for an illegal (BLANK OP) operation.
@@ -280,6 +301,19 @@ mod tests {
         assert_eq!(decode_op(b"   "), OpField::Illegal);
         assert_eq!(decode_op(b" RA"), OpField::Garbage);
         assert_eq!(decode_op(b"EQU"), OpField::Pseudo(Pseudo::Equ));
+    }
+
+    #[test]
+    fn timed_d_from_the_op_table() {
+        // the list the listing used before it was derived from isa::OPS, less the codes SOAP II
+        // knows no mnemonic for (12, 13, 62, TLE 63: only numeric ops, constants in the listing)
+        let timed = |c: u8| {
+            matches!(c, 2 | 8..=24 | 28 | 29 | 32..=34 | 37..=49 | 60..=69 | 84 | 90..=99)
+                && mnemonic(c).is_some()
+        };
+        for c in 0..100 {
+            assert_eq!(d_is_timed(c), timed(c), "op {c:02}");
+        }
     }
 
     #[test]
