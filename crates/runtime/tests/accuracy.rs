@@ -185,7 +185,7 @@ fn compact_arctan_accuracy() {
         1.0 / (1.0 + x * x)
     });
     println!("{}", st.report("compact ARCTAN -3..3"));
-    assert!(st.max_ulp < 5.0);
+    assert!(st.max_ulp < 2.5);
     let mut g = Lcg(62);
     let pairs: Vec<_> = (0..4000)
         .map(|_| {
@@ -197,5 +197,5 @@ fn compact_arctan_accuracy() {
         .collect();
     let st = sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2);
     println!("{}", st.report("compact ATAN2 |y|,|x| 1e-6..1e6"));
-    assert!(st.max_ulp < 5.0);
+    assert!(st.max_ulp < 2.5);
 }

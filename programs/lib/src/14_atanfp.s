@@ -2,8 +2,10 @@
 * part 8: compact arctan and atan2 in floating point (fdv, fmp, fad), loaded
 * instead of 10_atan/11_atan2/13_arctan when a program's selection does not
 * fit with the fixed-point ones (docs/runtime.md, space). arctan(x) =
-* atan2(x, 1). a = |y|, b = |x|. a/b in tan(pi/8)..1/tan(pi/8): v = (a-b)/(a+b),
-* k4 = 1 (pi/4 units); else v = a/b (a < b) or b/a with a swap; w = v + v z p(z),
+* atan2(x, 1). a = |y|, b = |x|; t = a/b or b/a (swap) in 0..1 (fdv); t >
+* tan(pi/8): v = (t-1)/(t+1) with 1-t formed exactly as (0.99999999-t)+1e-8 (the
+* 653 aligns without a guard digit, so 1.0-t would lose t's last digit), k4 = 1
+* (pi/4 units); else v = t. w = v (1 + z p(z)) (1 + z p as 0.99999999 + (z p + 1e-8)),
 * z = v*v, p a 6-term chebyshev fit (error 1e-10) of atan(v)/v - 1 over
 * z <= 0.1716. swap: k4 = 2-k4, w = -w; x < 0: k4 = 4-k4, w = -w. theta =
 * k(k4)lo + w, then + k(k4)hi (k4 pi/4 in two words, 1511-1520), sign of y.
@@ -35,37 +37,31 @@ cs2 ram t20
 . fsb t22 ; b - a
 . bmi csw .
 . ldd zero
-. std t27 ; no swap: a <= b
-. rau t23
-. fmp ctp8
-. fsb t22 ; 0.414 b - a
-. bmi csr .
+. std t27 ; no swap
 . rau t22
-. fdv t23 cs3 ; v = a/b
+. fdv t23 cs3 ; t = a/b
 csw ldd one
-. std t27 ; swap: a > b
-. rau t22
-. fmp ctp8
-. fsb t23 ; 0.414 a - b
-. bmi csr .
+. std t27 ; swap
 . rau t23
-. fdv t22 cs3 ; v = b/a
-csr ldd zero ; reduce (no swap):
-. std t27 ; pi/4 + atan((a-b)/(a+b))
-. rau t22
-. fsb t23
-. stu t24 ; a - b
-. rau t22
-. fad t23
-. stu t25 ; a + b
+. fdv t22 cs3 ; t = b/a
+cs3 stu t24 ; t in 0..1
+. ral zero
+. stl t25 ; k4 = 0
 . rau t24
-. fdv t25
-. stu t24 ; v
+. fsb ctp8 ; t - tan(pi/8)
+. bmi cs4 .
+. rau c999 ; reduce: 1 - t is
+. fsb t24 ; exact as
+. fad c1e8 ; (0.99999999-t)+1e-8
+. stu t22
+. rau t24
+. fad fone
+. stu t23 ; 1 + t
+. rsu t22
+. fdv t23
+. stu t24 ; v = (t-1)/(t+1)
 . ral one
 . stl t25 cs4 ; k4 = 1
-cs3 stu t24 ; v
-. ral zero
-. stl t25 cs4 ; k4 = 0
 cs4 rau t24 ; v
 . fmp t24
 . stu t22 ; z
@@ -80,9 +76,10 @@ cs4 rau t24 ; v
 . fad cat1
 . fmp t22
 . fad cat0
-. fmp t22 ; z p
-. fmp t24 ; v z p
-. fad t24 ; w
+. fmp t22 ; z p (< 0)
+. fad c1e8
+. fad c999 ; 1 + z p, 8 digits
+. fmp t24 ; w = v (1 + z p)
 . stu t22
 . ral t27
 . nze cs5 cs6 ; swapped
@@ -109,6 +106,8 @@ cs8 ral t25
 . rau t22 xatn2
 cs9 rsu t22 xatn2
 ctp8 = +4142135650 ; tan(pi/8)
+c999 = +9999999950 ; 0.99999999
+c1e8 = +1000000043 ; 1e-8
 c2 = +0000000002
 c4 = +0000000004
 cat5 = +5047937449 ; atan fit p(z)
