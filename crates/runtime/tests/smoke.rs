@@ -19,7 +19,7 @@ fn smoke() {
         assert_eq!(decode_float_word(r.upper), want, "FLOAT({n})");
     }
     for (x, want) in [
-        (2.0, 1.4142136),
+        (3.0, 1.7320508),
         (0.25, 0.5),
         (1e-5, 0.0031622777),
         (99999999.0, 9999.9999),
