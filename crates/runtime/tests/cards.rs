@@ -71,3 +71,12 @@ fn long_lists_continue_on_new_cards_and_print_tags_every_card() {
     assert_eq!(&out.values[2][1..], &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]);
     assert_eq!(&out.values[3][1..3], &[8.0, 9.0]);
 }
+
+#[test]
+fn a_domain_error_ends_the_run_with_the_routine_code() {
+    let prog =
+        compile("      X = 0.\n      X = X - 1.\n      Y = SQRT(X)\n      PUNCH Y\n      STOP\n");
+    let out = run_program(&prog, &[], &Limits::default()).unwrap();
+    assert_eq!(out.domain_error(), Some(Routine::Sqrt), "{:?}", out.stop);
+    assert!(out.punched.is_empty());
+}
