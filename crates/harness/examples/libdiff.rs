@@ -19,9 +19,8 @@ fn main() {
             }
         };
     for (i, e) in inputs.iter().zip(&emu) {
-        let (n, t, u) = i.card_words(Model::Reconstructed);
         take_differences();
-        let m = harness::mirror::run::<Lib653>(n, t, u);
+        let m = harness::mirror::run::<Lib653>(&i.card(Model::Reconstructed));
         let a = harness::agreement(&e.trajectory, &m.trajectory, "mirror+library");
         let diffs = take_differences();
         println!(

@@ -5,8 +5,10 @@
 //! minus as an 11-punch over the units column (the 8WORD wiring).
 //!
 //! **Data deck** (`programs/table_v.dck`): one card per trajectory, words n_i, Tv (s), Um
-//! (radians, as the program held it: 4 significant digits under the reconstructed model);
-//! a final card with n_i = 0 (a blank card) stops the program.
+//! (radians, as the program held it: 4 significant digits under the reconstructed model), the
+//! drag constant K, the tilt step (rad per 1-s step) and the C_D0 table (0 fitted, 1 Table I)
+//! — see [`crate::engine::DataCard`]; a final card with n_i = 0 (a blank card) stops the
+//! program.
 //!
 //! **Punched deck**, per trajectory, in time order:
 //! - one *interval card* per integration interval: T, V, Y, X, γ (degrees, at the interval's
@@ -76,11 +78,11 @@ pub fn values_of(card: &Card) -> Result<[f64; 8], Error> {
     Ok(v)
 }
 
-/// The data deck for trajectories given as (n_i, Tv, Um in radians), with the stop card.
-pub fn data_deck(runs: &[(f64, f64, f64)]) -> Result<Deck, Error> {
+/// The data deck for trajectories given by their card words, with the stop card.
+pub fn data_deck(runs: &[[f64; 6]]) -> Result<Deck, Error> {
     let mut cards = Vec::new();
-    for &(ni, tv, um) in runs {
-        cards.push(card_of(&[ni, tv, um])?);
+    for words in runs {
+        cards.push(card_of(words)?);
     }
     cards.push(Card::BLANK);
     Ok(Deck { cards })

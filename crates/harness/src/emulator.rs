@@ -62,18 +62,12 @@ pub fn build() -> Result<Build, Error> {
 
 /// The data deck for `inputs` under `model`.
 pub fn data_deck(inputs: &[Inputs], model: Model) -> Result<Deck, Error> {
-    let words: Vec<(f64, f64, f64)> = inputs.iter().map(|i| i.card_words(model)).collect();
-    deck::data_deck(&words)
+    let cards: Vec<[f64; 6]> = inputs.iter().map(|i| i.card(model).words()).collect();
+    deck::data_deck(&cards)
 }
 
 /// Run `inputs` on the emulator; returns the trajectories and the punched deck.
 pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Error> {
-    if model != Model::Reconstructed {
-        return Err(Error::Unsupported(format!(
-            "the 650 program implements the reconstructed model only (asked: {model}); \
-             use --engine native or native-f64 for the as-printed model"
-        )));
-    }
     let build = cached_build()?;
     let data = data_deck(inputs, model)?;
     let (punched, sims) = execute(build, &data, inputs.len())?;

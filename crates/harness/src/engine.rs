@@ -7,6 +7,7 @@ use reference::decimal::overflow_count;
 use reference::{Case, Decimal653, Model, Params, Phase, Row, Trajectory, F64};
 use serde::Serialize;
 
+use crate::decimal::round8;
 use crate::deck::{self, PunchedTrajectory};
 use crate::{Engine, Error};
 
@@ -55,10 +56,51 @@ impl Inputs {
         Params::new(self.n_i, self.tv, self.um_deg)
     }
 
-    /// The data card's words (n_i, Tv, Um in radians as the model holds it).
-    pub fn card_words(&self, model: Model) -> (f64, f64, f64) {
-        let (_, um) = self.params().tilt_radians(model);
-        (self.n_i, self.tv, crate::decimal::round8(um))
+    /// The data card of this trajectory under `model`.
+    pub fn card(&self, model: Model) -> DataCard {
+        let p = self.params();
+        let (rate, um) = p.tilt_radians(model);
+        DataCard {
+            n_i: self.n_i,
+            tv: self.tv,
+            um: round8(um),
+            k: round8(p.drag_constant(model)),
+            tilt_step: round8(rate * p.h_tilt),
+            table_i: model == Model::AsPrinted,
+        }
+    }
+}
+
+/// The words of one data card of `programs/trajectory.mac` (the model is data: the 1961 program
+/// read its parameters from cards).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct DataCard {
+    /// Initial thrust-to-weight ratio.
+    pub n_i: f64,
+    /// Vertical flight time, s.
+    pub tv: f64,
+    /// Maximum tilt angle in radians (reconstructed: 4 digits, e.g. 0.3491 for 20°).
+    pub um: f64,
+    /// Drag constant K of D/m = K·V²·R·C_D·Tu/(Tu − T) (reconstructed 1.27E-5; as printed
+    /// ½ρ0·g0/(W_i/A) = 1.2703405E-5).
+    pub k: f64,
+    /// U increment per 1-s tilt step, radians (reconstructed .03491; as printed .034906585).
+    pub tilt_step: f64,
+    /// C_D0 from Table I as printed (word 6 = 1) instead of the fitted curve (0).
+    pub table_i: bool,
+}
+
+impl DataCard {
+    /// The six words in card order.
+    pub fn words(&self) -> [f64; 6] {
+        [
+            self.n_i,
+            self.tv,
+            self.um,
+            self.k,
+            self.tilt_step,
+            f64::from(u8::from(self.table_i)),
+        ]
     }
 }
 
@@ -90,9 +132,7 @@ pub struct Computed {
 }
 
 /// Compute `inputs` natively: in f64 with the reference model (`reference::run`), or in the
-/// 653's decimal floating point with the program's own order of operations
-/// ([`crate::mirror`]; the as-printed model, which the program does not implement, with
-/// `reference::run` in 653 arithmetic).
+/// 653's decimal floating point with the program's own order of operations ([`crate::mirror`]).
 pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, Error> {
     let p = inputs.params();
     p.validate()?;
@@ -104,18 +144,11 @@ pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, 
         });
     }
     let faults = overflow_count();
-    let c = if model == Model::Reconstructed {
-        let (ni, tv, um) = inputs.card_words(model);
-        let m = crate::mirror::run::<Decimal653>(ni, tv, um);
+    let c = {
+        let m = crate::mirror::run::<Decimal653>(&inputs.card(model));
         Computed {
             trajectory: m.trajectory,
             gamma_burnout: Some(m.gamma_burnout),
-            sim: None,
-        }
-    } else {
-        Computed {
-            trajectory: reference::try_run::<Decimal653>(&p, model)?,
-            gamma_burnout: None,
             sim: None,
         }
     };

@@ -18,6 +18,8 @@
 
 use reference::{Arith, Phase, Row, Trajectory};
 
+use crate::engine::DataCard;
+
 /// Gill's constants as MAC holds them (a, b, c), 8 digits.
 const GILL: [(f64, f64, f64); 4] = [
     (0.5, 2.0, 0.5),
@@ -35,9 +37,9 @@ pub struct Mirrored {
     pub gamma_burnout: f64,
 }
 
-/// Run the program on one data card (n_i, Tv in s, Um in radians as punched).
-pub fn run<A: Arith>(ni: f64, tv: f64, um: f64) -> Mirrored {
-    Program::<A>::new(ni, tv, um).run()
+/// Run the program on one data card.
+pub fn run<A: Arith>(card: &DataCard) -> Mirrored {
+    Program::<A>::new(card).run()
 }
 
 fn k<A: Arith>(x: f64) -> A {
@@ -45,6 +47,9 @@ fn k<A: Arith>(x: f64) -> A {
 }
 
 struct Program<A> {
+    ck: A,
+    du: A,
+    table_i: bool,
     tv: A,
     um: A,
     tu: A,
@@ -72,13 +77,16 @@ struct Interval<A> {
 }
 
 impl<A: Arith> Program<A> {
-    fn new(ni: f64, tv: f64, um: f64) -> Self {
-        let ni: A = k(ni);
+    fn new(card: &DataCard) -> Self {
+        let ni: A = k(card.n_i);
         let tu = k::<A>(300.0) / ni;
-        let tv: A = k(tv);
+        let tv: A = k(card.tv);
         Program {
+            ck: k(card.k),
+            du: k(card.tilt_step),
+            table_i: card.table_i,
             tv,
-            um: k(um),
+            um: k(card.um),
             tu,
             tb: k::<A>(0.9) * tu,
             hv: if tv < k(4.0) { k(1.0) } else { k(4.0) },
@@ -137,7 +145,7 @@ impl<A: Arith> Program<A> {
         } else {
             h = k(4.0);
             if self.phase == 2 {
-                self.u = self.u + k(0.03491);
+                self.u = self.u + self.du;
                 if self.u > self.um {
                     self.u = self.um;
                 }
@@ -178,9 +186,9 @@ impl<A: Arith> Program<A> {
             return (A::zero(), A::zero());
         }
         let y = self.s[1];
-        let qd = k::<A>(1.27e-5) * v * v * density(y) * self.tu / (self.tu - self.t);
+        let qd = self.ck * v * v * density(y) * self.tu / (self.tu - self.t);
         let m = v / sound(y);
-        let cd0 = cd0(m);
+        let cd0 = if self.table_i { cd0_table_i(m) } else { cd0(m) };
         if self.phase != 2 {
             return (qd * cd0, A::zero());
         }
@@ -334,5 +342,22 @@ fn cd0<A: Arith>(m: A) -> A {
         k::<A>(0.92005) + (m - k(2.68824)) * k(-0.014305272)
     } else {
         k(0.82977)
+    }
+}
+
+/// Statements 80–85: C_D0 from Table I as printed (the as-printed model).
+fn cd0_table_i<A: Arith>(m: A) -> A {
+    if m < k(0.72) {
+        k(0.130)
+    } else if m < k(1.25) {
+        k::<A>(-0.482) + k::<A>(0.850) * m
+    } else if m < k(1.90) {
+        k::<A>(0.983) + k::<A>(-0.323) * m
+    } else if m < k(3.4) {
+        k::<A>(0.522) + k::<A>(-0.080) * m
+    } else if m < k(7.3) {
+        k::<A>(0.328) + k::<A>(-0.023) * m
+    } else {
+        k(0.155)
     }
 }

@@ -566,12 +566,17 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
 - `programs/trajectory.mac` is the trajectory program in the project's MAC-like language (three-line
   notation for the squares, INTEGRATE for Gill's method), compiled by `mac`, assembled by `soap`
   and run with the runtime library on the emulated 650. It implements the reconstructed model
-  (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.29578 deg/rad,
-  c = 9652.215, K = 1.27E-5, DU/DT = .03491 rad/s, the C_D0 slopes 1.2200091, −.29197009,
-  −.014305272.
-- Data deck (`programs/table_v.dck`): one card per trajectory, n_i, Tv and **Um in radians to 4
-  digits** (0.3491, 0.4538, 0.3142, 0.2094), then a blank card that stops the program. Um punched
-  by hand in radians is the natural 1961 origin of the 4-digit radian rule.
+  (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.29578 deg/rad
+  (1.5707963 × 57.29578 prints 89.999999 as Table V does; 57.295779 would print 89.999998),
+  c = 9652.215, the C_D0 slopes 1.2200091, −.29197009, −.014305272. γ comes from the program's
+  own arctangent (SUBROUTINE GAMMA: reduction to |z| ≤ tan 15° and the series to z¹³), because
+  the library's ARCTAN does not fit in 1400–1999 beside SQRT, SIN, COS, EXP and the card routines.
+- Data deck (`programs/table_v.dck`): one card per trajectory, n_i, Tv, **Um in radians to 4
+  digits** (0.3491, 0.4538, 0.3142, 0.2094), the drag constant K = 1.27E-5, the tilt step
+  .03491 rad and the C_D0 table (0: the fitted curve), then a blank card that stops the
+  program. Um and DU/DT punched by hand in radians is the natural 1961 origin of the 4-digit
+  radian rule. The model is data: the as-printed model is the same program with Um and the tilt
+  step in 8-digit radians, K = 1.2703405E-5 and Table I (word 6 = 1).
 - Punched cards: per interval T, V, Y, X, γ (at the interval start), E, V_D, V_G; after the starred
   interval a tilt-end card (−1, T, U, α); after the last interval a burnout card (−2, T, V, Y, X,
   γ at burnout itself, E, number of intervals).

@@ -8,9 +8,13 @@ use harness::Inputs;
 use reference::{Case, Model, F64};
 
 fn check(i: Inputs, limit: f64) {
-    let (ni, tv, um) = i.card_words(Model::Reconstructed);
-    let m = harness::mirror::run::<F64>(ni, tv, um);
-    let r = reference::run::<F64>(&i.params(), Model::Reconstructed);
+    check_model(i, Model::Reconstructed, limit);
+    check_model(i, Model::AsPrinted, limit);
+}
+
+fn check_model(i: Inputs, model: Model, limit: f64) {
+    let m = harness::mirror::run::<F64>(&i.card(model));
+    let r = reference::run::<F64>(&i.params(), model);
     let a = agreement(&m.trajectory, &r, "reference");
     assert!(a.same_times && a.same_star, "{i:?}: {a:?}");
     // X aside: in vertical flight it is roundoff of cos(π/2) (1.5707963 in the program: the

@@ -42,7 +42,7 @@ fn table_v_deck_is_current() {
     let cards: Vec<&str> = have.lines().collect();
     assert_eq!(cards.len(), 5);
     assert!(
-        cards[0].starts_with("300000005110000000513491000050"),
+        cards[0].starts_with("300000005110000000513491000050127000004634910000490000000000"),
         "{}",
         cards[0]
     );
@@ -59,7 +59,11 @@ fn table_v_deck_decodes_to_the_cases() {
     let um = [0.3491, 0.4538, 0.3142, 0.2094];
     for (k, case) in reference::Case::ALL.iter().enumerate() {
         let (ni, tv, _) = case.inputs();
-        assert_eq!(&v[k][..3], &[ni, tv, um[k]], "case {case}");
+        assert_eq!(
+            &v[k][..6],
+            &[ni, tv, um[k], 1.27e-5, 0.03491, 0.0],
+            "case {case}"
+        );
     }
     assert_eq!(v[4], [0.0; 8]);
 }

@@ -131,15 +131,32 @@ fn bad_inputs_are_errors_not_panics() {
     assert!(harness::run(&o).is_err());
 }
 
+#[cfg(feature = "emulator")]
 #[test]
-fn emulator_refuses_the_as_printed_model() {
+fn emulator_runs_the_as_printed_model_as_the_native_decimal_does() {
+    // the model is data on the card (K, the tilt step, the C_D0 table)
     let o = Options {
         model: Model::AsPrinted,
         case: CaseSelection::One(Case::A),
         ..Options::default()
     };
-    let e = harness::run(&o).unwrap_err();
-    assert!(matches!(e, Error::Unsupported(_)), "{e}");
+    let r = harness::run(&o).unwrap();
+    let a = r.runs[0].agreement_with(Engine::Native).unwrap();
+    assert!(a.same_times && a.max_rel() <= 1e-6, "{a:?}");
+    assert!(!harness::report::meets_table_v(
+        r.runs[0].vs_table_v.as_ref().unwrap()
+    ));
+}
+
+#[cfg(feature = "emulator")]
+#[test]
+fn the_main_command_is_fast() {
+    // `ibm650 trajectory` with no arguments: 4 cases on the emulator and both native engines
+    let t = std::time::Instant::now();
+    let r = harness::run(&Options::default()).unwrap();
+    let text = r.render(Format::Table);
+    assert!(text.contains("simulated 650 time"));
+    assert!(t.elapsed().as_secs_f64() < 10.0, "{:?}", t.elapsed());
 }
 
 #[test]

@@ -159,8 +159,8 @@ mod emulator {
         use harness::libarith::Lib653;
         let r = report(Engine::Emulator);
         for run in &r.runs {
-            let (n, t, u) = run.inputs.card_words(reference::Model::Reconstructed);
-            let m = harness::mirror::run::<Lib653>(n, t, u);
+            let m =
+                harness::mirror::run::<Lib653>(&run.inputs.card(reference::Model::Reconstructed));
             let cards = |t: &reference::Trajectory| -> Vec<[f64; 9]> {
                 t.rows
                     .iter()
