@@ -2,7 +2,9 @@
 //! deck (`soap2_example1/input/soap/soapII.dck`) running on the emulator, as the kit's
 //! `run_soap.ini` runs it on SIMH: hundreds of generated sources (tests/support/soapgen.rs) must
 //! give the same punched deck, the same 407 print lines and the same final stop (the "I/O Error"
-//! of the read after the last card, or the programmed stops 0111 / 0222).
+//! of the read after the last card, or the programmed stops 0111 / 0222). A second test presses
+//! GO after each programmed stop on the emulator and compares with
+//! `Options::continue_after_halt`.
 //!
 //! `SOAP_DIFF_SEEDS=n` changes the number of seeds (default 250), `SOAP_DIFF_FIRST=k` the first
 //! seed, `SOAP_DIFF_TIMING=1` runs the emulator with drum timing on; a failure prints the seed,
@@ -69,12 +71,60 @@ fn on_emulator(loaded: &Machine, source: &str) -> Outcome {
     }
 }
 
+/// As [`on_emulator`], the operator pressing GO after each programmed stop 0111 / 0222 (the
+/// outcome's `end` lists every stop, `; `-separated).
+fn on_emulator_continuing(loaded: &Machine, source: &str) -> Outcome {
+    let mut m = loaded.clone();
+    let deck = Deck::parse_for_reader(source.as_bytes()).unwrap();
+    m.load_reader(deck.cards, Wiring::Soap);
+    m.set_punch(Wiring::Soap);
+    m.set_ar(1000);
+    let mut ends = Vec::new();
+    loop {
+        let r = m.go(LIMIT);
+        ends.push(r.stop.to_string());
+        let code = r.stop.ar;
+        if r.stop.kind != StopKind::Programmed || !(code == 111 || code == 222) || ends.len() > 50 {
+            break;
+        }
+    }
+    let deck = Deck {
+        cards: m.take_punched(),
+    };
+    let mut print = String::new();
+    for l in m.take_print_lines() {
+        print.push_str(&l);
+        print.push_str("\r\n");
+    }
+    Outcome {
+        deck: deck.to_text(),
+        print,
+        end: ends.join("; "),
+    }
+}
+
 fn on_host(source: &str) -> (Outcome, soap::Assembly) {
-    let asm = soap::assemble(source, &soap::Options::default());
+    on_host_with(source, false)
+}
+
+fn on_host_with(source: &str, continuing: bool) -> (Outcome, soap::Assembly) {
+    let asm = soap::assemble(
+        source,
+        &soap::Options {
+            continue_after_halt: continuing,
+            ..Default::default()
+        },
+    );
+    let mut ends: Vec<String> = asm
+        .stops
+        .iter()
+        .filter_map(|h| h.kind.simh_stop().map(str::to_string))
+        .collect();
+    ends.push(asm.simh_end.clone().unwrap_or_else(|| UNDEFINED.into()));
     let out = Outcome {
         deck: asm.deck_text(),
         print: asm.print_text(),
-        end: asm.simh_end.clone().unwrap_or_else(|| UNDEFINED.into()),
+        end: ends.join("; "),
     };
     (out, asm)
 }
@@ -108,7 +158,7 @@ fn compare(seed: u64, source: &str, host: &Outcome, soap2: &Outcome) -> Result<(
         )
     } else if host.print != soap2.print {
         format!("print: {}", first_difference(&host.print, &soap2.print))
-    } else if host.end != soap2.end && host.end != UNDEFINED {
+    } else if host.end != soap2.end && !host.end.ends_with(UNDEFINED) {
         format!("final stop: host {:?}, SOAP II {:?}", host.end, soap2.end)
     } else {
         return Ok(());
@@ -179,4 +229,31 @@ fn timing_does_not_change_soap_iis_output() {
             "seed {seed}"
         );
     }
+}
+
+/// The operator presses GO after the programmed stops (SOAP.md §13): the symbol-table and
+/// drum-filling families, assembled to the end with `Options::continue_after_halt`.
+#[test]
+fn continuing_after_stops_0111_and_0222_matches_soap_ii() {
+    let Some(loaded) = soap_machine(false) else {
+        return;
+    };
+    let seeds = env("SOAP_DIFF_SEEDS", 250);
+    let first = env("SOAP_DIFF_FIRST", 0);
+    let mut continued = 0;
+    let t = std::time::Instant::now();
+    for seed in (first..first + seeds).filter(|s| s % 10 == 3 || s % 10 == 7) {
+        let source = soapgen::generate(seed);
+        let (host, asm) = on_host_with(&source, true);
+        let soap2 = on_emulator_continuing(&loaded, &source);
+        if let Err(e) = compare(seed, &source, &host, &soap2) {
+            panic!("continuing after the stops: {e}");
+        }
+        continued += asm.stops.len();
+    }
+    eprintln!(
+        "continuing: {continued} stops continued from, outputs identical in {:?}",
+        t.elapsed()
+    );
+    assert!(seeds < 200 || continued > 0, "no stop was continued from");
 }
