@@ -45,7 +45,9 @@ pub fn file(rel: &str) -> Option<PathBuf> {
             if required() {
                 panic!("IBM650_REQUIRE_KIT=1 but the kit file {rel} was not found (set IBM650_KIT or provide ../shared/decks)");
             }
-            eprintln!("NOTICE: kit file {rel} not found (../shared/decks or $IBM650_KIT); test skipped");
+            eprintln!(
+                "NOTICE: kit file {rel} not found (../shared/decks or $IBM650_KIT); test skipped"
+            );
             None
         }
     }
