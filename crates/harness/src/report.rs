@@ -90,7 +90,9 @@ pub fn fmt8(x: f64) -> String {
 }
 
 fn fmt_rel(x: f64) -> String {
-    if x.is_nan() {
+    if x == 0.0 {
+        "0".into()
+    } else if x.is_nan() {
         "-".into()
     } else if x.is_infinite() {
         "missing".into()
@@ -255,12 +257,16 @@ fn run_table(s: &mut String, r: &RunReport, engine: Engine) {
         None => plain_rows(s, r),
     }
     for a in &r.agreements {
+        let digits = if a.max_rel() == 0.0 {
+            "identical cards".to_string()
+        } else {
+            format!("{:.1} digits", a.min_digits())
+        };
         let _ = writeln!(
             s,
-            "  vs {:<10}: max rel. diff {} ({:.1} digits){}{}",
+            "  vs {:<10}: max rel. diff {} ({digits}){}{}",
             a.with,
             fmt_rel(a.max_rel()),
-            a.min_digits(),
             if a.same_times {
                 ""
             } else {
@@ -358,7 +364,7 @@ fn table_v_rows(s: &mut String, c: &CaseComparison, engine: Engine) {
     for q in &c.quantities {
         let _ = writeln!(
             s,
-            "    {:<6} {:<11} n = {:>2}  median {:>8}  max {:>8}",
+            "    {:<6} {:<13} n = {:>2}  median {:>8}  max {:>8}",
             q.quantity.name(),
             format!("({})", unit(q.quantity)),
             q.points.len(),
@@ -471,14 +477,17 @@ pub fn agreement_markdown(runs: &[RunReport], with: Engine) -> String {
         };
         let case = r.inputs.case.map(|c| c.to_string()).unwrap_or("-".into());
         for q in &a.quantities {
+            let (at, dig) = if q.max_rel == 0.0 {
+                ("-".to_string(), "all 8".to_string())
+            } else {
+                (q.max_at_t.to_string(), format!("{:.1}", digits(q.max_rel)))
+            };
             let _ = writeln!(
                 s,
-                "| {case} | {} | {} | {} | {} | {:.1} | {}/{} |",
+                "| {case} | {} | {} | {at} | {} | {dig} | {}/{} |",
                 q.quantity,
                 fmt_rel(q.max_rel),
-                q.max_at_t,
                 fmt_rel(q.median_rel),
-                digits(q.max_rel),
                 q.identical,
                 a.rows
             );
