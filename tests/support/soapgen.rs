@@ -5,14 +5,15 @@
 //! locations and addresses, blank fields, forward references, signs), numeric constants (also
 //! SOAP's odd numeric fields such as ` 27  `), symbols (with `'`/`@`, the second minus code 49,
 //! and upper case J–Z), regions (REG and regional addresses), BLR/BLA reservations, EQU/SYN,
-//! HED, ALF, PAT, BOP, REL with type-2 relocatable cards, blank cards and comments.
+//! HED, ALF, PAT, BOP, REL with type-2 relocatable cards, blank cards, comments and availability
+//! cards as PAT punches them (read back as load cards, the only upper case A–I).
 //!
 //! Two families end in SOAP II's programmed stops, compared up to the stop: every tenth seed
 //! (seed % 10 == 3) defines more than 400 symbols (stop 0111), and every tenth (seed % 10 == 7)
 //! reserves nearly the whole drum with BLR first (stop 0222).
 //!
-//! It stays inside what SOAP II handles predictably (SOAP.md §13): no upper-case A–I (that
-//! makes a load card), no I < D reservations (SOAP loops forever), no type 3–9 cards, type 2
+//! It stays inside what SOAP II handles predictably (SOAP.md §13): no upper-case A–I outside
+//! availability cards (that makes a load card), no I < D reservations (SOAP loops forever), no type 3–9 cards, type 2
 //! only after REL and with regions C, D, F, no RBR/REQ, no SYN of non-drum values.
 
 /// A small deterministic PRNG (xorshift64*), so a failing seed can be replayed.
@@ -335,6 +336,31 @@ impl Gen {
         f
     }
 
+    /// An availability card as PAT punches it (SOAP.md §11, read back as a load card): position
+    /// p, for each of the four 500-word groups the word `00 LLLL HHHH` (first and last word of the
+    /// position in the group) and ten availability digits, every units column 12-punched.
+    fn availability_card(&mut self) -> String {
+        let zoned = |w: u64| {
+            let s = format!("{w:010}");
+            let units = s.as_bytes()[9] - b'0';
+            let z = if units == 0 {
+                '?'
+            } else {
+                (b'A' + units - 1) as char
+            };
+            format!("{}{z}", &s[..9])
+        };
+        let p = self.rng.below(50);
+        let mut card = String::new();
+        for g in 0..4 {
+            let first = 500 * g + p;
+            card.push_str(&zoned(first * 10_000 + first + 450));
+            let bits = (0..10).fold(0u64, |a, _| a * 10 + u64::from(self.rng.chance(80)));
+            card.push_str(&zoned(bits));
+        }
+        card
+    }
+
     /// A name for the symbol-table family: letter, three digits, letter (never regional).
     fn fresh(&mut self, n: u64) -> String {
         let a = (b'j' + (n % 17) as u8) as char;
@@ -392,6 +418,10 @@ pub fn generate(seed: u64) -> String {
             0..=24 => vec![g.instruction()],
             25..=31 => vec![g.constant()],
             32 | 33 => vec![g.rare()],
+            34 if g.rng.chance(25) => {
+                lines.push(g.availability_card());
+                continue;
+            }
             // PAT punches 50 cards: keep it rare.
             _ => g.pseudo(),
         };
@@ -407,14 +437,15 @@ mod tests {
     use super::*;
 
     #[test]
-    fn decks_are_deterministic_lower_case_and_within_72_columns() {
+    fn decks_are_deterministic_lower_case_and_within_72_columns_but_availability_cards() {
         assert_eq!(generate(7), generate(7));
         assert_ne!(generate(7), generate(8));
         for seed in 0..50 {
             for line in generate(seed).lines() {
-                assert!(line.len() <= 72, "{line:?}");
+                assert!(line.len() <= 72 || line.len() == 80, "{line:?}");
+                let availability = line.len() == 80 && line.starts_with("00");
                 assert!(
-                    !line.bytes().any(|b| (b'A'..=b'I').contains(&b)),
+                    availability || !line.bytes().any(|b| (b'A'..=b'I').contains(&b)),
                     "{line:?}"
                 );
             }
