@@ -427,6 +427,23 @@ pub fn generate(seed: u64) -> String {
         };
         lines.extend(fields.iter().map(Fields::line));
     }
+    for (n, line) in lines.iter_mut().enumerate() {
+        if line.len() == 80 {
+            continue; // an availability card
+        }
+        // columns 1-40 and 73-80 are ignored (no 12-punch letters there either)
+        if g.rng.chance(5) {
+            let junk = *g
+                .rng
+                .pick(&["program x  ", "jk.lm,(n) ", "0123456789", "-+*/$=    "]);
+            let mut cols: Vec<u8> = format!("{line:72}").into_bytes();
+            cols[..junk.len()].copy_from_slice(junk.as_bytes());
+            *line = String::from_utf8(cols).unwrap().trim_end().to_string();
+        }
+        if g.rng.chance(10) {
+            *line = format!("{line:72}{:08}", 10 * n);
+        }
+    }
     let mut text = lines.join("\n");
     text.push('\n');
     text
@@ -442,8 +459,8 @@ mod tests {
         assert_ne!(generate(7), generate(8));
         for seed in 0..50 {
             for line in generate(seed).lines() {
-                assert!(line.len() <= 72 || line.len() == 80, "{line:?}");
-                let availability = line.len() == 80 && line.starts_with("00");
+                assert!(line.len() <= 80, "{line:?}");
+                let availability = line.len() == 80 && line.starts_with("0000");
                 assert!(
                     availability || !line.bytes().any(|b| (b'A'..=b'I').contains(&b)),
                     "{line:?}"
