@@ -270,8 +270,10 @@ impl<A: Arith> Program<A> {
     }
 }
 
-/// SUBROUTINE GAMMA: arctan(VY/VX) for VX > 0 by argument reduction and the series (the
-/// program's own, as the library ARCTAN does not fit beside the other routines).
+/// SUBROUTINE GAMMA: arctan(VY/|VX|) by argument reduction and the series (the
+/// program's own, as the library ARCTAN does not fit beside the other routines). |VX|: VX is
+/// negative only by roundoff in vertical flight (cos 1.5707963 ≠ 0), where γ must stay
+/// 1.5707963 (Table V prints 89.999999); a vehicle turned past the vertical is out of range.
 #[allow(clippy::approx_constant)] // the program's 8-digit π/6 and π/2, on purpose
 pub fn gamma<A: Arith>(vy: A, vx: A) -> A {
     let mut z = (vy / vx).abs();
