@@ -30,12 +30,13 @@ fn main() {
             std::process::exit(2);
         }
     }
-    if let (Some(n), Some(t), Some(u)) = custom {
-        o.custom = Some((n, t, u));
-    } else if custom != (None, None, None) {
-        eprintln!("error: --ni, --tv and --um go together");
-        std::process::exit(2);
-    }
+    let o = match o.with_custom(custom.0, custom.1, custom.2) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::exit(2);
+        }
+    };
     match harness::run(&o) {
         Ok(r) => print!("{}", r.render(o.format)),
         Err(e) => {

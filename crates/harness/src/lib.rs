@@ -2,23 +2,36 @@
 //!
 //! `ibm650 trajectory` is the project's main job: the Jayne–Wilkinson trajectory program
 //! written in the MAC-like language (`programs/trajectory.mac`) is compiled ([`mac`]),
-//! assembled ([`soap`]) and run on the emulated IBM 650 with the data deck of Table V's four
-//! cases (`programs/table_v.dck`); the punched cards are read back and compared three ways —
-//! with the native reference in 8-digit decimal, with the native reference in f64, and with
-//! the thesis's Table V.
+//! assembled ([`soap`]) and run with the runtime library on the emulated IBM 650 with the data
+//! deck of Table V's four cases (`programs/table_v.dck`); the punched cards are read back and
+//! compared three ways — with the native reference in the 653's decimal arithmetic, with the
+//! native reference in f64, and with the thesis's Table V.
 //!
 //! ```
-//! use harness::{Engine, Options, Format};
+//! use harness::{Engine, Format, Options};
 //! let opts = Options { engine: Engine::NativeF64, ..Options::default() };
 //! let report = harness::run(&opts).unwrap();
 //! assert_eq!(report.runs.len(), 4);
 //! assert!(report.render(Format::Table).contains("Case A"));
 //! ```
 //!
-//! Modules: [`options`] (what to run), [`engine`] (native and emulated computation),
-//! [`emulator`] (build and run the 650 program), [`deck`] (card formats), [`decimal`] (decimal
-//! helpers), [`mirror`] (the program as a native program), [`agree`] (trajectory vs trajectory), [`report`] (rendering,
-//! the docs section), [`limits`] (the acceptance thresholds).
+//! The CLI maps onto [`Options`]: `--case A|B|C|D|all` → [`Options::case`], `--ni --tv --um` →
+//! [`Options::custom`] (see [`Options::with_custom`]), `--engine emulator|native|native-f64` →
+//! [`Options::engine`], `--model reconstructed|as-printed` → [`Options::model`], `--format
+//! table|csv|json` → [`Options::format`], `--punch FILE` → [`Options::punch`]; then
+//! `harness::run(&opts)?.render(opts.format)`. Every option value parses with `FromStr`.
+//!
+//! Engines: `emulator` (the default; the program on the 650), `native` (the program mirrored
+//! statement for statement in Rust, [`mirror`], in `reference::Decimal653`), `native-f64`
+//! (`reference::run` in f64). Both models run on all three engines: the model is data on the
+//! program's data card ([`engine::DataCard`]). The emulator engine is the cargo feature
+//! `emulator` (default on; it needs `crates/runtime`).
+//!
+//! Modules: [`options`] (what to run), [`engine`] (the engines and the data card), [`emulator`]
+//! (build and run the 650 program), [`mirror`] (the program as native code), [`deck`] (card
+//! formats), [`decimal`] (decimal helpers), [`agree`] (trajectory vs trajectory), [`report`]
+//! (rendering, the docs section), [`limits`] (the acceptance thresholds), `libarith` (the
+//! library's own functions for the mirror, a diagnostic; feature `emulator`).
 
 pub mod agree;
 pub mod decimal;

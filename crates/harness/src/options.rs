@@ -152,6 +152,36 @@ pub struct Options {
     pub punch: Option<PathBuf>,
 }
 
+impl Options {
+    /// Set the custom trajectory from the three CLI options, which go together: all three
+    /// given → `custom`; none → Table V cases; some → an error naming the missing ones.
+    pub fn with_custom(
+        mut self,
+        n_i: Option<f64>,
+        tv: Option<f64>,
+        um_deg: Option<f64>,
+    ) -> Result<Options, String> {
+        match (n_i, tv, um_deg) {
+            (Some(n), Some(t), Some(u)) => {
+                self.custom = Some((n, t, u));
+                Ok(self)
+            }
+            (None, None, None) => Ok(self),
+            _ => {
+                let missing: Vec<&str> = [("--ni", n_i), ("--tv", tv), ("--um", um_deg)]
+                    .iter()
+                    .filter(|(_, v)| v.is_none())
+                    .map(|(n, _)| *n)
+                    .collect();
+                Err(format!(
+                    "--ni, --tv and --um go together (missing: {})",
+                    missing.join(", ")
+                ))
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,5 +202,22 @@ mod tests {
         }
         assert!("xml".parse::<Format>().is_err());
         assert_eq!(CaseSelection::All.cases().len(), 4);
+    }
+
+    #[test]
+    fn custom_options_go_together() {
+        let o = Options::default().with_custom(Some(2.0), Some(8.0), Some(30.0));
+        assert_eq!(o.unwrap().custom, Some((2.0, 8.0, 30.0)));
+        assert_eq!(
+            Options::default()
+                .with_custom(None, None, None)
+                .unwrap()
+                .custom,
+            None
+        );
+        let e = Options::default()
+            .with_custom(Some(2.0), None, None)
+            .unwrap_err();
+        assert_eq!(e, "--ni, --tv and --um go together (missing: --tv, --um)");
     }
 }
