@@ -112,8 +112,17 @@ fn execute(build: &Build, data: &Deck, n: usize) -> Result<(Deck, Vec<SimTime>),
         let last = out.last().map(runtime::decode_card);
         let burnout = last.is_some_and(|v| v.first() == Some(&-2.0));
         if !normal || !burnout {
+            let routine = (r.stop.kind == machine::StopKind::Programmed)
+                .then(|| {
+                    mac::runtime::Routine::ALL
+                        .into_iter()
+                        .find(|x| x.error_stop() == Some(r.stop.ar))
+                })
+                .flatten()
+                .map(|x| format!(" — a domain error of the library routine {x:?}"))
+                .unwrap_or_default();
             return Err(Error::Emulator(format!(
-                "the program stopped ({}) after {} instructions with {} cards punched{}",
+                "the program stopped ({}{routine}) after {} instructions with {} cards punched{}",
                 r.stop,
                 r.instructions,
                 out.len(),

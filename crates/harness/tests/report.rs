@@ -165,3 +165,15 @@ fn punch_to_a_bad_path_is_an_io_error() {
     o.punch = Some("/nonexistent-dir/x/y.dck".into());
     assert!(matches!(harness::run(&o), Err(Error::Io { .. })));
 }
+
+#[cfg(feature = "emulator")]
+#[test]
+fn a_library_domain_error_is_reported_by_name() {
+    // n_i = 0.2 cannot lift the vehicle: it falls, the density's exponent grows past EXP's range
+    let o = Options {
+        custom: Some((0.2, 1.0, 20.0)),
+        ..Options::default()
+    };
+    let e = harness::run(&o).unwrap_err().to_string();
+    assert!(e.contains("domain error of the library routine Exp"), "{e}");
+}
