@@ -295,7 +295,8 @@ pub fn gamma<A: Arith>(vy: A, vx: A) -> A {
     g = k::<A>(0.33333333) - z2 * g;
     g = z - z * z2 * g + ga;
     if sw {
-        g = k::<A>(1.5707963) - g;
+        // π/2 in two parts: 1.5707963 alone would cost 2.7e-8 rad
+        g = k::<A>(1.5707963) - g + k(0.26794897e-7);
     }
     if vy < A::zero() {
         g = -g;
