@@ -4,7 +4,8 @@
 //! `run_soap.ini` does), SOAP II itself (`soap_src.txt`, assembled by each placement, loaded
 //! and then assembling the kit example) and a small table-summing loop.
 //!
-//! The figures are printed (`cargo test -p soap --test emulator -- --nocapture`) and quoted in
+//! The figures are printed (`cargo test --test soap_optimizer_emulator -- --nocapture`; it lives in the root package
+//! because the assembler itself never depends on the emulator) and quoted in
 //! docs/soap.md §5 and docs/performance.md ("SOAP assembler").
 
 use biquinary::Word;
