@@ -2,11 +2,13 @@
 //! `<!-- harness:begin -->` and `<!-- harness:end -->`); this test fails when it is stale.
 //! `HARNESS_UPDATE=1 cargo test -p harness --test docs` rewrites it.
 
-use std::path::PathBuf;
-
+/// The committed section includes the emulator's results, so it is checked in builds with the
+/// emulator engine (the default).
+#[cfg(feature = "emulator")]
 #[test]
 fn reproduction_md_section_is_current() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/reproduction.md");
+    let path =
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/reproduction.md");
     let doc = std::fs::read_to_string(&path).expect("docs/reproduction.md");
     let section = harness::report::reproduction_section().unwrap_or_else(|e| panic!("{e}"));
     let want = harness::report::splice_docs(&doc, &section);
