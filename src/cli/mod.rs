@@ -12,8 +12,7 @@ pub mod deck;
 pub mod mac;
 pub mod run;
 pub mod soap;
-// Subcommands added later by other parts of the project (one module each):
-// pub mod trajectory;  // `ibm650 trajectory ...` — the 1961 trajectory study (crates/harness)
+pub mod trajectory;
 
 /// IBM 650 emulator, SOAP II assembler, MAC-like compiler and the 1961 trajectory study.
 #[derive(Debug, Parser)]
@@ -35,9 +34,8 @@ pub enum Command {
     Soap(soap::SoapArgs),
     /// Compile a MAC-like program to a 650 load deck, or compile and run it (--run).
     Mac(mac::MacArgs),
-    // ---- later subcommands go here, e.g.:
-    // /// Run the trajectory study.
-    // Trajectory(trajectory::TrajectoryArgs),
+    /// The main job: the 1961 trajectory program on the emulated 650, compared with Table V.
+    Trajectory(trajectory::TrajectoryArgs),
 }
 
 /// Parse the command line and run; returns the exit code.
@@ -48,6 +46,7 @@ pub fn main() -> i32 {
         Command::Deck(args) => deck::run(&args),
         Command::Soap(args) => soap::run(&args),
         Command::Mac(args) => mac::run(&args),
+        Command::Trajectory(args) => trajectory::run(&args),
     }
 }
 

@@ -126,9 +126,10 @@ pub fn run(opts: &Options) -> Result<Report, Error> {
                     .concat(),
             },
         };
-        std::fs::write(path, deck.to_text()).map_err(|source| Error::Io {
+        // Whole or not at all: a temporary file in the same folder, then a rename.
+        jobs::files::write_atomic(path, deck.to_text().as_bytes()).map_err(|e| Error::Io {
             path: path.clone(),
-            source,
+            source: std::io::Error::other(e.to_string()),
         })?;
     }
     report::build(opts, inputs, computed, wall)
