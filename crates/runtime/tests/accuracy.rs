@@ -165,11 +165,36 @@ fn pow_accuracy() {
             )
         })
         .collect();
-    // |y ln x| up to 110: w = y ln x reaches exp with a 10-digit mantissa, so the result
-    // carries a relative error up to about |w| 1e-10 (docs/runtime.md): measured, not 1 unit.
+    // |y ln x| up to 110: w = y ln x is carried as a 20-digit product into exp's argument
+    // reduction (docs/runtime.md), so the 1-unit target holds here too.
+    check(
+        "POW x 1e-10..1e10, y -4.8..4.8",
+        &sweep2(&mut s, Routine::Pow, &pairs, f64::powf),
+    );
+    // The whole domain: x anywhere, w = y ln x anywhere the result neither overflows nor
+    // underflows (y = w / ln x, so |y| reaches 1e3 for x away from 1, 1e9 near 1).
+    let pairs: Vec<_> = (0..3000)
+        .map(|_| {
+            let x = as_word(g.log_uniform(1e-49, 1e49, false)).1;
+            let w = g.uniform(-117.0, 112.5);
+            (x, Some(w / x.ln()))
+        })
+        .collect();
+    // Not yet 1 unit: ln x is good to about 3e-10 absolute (1e-9 relative near 1), and
+    // |y| up to 1e3 (1e9 near 1) multiplies that error (docs/runtime.md): measured bounds.
     let st = sweep2(&mut s, Routine::Pow, &pairs, f64::powf);
-    println!("{}", st.report("POW x 1e-10..1e10, y -4.8..4.8"));
-    assert!(st.max_ulp < 6.0, "{}", st.report("POW wide"));
+    println!("{}", st.report("POW x 1e-49..1e49, y ln x -117..112.5"));
+    assert!(st.max_ulp < 15.0, "{}", st.report("POW whole domain"));
+    let pairs: Vec<_> = (0..3000)
+        .map(|_| {
+            let x = as_word(1.0 + g.log_uniform(1e-7, 0.3, true)).1;
+            let w = g.uniform(-117.0, 112.5);
+            (x, Some(w / x.ln()))
+        })
+        .collect();
+    let st = sweep2(&mut s, Routine::Pow, &pairs, f64::powf);
+    println!("{}", st.report("POW x 1 +- 1e-7..0.3, y ln x -117..112.5"));
+    assert!(st.max_ulp < 35.0, "{}", st.report("POW near 1"));
 }
 
 #[test]

@@ -38,6 +38,9 @@
 . equ t25 9025
 . equ t26 9026
 . equ t27 9027
+* nml (norm's lower digits, for pow) shares t15, which only sin/cos/tan use (they
+* never call norm).
+. equ nml 9015
 . equ pcp 9028
 . equ hz 9029
 . equ pkc 9030

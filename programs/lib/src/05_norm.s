@@ -7,6 +7,7 @@ norm std nmx
 . slt 0001 ; v x 10
 . sct 0000 ; normalise
 . stu nmy ; 10 digits
+. stl nml ; and the next 8 (pow)
 . slt 0008
 . ral 8002
 . srt 0008 ; lower = k

@@ -34,7 +34,7 @@ exq rsa 8002 ; t1 = 10-digit mantissa, lower = c (pow enters here)
 exb axa 0009 ; a = 50-c
 . rau t1
 . mpy exl ; m log10 e
-. bma exc . ; shift < 10
+exm bma exc . ; shift < 10 (pow enters here)
 . srd 0000 ; shift 10
 . srt 0000/a exd ; and 50-c more
 exc axa 0010 ; a = 60-c
