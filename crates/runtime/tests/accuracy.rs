@@ -180,11 +180,12 @@ fn pow_accuracy() {
             (x, Some(w / x.ln()))
         })
         .collect();
-    // Not yet 1 unit: ln x is good to about 3e-10 absolute (1e-9 relative near 1), and
-    // |y| up to 1e3 (1e9 near 1) multiplies that error (docs/runtime.md): measured bounds.
-    let st = sweep2(&mut s, Routine::Pow, &pairs, f64::powf);
-    println!("{}", st.report("POW x 1e-49..1e49, y ln x -117..112.5"));
-    assert!(st.max_ulp < 15.0, "{}", st.report("POW whole domain"));
+    // |y| up to 1e3 (1e9 near 1) multiplies any error of ln x: LOG carries ln x to about
+    // 1e-16 (docs/runtime.md), so this meets the target too.
+    check(
+        "POW x 1e-49..1e49, y ln x -117..112.5",
+        &sweep2(&mut s, Routine::Pow, &pairs, f64::powf),
+    );
     let pairs: Vec<_> = (0..3000)
         .map(|_| {
             let x = as_word(1.0 + g.log_uniform(1e-7, 0.3, true)).1;
@@ -192,9 +193,12 @@ fn pow_accuracy() {
             (x, Some(w / x.ln()))
         })
         .collect();
-    let st = sweep2(&mut s, Routine::Pow, &pairs, f64::powf);
-    println!("{}", st.report("POW x 1 +- 1e-7..0.3, y ln x -117..112.5"));
-    assert!(st.max_ulp < 35.0, "{}", st.report("POW near 1"));
+    // Near 1 the binary x differs from the decimal one by up to 1e-16 relative, which |y|
+    // up to 1e9 turns into several units: the reference adds y dx / x.
+    let st = sweep_words(&mut s, Routine::Pow, &pairs, |x, y, dx| {
+        x.powf(y) * (1.0 + y * dx / x)
+    });
+    check("POW x 1 +- 1e-7..0.3, y ln x -117..112.5", &st);
 }
 
 #[test]

@@ -1,6 +1,6 @@
 . blr 1435 1445 ; tables
 . blr 1450 1471
-. blr 1503 1505
+. blr 1446 1449
 * log: natural logarithm, x = 0.m x 10**e > 0. tlu on the bounds
 * 10**((j-9.5)/10) (1450-1460) picks j = 0..10 with m near a(j) =
 * 10**((j-10)/10) (a(j) e9 rounded in 1435-1445). n = 10e + j - 10. then
@@ -35,32 +35,45 @@ lg1 bmi lger .
 lgg sxa 1450 ; a = j
 . ral 8005
 . stl t13 ; j
-. ral sixty
-. stl nmb ; scale e10
+. ral lgc54
+. stl nmb ; scale e16
 . ral t0
 . slt 0001 ; m e9
 . stl t4
 . alo 1435/a
 . stl t5 ; m + a
-. ral t4
-. slo 1435/a ; m - a
-. rau 8002
-. dvr t5 ; q = s e10
+. rau t4
+. sup 1435/a ; m - a
+. slt 0001 ; e10
+. div t5 ; q1 = s e11
 . stl t6
+. rau 8003 ; remainder
+. div t5 ; q2
+. stl t9
+. rau t6
+. mpy t6
+. stu hz ; z e12
+. rau t6
+. alo t9 ; q = s e21
 . ldd lgr1 lgat
-lgr1 stu t7 ; q(1+w)
+lgr1 srt 0005 ; s(1+w) e16
+. stu t7
+. stl t8
 . ral t13
 . raa 8002 ; a = j again
 . rau t3
 . mpy lgkl ; n k(low part)
-. ral 8003
+. srt 0004
 . stl t14
 . rau t3
 . mpy lgk ; n k
+. slt 0006 ; e16
 . alo t14
-. alo 1461/a ; + delta
-. alo t7
-. alo t7 ; + 2 atanh
+. alo 1461/a ; + delta e16
+. aup t7
+. alo t8
+. aup t7
+. alo t8 ; + 2 atanh
 . bmi lgng .
 lgps ldd lgr2 norm ; r e10 > 0
 lgr2 nop 0000 xlog
@@ -91,59 +104,65 @@ lgz2 stl t10
 . stl t11
 . rau 8003
 . srt 0001
-. dvr t5 ; q = |s| e(9+k)
+. div t5 ; q1 = |s| e(9+k)
 . stl t6
+. rau 8003
+. div t5 ; q2
+. stl t9
 . ral t11
 . raa 8002
 . axa 8002 ; a = 2k
 . sxa 0010 ; a = 2k-10
 . rau t6
 . mpy t6 ; q*q
-. srt 0008
+. srt 0006
 . bma lgz3 . ; 2k < 10
 . srd 0000 ; 10 more
 . srt 0000/a lgz6
 lgz3 axa 0010
-. srt 0000/a lgz6 ; z e10
+. srt 0000/a lgz6 ; z e12
 lgz6 stl hz
-. raa 1505 ; w(z)
-. rab 0002
-. ldd lgr4 hor
-lgr4 rau 8003
-. mpy t6
-. rau 8003
-. aup t6 ; v = q(1+w)
-. ral 8003
-lgz4 stl t7
-. ral sixty ; 2v x 10**(-9-k)
-. alo one
+. rau t6
+. alo t9 ; q = |s| e(19+k)
+. ldd lgr4 lgat
+lgr4 srt 0002 ; v = q(1+w)/100
+. stu t7
+. stl t8
+. aup t7
+. alo t8 ; 2v
+. stu t7
+. stl t8
+. ral lgc53 ; 2v x 10**(-17-k)
 . slo t11
-. stl nmb ; nmb = 61-k
-. ral t7
-. alo t7 ; 2v
+. stl nmb ; nmb = 53-k
+. rau t7
+. alo t8
 . ldd lgr5 norm
 lgr5 stu t7
 . ral t10
 . bmi lgz5 .
 . rau t7 xlog
 lgz5 rsu t7 xlog
-* lgat (internal): lower = q = s e10 (|s| < 0.06). returns upper = q(1+w).
+* lgat (internal): acc = q = s x 10**e (20 digits, |s| < 0.06), t6 = its upper
+* word, hz = z e12 (z = s*s). returns acc = q (1 + w), w = z/3 + z**2/5 + z**3/7 +
+* z**4/9 (error 5e-15) formed by hor in u = 100 z (coefficients c/100**i, 1446-1449)
+* as w e12.
 lgat std lgax
-. stl t6
-. rau t6
-. mpy t6
-. rau 8003 ; z e10
-. stu hz
-. raa 1505 ; w(z)
-. rab 0002
-. ldd lgr6 hor
-lgr6 rau 8003
-. mpy t6
-. rau 8003
-. aup t6 lgax ; q(1+w)
-1503 = +3333333333 ; w(z) = z/3
-1504 = +2000000000 ; + z**2/5
-1505 = +1428571429 ; + z**3/7
+. stu t7
+. stl t8
+. raa 1449 ; w(z)
+. rab 0003
+. ldd lgr6 hor ; w e12
+lgr6 mpy t6
+. srt 0002 ; q w
+. aup t7
+. alo t8 lgax ; q(1+w)
+1446 = +3333333333 ; w(z)/z = 1/3
+1447 = +0020000000 ; + u/500
+1448 = +0000142857 ; + u*u/70000
+1449 = +0000001111 ; + u**3/9e6
+lgc54 = +0000000054
+lgc53 = +0000000053
 lgk = +2302585092 ; ln10/10 e10
 lgkl = +9940456840 ; and the rest e20
 kk960 = +0000001960
@@ -169,15 +188,15 @@ kk960 = +0000001960
 1458 = +7079457844
 1459 = +8912509382
 1460 = +9999999999 ; bound 10
-1461 = +0000000000 ; delta(0) e10
-1462 = -0000000014
-1463 = -0000000016
-1464 = -0000000025
-1465 = -0000000006
-1466 = -0000000001
-1467 = +0000000011
-1468 = +0000000007
-1469 = -0000000008
-1470 = +0000000003
+1461 = +0000000000 ; delta(0) e16
+1462 = -0014251577
+1463 = -0015528576
+1464 = -0024903390
+1465 = -0006009747
+1466 = -0000532462
+1467 = +0011215642
+1468 = +0007436896
+1469 = -0007610550
+1470 = +0003471090
 1471 = +0000000000 ; delta(10)
 ten9 = +1000000000
