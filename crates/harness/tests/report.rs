@@ -162,8 +162,12 @@ fn the_main_command_is_fast() {
 #[test]
 fn punch_to_a_bad_path_is_an_io_error() {
     let mut o = native(CaseSelection::One(Case::A));
-    o.punch = Some("/nonexistent-dir/x/y.dck".into());
+    // A folder cannot be made below a regular file, even by root.
+    let file = std::env::temp_dir().join(format!("harness-report-{}", std::process::id()));
+    std::fs::write(&file, "not a folder").unwrap();
+    o.punch = Some(file.join("y.dck"));
     assert!(matches!(harness::run(&o), Err(Error::Io { .. })));
+    let _ = std::fs::remove_file(&file);
 }
 
 #[cfg(feature = "emulator")]
