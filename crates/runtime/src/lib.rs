@@ -11,8 +11,8 @@
 //! All routines at full accuracy do not fit the 600-word library area together, so a program
 //! gets only the routines it uses ([`routines_used`] reads them from the compiler's `EQU`
 //! cards), with temporaries and exit words in the 653's immediate-access storage, and — when a
-//! selection with ARCTAN/ATAN2 still does not fit — the compact floating-point ARCTAN/ATAN2
-//! ([`Variant`]). A vector word of a routine that is not loaded stops with
+//! selection with ARCTAN/ATAN2 still does not fit — the compact fixed-point ARCTAN/ATAN2 (as
+//! accurate), and only as a last resort the smallest, floating-point one ([`Variant`]). A vector word of a routine that is not loaded stops with
 //! [`NOT_LOADED_STOP`].
 //!
 //! This crate assembles the library with the host SOAP II ([`library_deck_for`]), loads it and a
@@ -35,7 +35,7 @@ use mac::runtime::Routine;
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files (`programs/lib/*.soap`), in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 17] = [
+pub const LIBRARY_FILES: [(&str, &str); 18] = [
     (
         "00_head.soap",
         include_str!("../../../programs/lib/00_head.soap"),
@@ -104,6 +104,10 @@ pub const LIBRARY_FILES: [(&str, &str); 17] = [
         "16_arctanfp.soap",
         include_str!("../../../programs/lib/16_arctanfp.soap"),
     ),
+    (
+        "17_atanfl.soap",
+        include_str!("../../../programs/lib/17_atanfl.soap"),
+    ),
 ];
 
 /// Which implementation of ARCTAN and ATAN2 a library build uses.
@@ -112,9 +116,12 @@ pub enum Variant {
     /// The fixed-point routines (within 1 unit of the correctly rounded result).
     #[default]
     Accurate,
-    /// The compact floating-point ARCTAN/ATAN2 (`14_atanfp`, about 2 units), used when a
-    /// selection does not fit with the accurate ones.
+    /// The compact fixed-point ARCTAN/ATAN2 (`14_atanfp`, also within 1 unit; about 40 words
+    /// fewer), used when a selection does not fit with the accurate ones.
     CompactArctan,
+    /// The smallest ARCTAN/ATAN2, in 8-digit floating point (`17_atanfl`, up to 1.9 units:
+    /// below the accuracy target), used only when a selection fits with nothing else.
+    FloatArctan,
 }
 
 /// The programmed-stop code of a vector word whose routine was not loaded.
@@ -128,6 +135,10 @@ fn layout(r: Routine, variant: Variant) -> (&'static [&'static str], &'static st
             return (&["14_atanfp.soap", "16_arctanfp.soap"], "xatan", "as11")
         }
         (Atan2, Variant::CompactArctan) => return (&["14_atanfp.soap"], "xatn2", "as21"),
+        (Arctan, Variant::FloatArctan) => {
+            return (&["17_atanfl.soap", "16_arctanfp.soap"], "xatan", "as11")
+        }
+        (Atan2, Variant::FloatArctan) => return (&["17_atanfl.soap"], "xatn2", "as21"),
         _ => {}
     }
     match r {
@@ -164,13 +175,7 @@ fn layout(r: Routine, variant: Variant) -> (&'static [&'static str], &'static st
         Exp => (&["06_exp.soap"], "xexp", "exp1"),
         Log => (&["05_norm.soap", "07_log.soap"], "xlog", "log1"),
         Pow => (
-            &[
-                "05_norm.soap",
-                "15_nrmx.soap",
-                "06_exp.soap",
-                "07_log.soap",
-                "12_pow.soap",
-            ],
+            &["05_norm.soap", "06_exp.soap", "07_log.soap", "12_pow.soap"],
             "xpow",
             "pow1",
         ),
@@ -383,7 +388,8 @@ pub fn library_deck() -> Result<Vec<Card>, Error> {
 }
 
 /// The library with only the given routines (and what they need) as a load deck: the
-/// accurate routines if they fit, else with the compact ARCTAN/ATAN2 ([`Variant`]), else
+/// accurate routines if they fit, else with the compact ARCTAN/ATAN2, else with the
+/// floating-point one ([`Variant`]), else
 /// [`Error::TooLarge`].
 pub fn library_deck_for(routines: &[Routine]) -> Result<Vec<Card>, Error> {
     library_build(routines).map(|(deck, _)| deck)
@@ -394,6 +400,7 @@ pub fn library_build(routines: &[Routine]) -> Result<(Vec<Card>, Variant), Error
     let mut variants = vec![Variant::Accurate];
     if routines.contains(&Routine::Arctan) || routines.contains(&Routine::Atan2) {
         variants.push(Variant::CompactArctan);
+        variants.push(Variant::FloatArctan);
     }
     for v in variants {
         if let Ok(deck) = library_deck_variant(routines, v) {

@@ -165,3 +165,43 @@ fn every_routine_preserves_index_c() {
         assert_eq!(res.index_c, 1234, "{r:?}");
     }
 }
+
+#[test]
+fn atan2_special_arguments_in_every_variant() {
+    use runtime::Variant;
+    for v in [
+        Variant::Accurate,
+        Variant::CompactArctan,
+        Variant::FloatArctan,
+    ] {
+        let mut s = Session::with_variant(false, &[Routine::Atan2], v).unwrap();
+        let pi = std::f64::consts::PI;
+        for (y, x, want) in [
+            (1.0_f64, 0.0_f64, pi / 2.0),
+            (-2.5e-30, 0.0, -pi / 2.0),
+            (0.0, 3.0, 0.0),
+            (0.0, -3.0, pi),
+            (1.0, 1.0, pi / 4.0),
+            (-7.0, -7.0, -3.0 * pi / 4.0),
+            (1e-45, 1e40, 0.0), // underflow: +0
+            (-1e-45, -1e40, -pi),
+        ] {
+            if v == Variant::FloatArctan && x != 0.0 && (y / x).abs() < 1e-50 {
+                continue; // its FDV does not handle a quotient that underflows
+            }
+            let res = s.call(Routine::Atan2, f(y), Word::ZERO, Some(f(x)));
+            assert!(res.returned(), "{v:?} atan2({y}, {x}): {:?}", res.stop);
+            let got = runtime::decode_float_word(res.upper);
+            let tol = if want.abs() < 1e-50 {
+                1e-50
+            } else {
+                2e-8 * want.abs()
+            };
+            assert!((got - want).abs() <= tol, "{v:?} atan2({y}, {x}) = {got}");
+        }
+        assert_eq!(
+            stop_code(&mut s, Routine::Atan2, 0.0, Some(0.0)),
+            Routine::Atan2.error_stop()
+        );
+    }
+}

@@ -40,12 +40,21 @@ fn the_whole_library_does_not_fit() {
 }
 
 #[test]
-fn the_trajectory_selection_fits_with_the_compact_arctan() {
+fn the_trajectory_selection_fits_with_the_float_arctan() {
     use Routine::*;
     let sel = [
         RdNew, RdVal, PcVal, PcEnd, PrNew, Float, Fix, Sqrt, Sin, Cos, Exp, Atan2,
     ];
     let (deck, v) = runtime::library_build(&sel).unwrap();
-    assert_eq!(v, runtime::Variant::CompactArctan);
+    // The 1-unit compact ARCTAN/ATAN2 needs about 35 words more than this selection leaves.
+    assert_eq!(v, runtime::Variant::FloatArctan);
     println!("trajectory selection: {} cards, {v:?}", deck.len());
+}
+
+#[test]
+fn the_compact_arctan_is_chosen_before_the_float_one() {
+    use Routine::*;
+    let sel = [RdNew, RdVal, PcVal, PcEnd, PrNew, Float, Fix, Tan, Atan2];
+    let (_, v) = runtime::library_build(&sel).unwrap();
+    assert_eq!(v, runtime::Variant::CompactArctan);
 }

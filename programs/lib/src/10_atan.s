@@ -27,6 +27,7 @@ ata ral t24 ; small t
 . ral t23 ; t < 1e-10: theta = t
 . stl t3
 . ral t24
+. bmi atz . ; underflow (atan2)
 . stl pkc
 . ral zero
 . stl t26
@@ -58,6 +59,10 @@ atr3 stu t3
 ata2 ral t3
 . ldd atr4 pack
 atr4 nop 0000 atx
+atz ral zero ; theta = 0
+. stl t26
+. stl t27
+. rau zero atx
 atb ral t23 ; 0.268 <= t < 1
 . ldd atr5 atrd
 atr5 ldd atr6 atk
