@@ -205,3 +205,20 @@ fn atan2_special_arguments_in_every_variant() {
         );
     }
 }
+
+#[test]
+fn log_of_one_and_its_neighbours() {
+    let mut s = Session::new(false, &[Routine::Log]).unwrap();
+    for (x, want) in [
+        (1.0, 0.0),
+        (0.99999999, -1.000000005e-8),
+        (1.0000001, 9.9999995e-8),
+        (10.0, std::f64::consts::LN_10),
+        (0.1, -std::f64::consts::LN_10),
+    ] {
+        let res = s.call(Routine::Log, f(x), Word::ZERO, None);
+        assert!(res.returned(), "LOG({x}): {:?}", res.stop);
+        let got = decode_float_word(res.upper);
+        assert_eq!(res.upper, encode_float_word(want), "LOG({x}) = {got}");
+    }
+}

@@ -4,12 +4,13 @@
 * log: natural logarithm, x = 0.m x 10**e > 0. tlu on the bounds
 * 10**((j-9.5)/10) (1450-1460) picks j = 0..10 with m near a(j) =
 * 10**((j-10)/10) (a(j) e9 rounded in 1435-1445). n = 10e + j - 10. then
-* ln x = n ln10/10 (20 digits, two words) + delta(j) + 2 atanh(s), s = (m-a)/(m+a), |s| < 0.058,
-* delta(j) = ln a(j) - (j-10) ln10/10 for the rounded a(j) (1461-1471, e10).
-* 2 atanh(s) = 2s (1 + w), w = z/3 + z*z/5 + z**3/7, z = s*s (error 1e-11).
-* all in fixed point e10, then norm. n = 0 (x in 0.891..1.122): no cancelling
-* terms; s = (x-1)/(x+1) with x-1 exact and scaled up by sct before the
-* division, so the result keeps its relative precision. x <= 0: hlt 0107.
+* ln x = n ln10/10 (20 digits, two words) + delta(j) + 2 atanh(s), s = (m-a)/(m+a),
+* |s| < 0.058, delta(j) = ln a(j) - (j-10) ln10/10 for the rounded a(j) (1461-1471, e16).
+* s = (m-a) e10 / (m+a) e9 by two div: s e21 (20 digits). 2 atanh(s) = 2s (1 + w),
+* w = z/3 + z**2/5 + z**3/7 + z**4/9, z = s*s (lgat). the sum in fixed point e16 (20
+* digits), then norm. n = 0 (x in 0.891..1.122, j = 0 or 10, delta = 0): nothing
+* cancels, ln x = 2 s(1+w) goes to norm as s e19, so it keeps about 13 significant
+* digits down to x = 1 +- 1e-8 (x - 1 = m - a is exact). x = 1: 0. x <= 0: hlt 0107.
 log1 nzu lg1 . ; x = 0
 . hlt 0107 xlog
 lg1 bmi lger .
@@ -31,12 +32,14 @@ lg1 bmi lger .
 . alo 8005 ; + 1450 + j
 . slo kk960
 . stl t3 ; n = 10e+j-10
-. nze lgg lgz ; n = 0: near 1
-lgg sxa 1450 ; a = j
+. nze lgg . ; n = 0: near 1
+. ral s51
+. stl nmb lgh ; scale e19
+lgg ral lgc54
+. stl nmb ; scale e16
+lgh sxa 1450 ; a = j
 . ral 8005
 . stl t13 ; j
-. ral lgc54
-. stl nmb ; scale e16
 . ral t0
 . slt 0001 ; m e9
 . stl t4
@@ -56,7 +59,22 @@ lgg sxa 1450 ; a = j
 . rau t6
 . alo t9 ; q = s e21
 . ldd lgr1 lgat
-lgr1 srt 0005 ; s(1+w) e16
+lgr1 stu t7
+. stl t8
+. ral t3
+. nze lgn . ; n = 0:
+. rau t7
+. alo t8
+. srt 0002
+. stu t7
+. stl t8
+. aup t7
+. alo t8 ; 2 s(1+w) e19
+. nze lgsg .
+. rau zero xlog ; x = 1
+lgn rau t7
+. alo t8
+. srt 0005 ; s(1+w) e16
 . stu t7
 . stl t8
 . ral t13
@@ -74,7 +92,7 @@ lgr1 srt 0005 ; s(1+w) e16
 . alo t8
 . aup t7
 . alo t8 ; + 2 atanh
-. bmi lgng .
+lgsg bmi lgng .
 lgps ldd lgr2 norm ; r e10 > 0
 lgr2 nop 0000 xlog
 lgng stu t8 ; r < 0: negate
@@ -84,65 +102,6 @@ lgng stu t8 ; r < 0: negate
 . ldd lgr3 norm
 lgr3 rsu 8003 xlog
 lger hlt 0107 xlog ; x <= 0
-* near 1: x e9 = m e9 (c=50) or m e10 (c=51), d = x e9 - 1e9 exact.
-lgz ral t1
-. raa 8002
-. sxa 0049 ; a = 1 or 2
-. ral t0
-. slt 0000/a ; x e9
-. stl t4
-. alo ten9
-. stl t5 ; x+1
-. ral t4
-. slo ten9 ; d = x-1
-. nze lgz2 .
-. rau zero xlog ; x = 1
-lgz2 stl t10
-. ram t10
-. rau 8002 ; upper |d|
-. sct 0000 ; k shifts
-. stl t11
-. rau 8003
-. srt 0001
-. div t5 ; q1 = |s| e(9+k)
-. stl t6
-. rau 8003
-. div t5 ; q2
-. stl t9
-. ral t11
-. raa 8002
-. axa 8002 ; a = 2k
-. sxa 0010 ; a = 2k-10
-. rau t6
-. mpy t6 ; q*q
-. srt 0006
-. bma lgz3 . ; 2k < 10
-. srd 0000 ; 10 more
-. srt 0000/a lgz6
-lgz3 axa 0010
-. srt 0000/a lgz6 ; z e12
-lgz6 stl hz
-. rau t6
-. alo t9 ; q = |s| e(19+k)
-. ldd lgr4 lgat
-lgr4 srt 0002 ; v = q(1+w)/100
-. stu t7
-. stl t8
-. aup t7
-. alo t8 ; 2v
-. stu t7
-. stl t8
-. ral lgc53 ; 2v x 10**(-17-k)
-. slo t11
-. stl nmb ; nmb = 53-k
-. rau t7
-. alo t8
-. ldd lgr5 norm
-lgr5 stu t7
-. ral t10
-. bmi lgz5 .
-. rau t7 xlog
-lgz5 rsu t7 xlog
 * lgat (internal): acc = q = s x 10**e (20 digits, |s| < 0.06), t6 = its upper
 * word, hz = z e12 (z = s*s). returns acc = q (1 + w), w = z/3 + z**2/5 + z**3/7 +
 * z**4/9 (error 5e-15) formed by hor in u = 100 z (coefficients c/100**i, 1446-1449)
@@ -162,7 +121,6 @@ lgr6 mpy t6
 1448 = +0000142857 ; + u*u/70000
 1449 = +0000001111 ; + u**3/9e6
 lgc54 = +0000000054
-lgc53 = +0000000053
 lgk = +2302585092 ; ln10/10 e10
 lgkl = +9940456840 ; and the rest e20
 kk960 = +0000001960
@@ -199,4 +157,3 @@ kk960 = +0000001960
 1469 = -0007610550
 1470 = +0003471090
 1471 = +0000000000 ; delta(10)
-ten9 = +1000000000
