@@ -578,8 +578,9 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
   (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.29578 deg/rad
   (1.5707963 × 57.29578 prints 89.999999 as Table V does; 57.295779 would print 89.999998),
   c = 9652.215, the C_D0 slopes 1.2200091, −.29197009, −.014305272. γ comes from the program's
-  own arctangent (SUBROUTINE GAMMA: reduction to |z| ≤ tan 15° and the series to z¹³), because
-  the library's ARCTAN does not fit in 1400–1999 beside SQRT, SIN, COS, EXP and the card routines.
+  own arctangent (SUBROUTINE GAMMA: reduction to |z| ≤ tan 15° and the series to z¹³), written
+  when the library area (then 1400–1999) could not hold ATAN2 beside SQRT, SIN, COS, EXP and the
+  card routines; it is kept because the native mirror follows its exact operations.
 - Data deck (`programs/table_v.dck`): one card per trajectory, n_i, Tv, **Um in radians to 4
   digits** (0.3491, 0.4538, 0.3142, 0.2094), the drag constant K = 1.27E-5, the tilt step
   .03491 rad and the C_D0 table (0: the fitted curve), then a blank card that stops the

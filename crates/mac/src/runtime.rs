@@ -1,13 +1,13 @@
 //! The runtime-library interface: what compiled MAC code expects of `programs/lib/`.
 //!
 //! The library is a separate SOAP assembly loaded before the program. It owns drum
-//! 1400–1999 ([`LIB_FIRST`]..=[`LIB_LAST`]), including the card bands (read 1951–1960, punch
+//! 1000–1999 ([`LIB_FIRST`]..=[`LIB_LAST`]), including the card bands (read 1951–1960, punch
 //! 1977–1986). Compiled programs own 0000–1399 and reserve the library area with
-//! `BLR 1400 1999`, so the two decks never overlap. The program's first instruction is at
+//! `BLR 1000 1999`, so the two decks never overlap. The program's first instruction is at
 //! [`PROGRAM_ENTRY`].
 //!
 //! ## Calling convention
-//! Each routine has a fixed entry word in the transfer vector at `1400 + k` ([`Routine::entry`]).
+//! Each routine has a fixed entry word in the transfer vector at `1000 + k` ([`Routine::entry`]).
 //! The compiled call is
 //!
 //! ```text
@@ -30,7 +30,7 @@
 //! * FLOAT takes a signed integer word in the lower accumulator; FIX returns one there
 //!   (upper zero).
 //! * Routines may change the accumulator, the distributor and index registers A and B; they
-//!   preserve index register C and every word outside 1400–1999. The overflow indicator is not
+//!   preserve index register C and every word outside 1000–1999. The overflow indicator is not
 //!   tested by compiled code.
 //! * A domain error stops the machine with a programmed stop (HLT) whose D address is the
 //!   routine's error code ([`Routine::error_stop`]); compiled code's own STOP uses D = 0000.
@@ -49,7 +49,7 @@
 //!   source card number of the PRINT statement, so 7 values per card (words 2–8).
 
 /// First word of the library area.
-pub const LIB_FIRST: u16 = 1400;
+pub const LIB_FIRST: u16 = 1000;
 /// Last word of the library area.
 pub const LIB_LAST: u16 = 1999;
 /// Where the compiled program's first instruction is; start the machine here.

@@ -3,7 +3,7 @@
 //! The library itself is SOAP II symbolic code in `programs/lib/*.soap` (one file per group
 //! of routines; `programs/lib/src/*.s` is the compact source they are generated from). It
 //! implements the interface fixed by the compiler in [`mac::runtime`]: the transfer vector at
-//! 1400 + k in [`mac::runtime::Routine::ALL`] order, the `LDD ret / entry` linkage, floating
+//! 1000 + k in [`mac::runtime::Routine::ALL`] order, the `LDD ret / entry` linkage, floating
 //! results in the upper accumulator with the lower accumulator zero, domain errors as
 //! programmed stops with the routine's error code, and the READ/PUNCH/PRINT card formats.
 //! `docs/runtime.md` describes every routine's algorithm, constants and measured accuracy.
@@ -35,7 +35,7 @@ use mac::runtime::Routine;
 use machine::{Config, DrumSize, Machine, Stop, StopKind};
 
 /// The library source files (`programs/lib/*.soap`), in assembly order.
-pub const LIBRARY_FILES: [(&str, &str); 18] = [
+pub const LIBRARY_FILES: [(&str, &str); 17] = [
     (
         "00_head.soap",
         include_str!("../../../programs/lib/00_head.soap"),
@@ -104,10 +104,6 @@ pub const LIBRARY_FILES: [(&str, &str); 18] = [
         "16_arctanfp.soap",
         include_str!("../../../programs/lib/16_arctanfp.soap"),
     ),
-    (
-        "17_atanfl.soap",
-        include_str!("../../../programs/lib/17_atanfl.soap"),
-    ),
 ];
 
 /// Which implementation of ARCTAN and ATAN2 a library build uses.
@@ -117,11 +113,10 @@ pub enum Variant {
     #[default]
     Accurate,
     /// The compact fixed-point ARCTAN/ATAN2 (`14_atanfp`, also within 1 unit; about 40 words
-    /// fewer), used when a selection does not fit with the accurate ones.
+    /// fewer), used when a selection does not fit with the accurate ones. With the library area
+    /// 1000–1999 every selection fits in the accurate form, so this is only chosen explicitly
+    /// ([`library_deck_variant`]) by a caller who wants the smaller library.
     CompactArctan,
-    /// The smallest ARCTAN/ATAN2, in 8-digit floating point (`17_atanfl`, up to 1.9 units:
-    /// below the accuracy target), used only when a selection fits with nothing else.
-    FloatArctan,
 }
 
 /// The programmed-stop code of a vector word whose routine was not loaded.
@@ -135,10 +130,6 @@ fn layout(r: Routine, variant: Variant) -> (&'static [&'static str], &'static st
             return (&["14_atanfp.soap", "16_arctanfp.soap"], "xatan", "as11")
         }
         (Atan2, Variant::CompactArctan) => return (&["14_atanfp.soap"], "xatn2", "as21"),
-        (Arctan, Variant::FloatArctan) => {
-            return (&["17_atanfl.soap", "16_arctanfp.soap"], "xatan", "as11")
-        }
-        (Atan2, Variant::FloatArctan) => return (&["17_atanfl.soap"], "xatn2", "as21"),
         _ => {}
     }
     match r {
@@ -336,8 +327,8 @@ pub enum Error {
         /// The stop.
         stop: String,
     },
-    /// The selected routines need more drum than the library area (1400-1999) has.
-    #[error("the runtime routines {routines:?} do not fit together in the library area 1400-1999 (SOAP II: drum full); see docs/runtime.md, \"Space\"")]
+    /// The selected routines need more drum than the library area (1000-1999) has.
+    #[error("the runtime routines {routines:?} do not fit together in the library area 1000-1999 (SOAP II: drum full); see docs/runtime.md, \"Space\"")]
     TooLarge {
         /// The routines asked for.
         routines: Vec<Routine>,
@@ -388,8 +379,7 @@ pub fn library_deck() -> Result<Vec<Card>, Error> {
 }
 
 /// The library with only the given routines (and what they need) as a load deck: the
-/// accurate routines if they fit, else with the compact ARCTAN/ATAN2, else with the
-/// floating-point one ([`Variant`]), else
+/// accurate routines if they fit, else with the compact ARCTAN/ATAN2 ([`Variant`]), else
 /// [`Error::TooLarge`].
 pub fn library_deck_for(routines: &[Routine]) -> Result<Vec<Card>, Error> {
     library_build(routines).map(|(deck, _)| deck)
@@ -400,7 +390,6 @@ pub fn library_build(routines: &[Routine]) -> Result<(Vec<Card>, Variant), Error
     let mut variants = vec![Variant::Accurate];
     if routines.contains(&Routine::Arctan) || routines.contains(&Routine::Atan2) {
         variants.push(Variant::CompactArctan);
-        variants.push(Variant::FloatArctan);
     }
     for v in variants {
         if let Ok(deck) = library_deck_variant(routines, v) {
@@ -427,7 +416,7 @@ pub fn library_deck_variant(routines: &[Routine], variant: Variant) -> Result<Ve
     assemble_deck(&src, "programs/lib")
 }
 
-/// The number of drum words (inside 1400-1999, bands excluded) the library for these routines
+/// The number of drum words (inside 1000-1999, bands excluded) the library for these routines
 /// loads, or the error if it does not fit.
 pub fn library_words(routines: &[Routine]) -> Result<usize, Error> {
     let deck = library_deck_for(routines)?;

@@ -249,32 +249,3 @@ fn compact_arctan_accuracy() {
         &sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2),
     );
 }
-
-#[test]
-fn float_arctan_accuracy() {
-    // The last-resort floating-point ARCTAN/ATAN2: below the target (measured bounds).
-    let mut s = Session::with_variant(
-        true,
-        &[Routine::Arctan, Routine::Atan2],
-        runtime::Variant::FloatArctan,
-    )
-    .unwrap();
-    let xs = points(3000, 61, |g| g.uniform(-3.0, 3.0));
-    let st = sweep(&mut s, Routine::Arctan, &xs, f64::atan, |x| {
-        1.0 / (1.0 + x * x)
-    });
-    println!("{}", st.report("float ARCTAN -3..3"));
-    assert!(st.max_ulp < 2.5);
-    let mut g = Lcg(62);
-    let pairs: Vec<_> = (0..4000)
-        .map(|_| {
-            (
-                g.log_uniform(1e-6, 1e6, true),
-                Some(g.log_uniform(1e-6, 1e6, true)),
-            )
-        })
-        .collect();
-    let st = sweep2(&mut s, Routine::Atan2, &pairs, f64::atan2);
-    println!("{}", st.report("float ATAN2 |y|,|x| 1e-6..1e6"));
-    assert!(st.max_ulp < 2.5);
-}

@@ -169,11 +169,7 @@ fn every_routine_preserves_index_c() {
 #[test]
 fn atan2_special_arguments_in_every_variant() {
     use runtime::Variant;
-    for v in [
-        Variant::Accurate,
-        Variant::CompactArctan,
-        Variant::FloatArctan,
-    ] {
+    for v in [Variant::Accurate, Variant::CompactArctan] {
         let mut s = Session::with_variant(false, &[Routine::Atan2], v).unwrap();
         let pi = std::f64::consts::PI;
         for (y, x, want) in [
@@ -186,9 +182,6 @@ fn atan2_special_arguments_in_every_variant() {
             (1e-45, 1e40, 0.0), // underflow: +0
             (-1e-45, -1e40, -pi),
         ] {
-            if v == Variant::FloatArctan && x != 0.0 && (y / x).abs() < 1e-50 {
-                continue; // its FDV does not handle a quotient that underflows
-            }
             let res = s.call(Routine::Atan2, f(y), Word::ZERO, Some(f(x)));
             assert!(res.returned(), "{v:?} atan2({y}, {x}): {:?}", res.stop);
             let got = runtime::decode_float_word(res.upper);

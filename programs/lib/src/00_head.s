@@ -1,6 +1,6 @@
 * ibm 650 mac runtime library, soap ii source. part 0: what every selection of
 * routines needs (the runtime crate puts the reservation of the program area
-* and the transfer vector in front of it). the library owns drum 1400-1999: transfer vector 1400-1415 in
+* and the transfer vector in front of it). the library owns drum 1000-1999: transfer vector 1000-1015 in
 * routine order, arg2 at 1420, tables 1421-1449, read band 1951-1960, punch band
 * 1977-1986. call: ldd ret / entry; the vector word stores the caller's next
 * instruction (dist) in the routine's exit word and the routine returns by going
