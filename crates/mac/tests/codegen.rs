@@ -3,6 +3,8 @@
 //! and checked by hand when it was first recorded. Every program must also assemble with the
 //! project's SOAP II without an error or warning.
 
+mod common;
+
 fn code(src: &str) -> String {
     let c = mac::compile(src, "t.mac").unwrap_or_else(|d| panic!("{d:#?}"));
     for line in c.soap.lines() {
@@ -18,23 +20,7 @@ fn code(src: &str) -> String {
             "a 12-punch character would make a load card: {line:?}"
         );
     }
-    let asm = soap::assemble(&c.soap, &soap::Options::default());
-    // Every label (generated `Ng`, statement `Ns`) must have an instruction placed at it.
-    for sym in &asm.symbols {
-        let n = sym.name.trim();
-        let label = n.starts_with(|c: char| c.is_ascii_digit()) && !n.starts_with('0');
-        assert!(!label || sym.located, "label {n} has no instruction");
-    }
-    let problems: Vec<String> = asm
-        .diagnostics
-        .iter()
-        .filter(|d| d.severity != soap::Severity::Note)
-        .map(|d| d.to_string())
-        .collect();
-    assert!(
-        asm.halt.is_none() && problems.is_empty(),
-        "SOAP II: {problems:#?}"
-    );
+    common::assemble_clean(&c.soap);
     c.soap
         .lines()
         .map(|l| l.get(40..).unwrap_or(""))

@@ -15,23 +15,12 @@ fn example(name: &str) -> (String, PathBuf) {
     (src, path)
 }
 
+mod common;
+
 fn compile_and_assemble(name: &str) -> String {
     let (src, _) = example(name);
     let c = mac::compile(&src, name).unwrap_or_else(|d| panic!("{d:#?}"));
-    let asm = soap::assemble(&c.soap, &soap::Options::default());
-    // Every label (generated `Ng`, statement `Ns`) must have an instruction placed at it.
-    for sym in &asm.symbols {
-        let n = sym.name.trim();
-        let label = n.starts_with(|c: char| c.is_ascii_digit()) && !n.starts_with('0');
-        assert!(!label || sym.located, "label {n} has no instruction");
-    }
-    let problems: Vec<String> = asm
-        .diagnostics
-        .iter()
-        .filter(|d| d.severity != soap::Severity::Note)
-        .map(|d| d.to_string())
-        .collect();
-    assert!(asm.halt.is_none() && problems.is_empty(), "{problems:#?}");
+    common::assemble_clean(&c.soap);
     assert!(c.symbols <= 400);
     c.soap
 }
@@ -96,38 +85,7 @@ pub fn expected_matmul() -> Vec<[f64; 2]> {
 /// step 0.02 s, until y < 0. Tolerance: 1e-5 relative to max(|value|, 1) (8-digit Gill
 /// against f64 RK4 over ~250 steps).
 pub fn expected_drag() -> Vec<[f64; 5]> {
-    let (k, g, h) = (0.0025, 32.174, 0.02);
-    let f = |s: [f64; 4]| {
-        let v = (s[2] * s[2] + s[3] * s[3]).sqrt();
-        [s[2], s[3], -k * v * s[2], -k * v * s[3] - g]
-    };
-    let mut s = [0.0, 0.0, 70.710678, 70.710678];
-    let mut t = 0.0;
-    let mut out = vec![[t, s[0], s[1], s[2], s[3]]];
-    loop {
-        for _ in 0..5 {
-            let add = |a: [f64; 4], b: [f64; 4], c: f64| {
-                [
-                    a[0] + c * b[0],
-                    a[1] + c * b[1],
-                    a[2] + c * b[2],
-                    a[3] + c * b[3],
-                ]
-            };
-            let k1 = f(s);
-            let k2 = f(add(s, k1, h / 2.0));
-            let k3 = f(add(s, k2, h / 2.0));
-            let k4 = f(add(s, k3, h));
-            for i in 0..4 {
-                s[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-            }
-            t += h;
-        }
-        out.push([t, s[0], s[1], s[2], s[3]]);
-        if s[1] < 0.0 {
-            return out;
-        }
-    }
+    common::drag_rk4_f64()
 }
 
 #[test]

@@ -10,6 +10,8 @@
 use machine::{Card, StopKind};
 use std::path::PathBuf;
 
+mod common;
+
 fn repo(rel: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../..")
@@ -169,35 +171,15 @@ fn projectile_under_drag() {
     let cards = run("drag", None);
     golden("drag", &cards);
     // Classical RK4 in f64 with the same step (independent of Gill's form and of 8 digits).
-    let (k, g, h) = (0.0025, 32.174, 0.02);
-    let f = |s: [f64; 4]| {
-        let v = (s[2] * s[2] + s[3] * s[3]).sqrt();
-        [s[2], s[3], -k * v * s[2], -k * v * s[3] - g]
-    };
-    let mut s = [0.0, 0.0, 70.710678, 70.710678];
-    let mut t = 0.0;
-    for (n, card) in cards.iter().enumerate() {
+    let expected = common::drag_rk4_f64();
+    assert_eq!(
+        cards.len(),
+        expected.len(),
+        "both flights land after the same card"
+    );
+    for (n, (card, e)) in cards.iter().zip(&expected).enumerate() {
         let v = values(card);
-        if n > 0 {
-            for _ in 0..5 {
-                let add = |a: [f64; 4], b: [f64; 4], c: f64| {
-                    [
-                        a[0] + c * b[0],
-                        a[1] + c * b[1],
-                        a[2] + c * b[2],
-                        a[3] + c * b[3],
-                    ]
-                };
-                let k1 = f(s);
-                let k2 = f(add(s, k1, h / 2.0));
-                let k3 = f(add(s, k2, h / 2.0));
-                let k4 = f(add(s, k3, h));
-                for i in 0..4 {
-                    s[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-                }
-                t += h;
-            }
-        }
+        let (t, s) = (e[0], [e[1], e[2], e[3], e[4]]);
         // Tolerance: 2e-6 relative to max(|value|, 1) — 8-digit Gill against f64 RK4 over
         // up to a few hundred steps.
         near(v[0], t, 2e-6, "t");
