@@ -259,6 +259,16 @@ impl Params {
         if self.tv < 0.0 {
             return Err(ParamsError::new("tv", self.tv, "must be >= 0"));
         }
+        if !(0.0..90.0).contains(&self.um_deg) {
+            // U is the tilt of the axis from the vertical: at 90° or beyond the rocket would
+            // thrust level or downward, outside the study; the 650 program's γ also assumes
+            // that the horizontal velocity never turns back (VX >= 0).
+            return Err(ParamsError::new(
+                "um_deg",
+                self.um_deg,
+                "must be in [0, 90) degrees (tilt from the vertical)",
+            ));
+        }
         let knots_ok = self
             .cd0_knots
             .iter()
@@ -428,6 +438,12 @@ mod tests {
         let mut p = Case::A.params();
         p.cd0_knots = vec![(1.0, 0.3), (0.9, 0.4)];
         assert!(p.validate().is_err());
+        let mut p = Case::A.params();
+        p.um_deg = 90.0;
+        assert_eq!(
+            p.validate().unwrap_err().to_string(),
+            "parameter um_deg = 90: must be in [0, 90) degrees (tilt from the vertical)"
+        );
         assert_eq!(Case::A.params().model_md_as_written().validate(), Ok(()));
     }
 
