@@ -50,30 +50,16 @@ fn soap_machine(timing: bool) -> Option<Machine> {
 
 /// SOAP II on the emulator: SOAP wiring reader with the source, SOAP punch, start at 1000.
 fn on_emulator(loaded: &Machine, source: &str) -> Outcome {
-    let mut m = loaded.clone();
-    let deck = Deck::parse_for_reader(source.as_bytes()).unwrap();
-    m.load_reader(deck.cards, Wiring::Soap);
-    m.set_punch(Wiring::Soap);
-    m.set_ar(1000);
-    let r = m.go(LIMIT);
-    let deck = Deck {
-        cards: m.take_punched(),
-    };
-    let mut print = String::new();
-    for l in m.take_print_lines() {
-        print.push_str(&l);
-        print.push_str("\r\n");
-    }
-    Outcome {
-        deck: deck.to_text(),
-        print,
-        end: r.stop.to_string(),
-    }
+    run_soap(loaded, source, false)
 }
 
 /// As [`on_emulator`], the operator pressing GO after each programmed stop 0111 / 0222 (the
 /// outcome's `end` lists every stop, `; `-separated).
 fn on_emulator_continuing(loaded: &Machine, source: &str) -> Outcome {
+    run_soap(loaded, source, true)
+}
+
+fn run_soap(loaded: &Machine, source: &str, continuing: bool) -> Outcome {
     let mut m = loaded.clone();
     let deck = Deck::parse_for_reader(source.as_bytes()).unwrap();
     m.load_reader(deck.cards, Wiring::Soap);
@@ -84,7 +70,8 @@ fn on_emulator_continuing(loaded: &Machine, source: &str) -> Outcome {
         let r = m.go(LIMIT);
         ends.push(r.stop.to_string());
         let code = r.stop.ar;
-        if r.stop.kind != StopKind::Programmed || !(code == 111 || code == 222) || ends.len() > 50 {
+        let soap_halt = r.stop.kind == StopKind::Programmed && (code == 111 || code == 222);
+        if !continuing || !soap_halt || ends.len() > 50 {
             break;
         }
     }
