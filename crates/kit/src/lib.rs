@@ -4,7 +4,9 @@
 //! instruction vectors) find it here. The kit is never copied into the repository.
 //!
 //! Search order: `$IBM650_KIT` (the `decks` folder itself), then `../shared/decks` relative to the
-//! workspace root. When the kit is absent a test prints a notice and skips — unless
+//! workspace root. The software kit of the reference simulator (`sw/`, the 18 kit job files and
+//! the reference outputs of four of them) is the `kit` folder beside `decks`: `$IBM650_KIT/../kit`
+//! or `../shared/kit` ([`software_dir`], [`software_file`], [`require_software!`]). When the kit is absent a test prints a notice and skips — unless
 //! `IBM650_REQUIRE_KIT=1` is set (as `.ci/run` does), in which case it fails, so CI can never skip
 //! these tests silently.
 
@@ -56,6 +58,47 @@ pub fn file(rel: &str) -> Option<PathBuf> {
 /// `file()` for a folder.
 pub fn folder(rel: &str) -> Option<PathBuf> {
     file(rel).filter(|p| p.is_dir())
+}
+
+/// The software kit's folder (`shared/kit`: `sw/`, `jobs/`, `reference/`) if it is present.
+pub fn software_dir() -> Option<PathBuf> {
+    if let Ok(dir) = std::env::var("IBM650_KIT") {
+        let p = PathBuf::from(dir).join("../kit");
+        if p.is_dir() {
+            return Some(p.canonicalize().unwrap_or(p));
+        }
+    }
+    let p = workspace_root().join("../shared/kit");
+    p.is_dir().then(|| p.canonicalize().unwrap_or(p))
+}
+
+/// The path of `rel` inside the software kit (e.g. `sw/run_it.ini`, `jobs/fds_example.toml`), or
+/// `None` after printing a skip notice. Panics (fails the test) when it is missing and
+/// [`required`] is set.
+pub fn software_file(rel: &str) -> Option<PathBuf> {
+    match software_dir().map(|d| d.join(rel)) {
+        Some(p) if p.exists() => Some(p),
+        _ => {
+            if required() {
+                panic!("IBM650_REQUIRE_KIT=1 but the software-kit file {rel} was not found (set IBM650_KIT or provide ../shared/kit)");
+            }
+            eprintln!(
+                "NOTICE: software-kit file {rel} not found (../shared/kit or $IBM650_KIT/../kit); test skipped"
+            );
+            None
+        }
+    }
+}
+
+/// Skip the current test (return) when the software-kit file is absent.
+#[macro_export]
+macro_rules! require_software {
+    ($rel:expr) => {
+        match $crate::software_file($rel) {
+            Some(p) => p,
+            None => return,
+        }
+    };
 }
 
 /// Skip the current test (return) when the kit file is absent.
