@@ -6,6 +6,7 @@
 //! through the drum's and IAS's decode cache), operands of the arithmetic ops by the
 //! `biquinary` core as it works on them, every other word by [`Machine::read_checked`].
 
+use crate::devices;
 use crate::drum::Decoded;
 use crate::stop::{Stop, StopKind};
 use crate::{Machine, RunReport};
@@ -215,6 +216,7 @@ impl Machine {
     /// SIMH's GO.
     pub(crate) fn run(&mut self, limit: u64, word_limit: u64) -> RunReport {
         self.timing.start_go();
+        self.io.start_go();
         if let Some((ar, ia)) = self.resume.take() {
             if ar == self.ar {
                 self.ar = ia;
@@ -238,6 +240,9 @@ impl Machine {
                 break stop;
             }
         };
+        // The device work due in the last word time is done, as SIMH does it at the start of
+        // every word time the machine runs.
+        self.fire_events(self.timing.now);
         self.counters.word_times += self.timing.now - t0;
         RunReport {
             stop,
@@ -262,7 +267,8 @@ impl Machine {
             };
             (t, self.drum.decoded(ar))
         } else if self.is_ias(ar) {
-            (ready, self.ias.decoded((ar - 9000) as usize))
+            let t = self.ias_ready(ready, self.config.timing);
+            (t, self.ias.decoded((ar - 9000) as usize))
         } else if self.class_of(ar).intersects(EXECUTABLE) {
             match self.read_checked(ar) {
                 Ok(w) => (ready, Decoded::of(&w)),
@@ -308,10 +314,14 @@ impl Machine {
             return Err(self.stop_at(e0, StopKind::AddressError, Some(word)));
         }
         let timing = self.config.timing;
-        if timing {
-            e0 = e0.max(self.interlock_free(info.family));
+        if let Some(device) = devices::device_of(info.family) {
+            e0 = self.io_wait(device, info.family, da, e0);
         }
         let mut t = e0;
+        let ias_da = self.is_ias(da);
+        if ias_da {
+            t = self.ias_ready(t, info.reads && timing);
+        }
         let mut operand = Word::ZERO;
         let core_checks = info.reads && checked_by_core(info.family);
         let (saved_dist, saved_ring) = (self.dist, self.ias.ring);
@@ -330,7 +340,7 @@ impl Machine {
             }
             self.dist = operand;
         }
-        if self.is_ias(da) {
+        if ias_da {
             self.ias.ring = (da - 9000) as u8;
         }
         let x = Instr {
@@ -365,6 +375,8 @@ impl Machine {
             t + 1
         } else if info.writes && (da as usize) < self.drum.len() {
             self.timing.align(t + done.s as u64, (da % 50) as u32) + 1
+        } else if info.writes && ias_da {
+            self.ias_ready(t + done.s as u64, true) + 1
         } else {
             t + done.s as u64 + 1
         };
@@ -375,17 +387,5 @@ impl Machine {
         }
         self.ar = if done.branch { da } else { ia };
         Ok(())
-    }
-
-    /// The iteration from which the unit an op needs is free (card ops only).
-    #[inline]
-    fn interlock_free(&self, family: Family) -> u64 {
-        match family {
-            Family::CardRead { sync: 1 } => self.timing.reader1,
-            Family::CardRead { .. } => self.timing.sync23_read,
-            Family::CardPunch { sync: 1 } => self.timing.punch1,
-            Family::CardPunch { .. } => self.timing.sync23_punch,
-            _ => 0,
-        }
     }
 }

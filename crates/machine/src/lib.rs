@@ -22,31 +22,34 @@
 //! numbers (four digits and a sign; see `index`).
 //!
 //! Layout: one module per hardware unit (`drum`, `accumulator`, `console`, `ias`, `index`,
-//! `read_punch`, `timing`, `control` — the program/address registers and the instruction cycle —
-//! and `stop`), and one module per op-code family under `ops`.
+//! `timing`, `control` — the program/address registers and the instruction cycle — and `stop`),
+//! one module per op-code family under `ops`, and the peripheral devices behind one seam under
+//! `devices` (the 533 read-punch, the 407's print lines; how to add a device is documented
+//! there).
 
 mod accumulator;
 mod console;
 mod control;
+mod devices;
 mod drum;
 mod ias;
 mod index;
 mod ops;
-mod read_punch;
 mod stop;
 pub mod timing;
 
 pub use cards::{Card, Wiring};
 pub use console::Console;
+pub use devices::Unit;
 pub use isa::IndexReg;
 pub use stop::{Stop, StopKind};
 
 use accumulator::Accumulator;
 use biquinary::{Digit, Word};
+use devices::Io;
 use drum::Drum;
 use ias::Ias;
 use index::IndexRegisters;
-use read_punch::ReadPunch;
 use timing::Timing;
 
 /// Drum size (`SET CPU 1K|2K|4K`).
@@ -160,7 +163,8 @@ pub struct Machine {
     prop: u8,
     overflow: bool,
     index: IndexRegisters,
-    read_punch: ReadPunch,
+    /// The I/O side: the devices, their interlocks and pending work (`devices`).
+    io: Io,
     timing: Timing,
     /// Set by a programmed stop: (AR at the stop, the STOP's IA) so GO resumes at the IA.
     resume: Option<(u16, u16)>,
@@ -184,7 +188,7 @@ impl Machine {
             prop: 0,
             overflow: false,
             index: IndexRegisters::default(),
-            read_punch: ReadPunch::default(),
+            io: Io::default(),
             timing: Timing::default(),
             resume: None,
             counters: Counters::default(),
@@ -341,51 +345,51 @@ impl Machine {
 
     /// Put cards in the hopper of reader 1, replacing what is there, with a wiring.
     pub fn load_reader(&mut self, cards: Vec<Card>, wiring: Wiring) {
-        self.read_punch.load(1, cards, wiring);
+        self.io.read_punch.load(1, cards, wiring);
     }
     /// Add cards to the end of reader 1's hopper.
     pub fn append_reader(&mut self, cards: Vec<Card>) {
-        self.read_punch.append(1, cards);
+        self.io.read_punch.append(1, cards);
     }
     /// Change reader 1's wiring (`set cdr1 wiring=`).
     pub fn set_reader_wiring(&mut self, wiring: Wiring) {
-        self.read_punch.set_read_wiring(1, wiring);
+        self.io.read_punch.set_read_wiring(1, wiring);
     }
     /// Load the hopper of synchronizer `unit` (1, 2 or 3; 2 and 3 need the 653).
     pub fn load_reader_unit(&mut self, unit: u8, cards: Vec<Card>, wiring: Wiring) {
-        self.read_punch.load(unit, cards, wiring);
+        self.io.read_punch.load(unit, cards, wiring);
     }
     /// Cards still in reader 1's hopper.
     pub fn cards_in_hopper(&self) -> usize {
-        self.read_punch.hopper_len(1)
+        self.io.read_punch.hopper_len(1)
     }
     /// The last cards read by reader 1, oldest first (at most 10; SIMH `carddeck echolast`).
     pub fn last_cards_read(&self) -> Vec<Card> {
-        self.read_punch.last_read(1)
+        self.io.read_punch.last_read(1)
     }
     /// Attach punch 1 with a wiring (a punch with nothing attached stops with I/O error).
     pub fn set_punch(&mut self, wiring: Wiring) {
-        self.read_punch.attach_punch(1, wiring);
+        self.io.read_punch.attach_punch(1, wiring);
     }
     /// Attach the punch of synchronizer `unit` (1, 2 or 3).
     pub fn set_punch_unit(&mut self, unit: u8, wiring: Wiring) {
-        self.read_punch.attach_punch(unit, wiring);
+        self.io.read_punch.attach_punch(unit, wiring);
     }
     /// Detach punch 1 (`det cdp1`); punched cards stay until taken.
     pub fn detach_punch(&mut self) {
-        self.read_punch.detach_punch(1);
+        self.io.read_punch.detach_punch(1);
     }
     /// Take the cards punched by punch 1 since the last call.
     pub fn take_punched(&mut self) -> Vec<Card> {
-        self.read_punch.take_punched(1)
+        self.io.read_punch.take_punched(1)
     }
     /// Take the cards punched by punch `unit`.
     pub fn take_punched_unit(&mut self, unit: u8) -> Vec<Card> {
-        self.read_punch.take_punched(unit)
+        self.io.read_punch.take_punched(unit)
     }
     /// Take the 407 print lines (all punches, in punching order; no line terminators).
     pub fn take_print_lines(&mut self) -> Vec<String> {
-        self.read_punch.take_print_lines()
+        self.io.printer.take()
     }
 
     // ---- running ----

@@ -1,8 +1,8 @@
 //! Drum timing, SIMH's model (MACHINE.md §3): one loop iteration per word time, the drum
 //! position p advancing by one (mod 50) per iteration, p = 0 at every GO so that the first
 //! iteration of a GO has p = 1. Waiting for the drum is computed with modular arithmetic, never by
-//! stepping word by word. Interlocks (card reader, punch) are kept as the iteration from which the
-//! unit is free.
+//! stepping word by word. The devices' interlocks are kept (in `devices::Interlocks`) as the
+//! iteration from which each is free.
 
 /// One word time in milliseconds (12,500 rpm, 50 words per revolution).
 pub const WORD_TIME_MS: f64 = 0.096;
@@ -31,25 +31,13 @@ pub(crate) struct Timing {
     pub(crate) ready: u64,
     /// `now` at the last GO.
     pub(crate) base: u64,
-    /// Reader 1 free from this iteration.
-    pub(crate) reader1: u64,
-    /// Punch 1 free from this iteration (SIMH never sets it: see docs/machine.md).
-    pub(crate) punch1: u64,
-    /// Synchronizer 2/3 readers free.
-    pub(crate) sync23_read: u64,
-    /// Synchronizer 2/3 punches free.
-    pub(crate) sync23_punch: u64,
 }
 
 impl Timing {
-    /// GO: drum position 0, interlocks cleared.
+    /// GO: drum position 0 (the devices clear their interlocks themselves).
     pub(crate) fn start_go(&mut self) {
         self.base = self.now;
         self.ready = self.now + 1;
-        self.reader1 = 0;
-        self.punch1 = 0;
-        self.sync23_read = 0;
-        self.sync23_punch = 0;
     }
 
     /// Drum position at iteration `t`.

@@ -32,7 +32,7 @@ impl Machine {
     }
 
     /// LDI (09), LIB (08).
-    pub(super) fn ias_load(&mut self, x: &Instr, block: bool) -> Exec {
+    pub(crate) fn ias_load(&mut self, x: &Instr, block: bool) -> Exec {
         self.ias_transfer(x, block, |m, d, r| {
             let w = m.read_checked(d)?;
             m.ias.set(r, w);
@@ -41,7 +41,7 @@ impl Machine {
     }
 
     /// STI (29), SIB (28).
-    pub(super) fn ias_store(&mut self, x: &Instr, block: bool) -> Exec {
+    pub(crate) fn ias_store(&mut self, x: &Instr, block: bool) -> Exec {
         self.ias_transfer(x, block, |m, d, r| {
             let w = m.read_checked(9000 + r as u16)?;
             m.drum.set(d, w);

@@ -6,12 +6,12 @@ mod branch;
 mod float;
 mod ias_ops;
 mod index_ops;
-mod io_ops;
 mod shift;
 mod store;
 mod tlu;
 
 use crate::control::{Done, Exec, Instr};
+use crate::devices::DeviceId;
 use crate::stop::StopKind;
 use crate::Machine;
 use isa::Family as F;
@@ -58,11 +58,10 @@ impl Machine {
             F::FloatMultiply => self.float_multiply(x),
             F::FloatDivide => self.float_divide(x),
             F::TableLookup { equal } => self.table_lookup(x, equal),
-            F::SetRing => Ok(Done::next(3)),
-            F::IasLoad { block } => self.ias_load(x, block),
-            F::IasStore { block } => self.ias_store(x, block),
-            F::CardRead { sync } => self.card_read(x, sync),
-            F::CardPunch { sync } => self.card_punch(x, sync),
+            F::SetRing | F::IasLoad { .. } | F::IasStore { .. } => {
+                self.io_execute(DeviceId::Ias, x)
+            }
+            F::CardRead { .. } | F::CardPunch { .. } => self.io_execute(DeviceId::ReadPunch, x),
             F::NotImplemented => Err(StopKind::UnknownOpcode),
         }
     }
