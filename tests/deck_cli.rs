@@ -1,4 +1,4 @@
-//! `ibm650 deck list|join|split` on the kit's decks.
+//! `ibm650 deck list|join|split|disasm|show` on the kit's decks.
 
 mod common;
 
@@ -59,4 +59,119 @@ fn list_of_a_missing_file_is_one_error() {
     let o = ibm650(&[&"deck", &"list", &"/no/such.dck"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).starts_with("ibm650: error: /no/such.dck: cannot read"));
+}
+
+#[test]
+fn list_shows_the_eight_words_of_8word_aligned_with_their_values() {
+    let s = Scratch::new("deck-list-float");
+    // a data card of the MAC runtime's format: 70.710678, -1 (11-punch over the units 1), 0.5
+    let deck = s.write("data.dck", "7071067852100000005J5000000050\n");
+    let o = ibm650(&[&"deck", &"list", &deck, &"--float"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[1], "  8word, 8 words:");
+    assert_eq!(
+        lines[2],
+        "      w1 7071067852+   w2 1000000051-   w3 5000000050+   w4 0000000000+"
+    );
+    assert_eq!(
+        lines[3],
+        "           70.710678               -1              0.5                0"
+    );
+    assert!(lines[4].starts_with("      w5 "));
+    assert!(!out.contains("w9"), "8WORD carries 8 words, not 10:\n{out}");
+}
+
+#[test]
+fn disasm_of_the_soap_ii_deck_lists_it_and_annotates_the_transfer_card() {
+    let src = kit::require!("soap2_example1/input/soap/soapII.dck");
+    let o = ibm650(&[&"deck", &"disasm", &src]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.lines().count() > 1400, "{} lines", out.lines().count());
+    assert_eq!(
+        out.lines().last().unwrap(),
+        format!("{:40}1 1400 transfer hlt 0000 1000", "")
+    );
+    let err = stderr(&o);
+    assert!(
+        err.starts_with(&format!("{}:1400:1: note: a load card", src.display())),
+        "{err}"
+    );
+}
+
+/// The punches of one column of a terminal picture: the rows whose character is a hole.
+fn holes_in_column(picture: &str, col: usize) -> Vec<String> {
+    picture
+        .lines()
+        .skip(3)
+        .take(12)
+        .filter(|l| l.chars().nth(3 + col) == Some('█'))
+        .map(|l| l[..3].trim().to_string())
+        .collect()
+}
+
+#[test]
+fn show_draws_the_transfer_card_of_soap_ii_in_the_terminal() {
+    let src = kit::require!("soap2_example1/input/soap/soapII.dck");
+    let o = ibm650(&[&"deck", &"show", &src, &"--cards", &"1400"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    // `0A0000100?`: 0 = row 0, A = 12-1, the digits of 0000100, ? = 12-2-8 in SIMH's 026 code
+    assert_eq!(holes_in_column(&out, 1), ["0"]);
+    assert_eq!(holes_in_column(&out, 2), ["12", "1"]);
+    assert_eq!(holes_in_column(&out, 7), ["1"]);
+    assert_eq!(holes_in_column(&out, 10), ["12", "2", "8"]);
+    assert_eq!(holes_in_column(&out, 11), Vec::<String>::new());
+    insta::assert_snapshot!("soap_ii_transfer_card", out);
+}
+
+#[test]
+fn show_writes_an_svg_strip_and_a_png() {
+    let src = kit::require!("soap2_example1/input/soap/soapII.dck");
+    let s = Scratch::new("deck-show");
+    let (svg, png) = (s.join("cards.svg"), s.join("cards.png"));
+    let o = ibm650(&[
+        &"deck", &"show", &src, &"--cards", &"1..3", &"--svg", &svg, &"--png", &png,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).is_empty());
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+    assert_eq!(text.matches("<title>").count(), 3);
+    assert!(text.contains("<title>soapII.dck card 3</title>"));
+    // one hole per punch of the three cards, counted from the deck file's characters
+    let deck = std::fs::read_to_string(&src).unwrap();
+    let punches: u32 = deck
+        .lines()
+        .take(3)
+        .map(|l| {
+            cards::Card::from_text(l)
+                .columns
+                .iter()
+                .map(|h| h.count_ones())
+                .sum::<u32>()
+        })
+        .sum();
+    assert_eq!(text.matches("class=\"hole\"").count() as u32, punches);
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let be = |i: usize| u32::from_be_bytes(bytes[i..i + 4].try_into().unwrap());
+    assert_eq!((be(16), be(20)), (1475, 3 * 710), "IHDR width and height");
+}
+
+#[test]
+fn show_of_a_card_beyond_the_deck_is_a_clear_error() {
+    let s = Scratch::new("deck-show-range");
+    let deck = s.write("one.dck", "12345\n");
+    let o = ibm650(&[&"deck", &"show", &deck, &"--cards", &"2..3"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("the deck has 1 card(s)"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ibm650(&[&"deck", &"show", &deck, &"--cards", &"3..2"]);
+    assert_eq!(o.status.code(), Some(2));
 }

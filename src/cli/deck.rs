@@ -1,12 +1,15 @@
 //! `ibm650 deck list|join|split`: look at and rearrange card-deck files.
 //!
-//! * `deck list FILE [--wiring W]` — each card: number, the 80 columns, the words it carries
-//!   under the wiring (default 8word), load-card fields decoded.
+//! * `deck list FILE [--wiring W] [--float]` — each card: number, the 80 columns, the words
+//!   the wiring carries (8 under 8word, the default), aligned, with `--float` their values as
+//!   653 floating words; load-card fields decoded.
 //! * `deck join A B ... --into C` — SIMH `carddeck join`.
 //! * `deck split SRC (--count N | --last N | --by 5cd|pat) --into F1 F2` — SIMH `carddeck split`
 //!   (an empty F2 is not written).
 //!
-//! * `deck disasm FILE` — a 1-word SOAP load deck as SOAP-style symbolic lines (crates/soap).
+//! * `deck disasm FILE` — a 1-word SOAP load deck as SOAP-style symbolic lines (crates/soap);
+//!   cards that are not SOAP II cards are listed as annotated comments.
+//! * `deck show FILE [--cards N..M] [--svg F | --png F]` — card pictures (`deck_show.rs`).
 
 use cards::{Deck, Wiring};
 use clap::{Args, Subcommand, ValueEnum};
@@ -31,6 +34,26 @@ pub enum DeckCommand {
         /// The 533 wiring (8word, soap, soapa, supersoap, is, it, fortransit, ra, fds).
         #[arg(long, default_value = "8word", value_parser = parse_wiring)]
         wiring: Wiring,
+        /// Also show each word's value as a 653 floating word (mmmmmmmmcc).
+        #[arg(long)]
+        float: bool,
+    },
+    /// Draw cards as they look: printed digits, punched holes, interpreted text.
+    Show {
+        /// The deck file.
+        file: PathBuf,
+        /// Which cards: N, N..M, N.. or ..M (counted from 1; default all).
+        #[arg(long, value_name = "N..M", value_parser = parse_range)]
+        cards: Option<super::deck_show::CardRange>,
+        /// Write the picture as SVG (a strip for several cards).
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+        /// Write the picture as PNG.
+        #[arg(long, value_name = "OUT.png")]
+        png: Option<PathBuf>,
+        /// PNG resolution: pixels per 1/100 inch (2 = a 1475 x 650 card).
+        #[arg(long, default_value_t = 2.0)]
+        scale: f64,
     },
     /// Join decks in order into one file.
     Join {
@@ -58,7 +81,7 @@ pub enum DeckCommand {
         #[arg(long, num_args = 2, value_names = ["FIRST", "SECOND"], required = true)]
         into: Vec<PathBuf>,
     },
-    /// List a 1-word SOAP load deck as SOAP-style symbolic lines.
+    /// List a 1-word SOAP load deck as SOAP-style symbolic lines (other cards annotated).
     Disasm {
         /// The deck file.
         file: PathBuf,
@@ -75,6 +98,10 @@ pub enum SplitKind {
     Pat,
 }
 
+fn parse_range(s: &str) -> Result<super::deck_show::CardRange, String> {
+    s.parse()
+}
+
 fn parse_wiring(s: &str) -> Result<Wiring, String> {
     s.parse::<Wiring>().map_err(|_| {
         format!("unknown wiring {s:?} (known: 8word, soap, soapa, supersoap, is, it, fortransit, ra, fds)")
@@ -84,7 +111,24 @@ fn parse_wiring(s: &str) -> Result<Wiring, String> {
 /// Run a deck tool; returns the exit code.
 pub fn run(args: &DeckArgs) -> i32 {
     let result = match &args.command {
-        DeckCommand::List { file, wiring } => list(file, *wiring),
+        DeckCommand::List {
+            file,
+            wiring,
+            float,
+        } => list(file, *wiring, *float),
+        DeckCommand::Show {
+            file,
+            cards,
+            svg,
+            png,
+            scale,
+        } => super::deck_show::show(&super::deck_show::ShowArgs {
+            file,
+            cards: *cards,
+            svg: svg.as_ref(),
+            png: png.as_ref(),
+            scale: *scale,
+        }),
         DeckCommand::Join { files, into } => join(files, into),
         DeckCommand::Split {
             file,
@@ -108,11 +152,11 @@ fn read(path: &Path) -> Result<Deck, JobError> {
     files::read_deck(path, &Location::file(path))
 }
 
-fn list(path: &Path, wiring: Wiring) -> Result<(), JobError> {
+fn list(path: &Path, wiring: Wiring, float: bool) -> Result<(), JobError> {
     let deck = read(path)?;
     let mut out = String::new();
     for (i, card) in deck.cards.iter().enumerate() {
-        out.push_str(&cards::describe_card(i + 1, card, wiring));
+        out.push_str(&cards::describe_card_with(i + 1, card, wiring, float));
         if !out.ends_with('\n') {
             out.push('\n');
         }

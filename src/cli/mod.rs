@@ -9,6 +9,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod deck;
+pub mod deck_show;
 pub mod mac;
 pub mod run;
 pub mod soap;
@@ -28,7 +29,7 @@ pub struct Cli {
 pub enum Command {
     /// Run a job file: steps at the console of an emulated 650 (docs/jobs.md).
     Run(run::RunArgs),
-    /// Card-deck tools: list, join, split.
+    /// Card-deck tools: list, show, disasm, join, split.
     Deck(deck::DeckArgs),
     /// Assemble SOAP II source on the host, byte-identical to SOAP II's own deck.
     Soap(soap::SoapArgs),

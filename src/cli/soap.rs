@@ -109,12 +109,15 @@ fn assemble(args: &SoapArgs) -> Result<i32, JobError> {
     })
 }
 
-/// `ibm650 deck disasm FILE`: a 1-word SOAP load deck as SOAP-style symbolic lines.
+/// `ibm650 deck disasm FILE`: a 1-word SOAP load deck as SOAP-style symbolic lines; cards that
+/// are not SOAP II output cards are listed as annotated comments, with a note on standard error.
 pub fn disasm(path: &Path) -> Result<(), JobError> {
     let bytes = files::read_bytes(path, &Location::file(Path::new("command line")))?;
-    let lines = soap::disassemble(&String::from_utf8_lossy(&bytes))
-        .map_err(|e| JobError::Usage(format!("{}: {e}", path.display())))?;
-    let mut out = lines.join("\n");
+    let d = soap::disassemble(&String::from_utf8_lossy(&bytes));
+    for n in &d.notes {
+        eprintln!("{}:{}:1: note: {}", path.display(), n.line, n.message);
+    }
+    let mut out = d.lines.join("\n");
     out.push('\n');
     super::print_stdout(&out);
     Ok(())

@@ -9,11 +9,9 @@ fn main() {
         eprintln!("{path}: {e}");
         std::process::exit(1)
     });
-    match soap::disassemble(&text) {
-        Ok(lines) => lines.iter().for_each(|l| println!("{l}")),
-        Err(e) => {
-            eprintln!("{path}: {e}");
-            std::process::exit(1)
-        }
+    let d = soap::disassemble(&text);
+    d.lines.iter().for_each(|l| println!("{l}"));
+    for n in &d.notes {
+        eprintln!("{path}:{}:1: note: {}", n.line, n.message);
     }
 }

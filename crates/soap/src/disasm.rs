@@ -10,6 +10,10 @@
 //! the same places. Comment cards stay comments; pseudo-op and type-2 cards become comments; PAT
 //! availability cards are skipped. All output is lower case (upper-case A–I would make load
 //! cards under SIMH).
+//!
+//! A card that is not a SOAP II output card (a transfer card that ends a deck, a card of another
+//! assembler, a damaged card) does not stop the listing: it becomes a comment card that says what
+//! it is (`1 1400 transfer hlt 0000 1000`), and a [`DisasmNote`] names its deck line.
 
 use std::collections::HashMap;
 
@@ -20,14 +24,24 @@ use crate::optable::{d_is_timed, decode_op, mnemonic, OpField};
 /// At most this many labels (SOAP II's table holds 400 symbols).
 const MAX_LABELS: usize = 390;
 
-/// A deck line that is not a SOAP II output card.
+/// A deck line that is not a SOAP II output card (listed as a comment card).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("deck line {line}: {message}")]
-pub struct DisasmError {
+pub struct DisasmNote {
     /// 1-based line of the deck.
     pub line: usize,
-    /// What is wrong.
+    /// What the card is and why it is not disassembled.
     pub message: String,
+}
+
+/// The result of [`disassemble`]: SOAP source lines, and a note per card that was only
+/// annotated.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Disassembly {
+    /// SOAP source card images (columns 1–72, trailing blanks trimmed).
+    pub lines: Vec<String>,
+    /// The cards that are not SOAP II output cards, each listed as a comment.
+    pub notes: Vec<DisasmNote>,
 }
 
 /// One card of the deck.
@@ -42,6 +56,8 @@ enum Card {
     },
     /// A non-generating card (comment, pseudo-op, type 2): its echo.
     Text(String),
+    /// A card that is not a SOAP II output card: the annotation comment.
+    Other(String),
 }
 
 fn text(cols: &[u8]) -> String {
@@ -61,8 +77,8 @@ fn source_line(negative: bool, l: &str, op: &str, d: &str, i: &str, remarks: &st
 }
 
 /// Parses one generating card.
-fn generating(raw: &[u8; 80], line: usize) -> Result<Card, DisasmError> {
-    let err = |m: &str| DisasmError {
+fn generating(raw: &[u8; 80], line: usize) -> Result<Card, DisasmNote> {
+    let err = |m: &str| DisasmNote {
         line,
         message: m.to_string(),
     };
@@ -93,9 +109,27 @@ fn is_availability(raw: &[u8; 80]) -> bool {
         && !raw.starts_with(b"6I1954")
 }
 
-/// Reads the cards of a deck.
-fn read_deck(deck_text: &str) -> Result<Vec<Card>, DisasmError> {
+/// What a card that is not a SOAP II output card is, for its annotation: a transfer (load) card
+/// with its first instruction, or just "not a soap card".
+fn annotate(card: &cards::Card, line: usize) -> String {
+    let r = cards::read_card(cards::Wiring::EightWord, card);
+    let f = r.words[0].magnitude().ok().map(isa::Fields::from_magnitude);
+    match f {
+        Some(f) if r.load_card => {
+            let op = match mnemonic(f.op) {
+                Some(m) => m.to_ascii_lowercase(),
+                None => format!("{:02}", f.op),
+            };
+            format!("{line:04} transfer {op} {:04} {:04}", f.da, f.ia)
+        }
+        _ => format!("{line:04} not a soap card"),
+    }
+}
+
+/// Reads the cards of a deck; cards that are not SOAP II output cards are annotated.
+fn read_deck(deck_text: &str) -> (Vec<Card>, Vec<DisasmNote>) {
     let mut cards = Vec::new();
+    let mut notes = Vec::new();
     for (n, l) in deck_text.lines().enumerate() {
         let line = n + 1;
         let card = cards::Card::from_text(l);
@@ -103,18 +137,32 @@ fn read_deck(deck_text: &str) -> Result<Vec<Card>, DisasmError> {
         if raw.iter().all(|&b| b == b' ') {
             continue;
         }
-        if raw.starts_with(b"6I1954195C") || raw.starts_with(b"6I1954800?") {
-            cards.push(generating(&raw, line)?);
+        let parsed = if raw.starts_with(b"6I1954195C") || raw.starts_with(b"6I1954800?") {
+            generating(&raw, line)
         } else if raw.starts_with(b"0?0000800?") {
-            cards.push(Card::Text(text(&raw[42..72])));
-        } else if !is_availability(&raw) {
-            return Err(DisasmError {
+            Ok(Card::Text(text(&raw[42..72])))
+        } else if is_availability(&raw) {
+            continue;
+        } else {
+            let what = if cards::read_card(cards::Wiring::EightWord, &card).load_card {
+                "a load card that is not a SOAP II 1-word load card"
+            } else {
+                "not a SOAP II output card"
+            };
+            Err(DisasmNote {
                 line,
-                message: "not a SOAP II output card (expected 6I1954195C, 6I1954800? or 0?0000800? in columns 1-10)".into(),
-            });
+                message: format!("{what} (columns 1-10 are not 6I1954195C, 6I1954800? or 0?0000800?); listed as a comment"),
+            })
+        };
+        match parsed {
+            Ok(c) => cards.push(c),
+            Err(note) => {
+                cards.push(Card::Other(annotate(&card, line)));
+                notes.push(note);
+            }
         }
     }
-    Ok(cards)
+    (cards, notes)
 }
 
 /// The label of a card: its echoed location field, if that is a symbol (not absolute, regional
@@ -202,9 +250,10 @@ fn word_line(
     source_line(negative, &l, &op_text, &d, &i, echo[20..].trim_end())
 }
 
-/// Disassembles a SOAP II 1-word load deck into SOAP source lines.
-pub fn disassemble(deck_text: &str) -> Result<Vec<String>, DisasmError> {
-    let cards = read_deck(deck_text)?;
+/// Disassembles a SOAP II 1-word load deck into SOAP source lines; cards that are not SOAP II
+/// output cards become annotated comment cards (and a note each).
+pub fn disassemble(deck_text: &str) -> Disassembly {
+    let (cards, notes) = read_deck(deck_text);
     let labels = labels(&cards);
     let mut by_loc: Vec<(&i64, &String)> = labels.iter().collect();
     by_loc.sort();
@@ -220,10 +269,12 @@ pub fn disassemble(deck_text: &str) -> Result<Vec<String>, DisasmError> {
                 negative,
                 echo,
             } => word_line(*loc, *word, *negative, echo, &labels),
-            Card::Text(echo) => format!("{:40}1 {echo}", "").trim_end().to_string(),
+            Card::Text(echo) | Card::Other(echo) => {
+                format!("{:40}1 {echo}", "").trim_end().to_string()
+            }
         });
     }
-    Ok(out)
+    Disassembly { lines: out, notes }
 }
 
 #[cfg(test)]
@@ -233,7 +284,7 @@ mod tests {
     #[test]
     fn one_card_with_its_label() {
         let deck = "6I1954195C      0016240004800?600007001A  setx rauone   stx   set x\n";
-        let lines = disassemble(deck).unwrap();
+        let lines = disassemble(deck).lines;
         assert_eq!(
             lines,
             vec![
@@ -247,7 +298,7 @@ mod tests {
     fn labels_are_used_in_addresses_but_not_in_constants() {
         let deck = "6I1954195C      0001240004800?600007001A  setx rauone   stx\n\
                     6I1954195C      0002240007800?000000000D  one   00 0000  0004\n";
-        let lines = disassemble(deck).unwrap();
+        let lines = disassemble(deck).lines;
         assert_eq!(lines[2], format!("{:42}setx rauone    0011", ""));
         assert_eq!(lines[3], format!("{:42}one   00 0000  0004", ""));
     }
@@ -257,7 +308,7 @@ mod tests {
         let deck = "6I1954195C      0038240050800?000000000O -neg   00 0000  0006\n\
                     6I1954195C      0001240001800?120000000?  a    hlt\n\
                     6I1954195C      0002240002800?120000000?  a    hlt\n";
-        let lines = disassemble(deck).unwrap();
+        let lines = disassemble(deck).lines;
         assert_eq!(lines[0], format!("{:40}  {:5}equneg    0050", "", ""));
         assert_eq!(lines[1], format!("{:41}-neg   00 0000  0006", ""));
         // `a` names two locations: absolute; op 12 has no mnemonic.
@@ -268,10 +319,27 @@ mod tests {
     fn comments_and_errors() {
         let deck = "0?0000800?      0002                    1 example 1\n";
         assert_eq!(
-            disassemble(deck).unwrap(),
+            disassemble(deck).lines,
             vec![format!("{:40}1 example 1", "")]
         );
-        let e = disassemble("hello\n").unwrap_err();
-        assert_eq!(e.line, 1);
+        let d = disassemble("hello\n");
+        assert_eq!(d.notes[0].line, 1);
+        assert_eq!(d.lines, vec![format!("{:40}1 0001 not a soap card", "")]);
+    }
+
+    #[test]
+    fn a_transfer_card_is_annotated_and_the_rest_listed() {
+        // the last card of soapII.dck: HLT 0000 1000 with 12-punches (a load card)
+        let deck = "6I1954195C      0016240004800?600007001A  setx rauone   stx   set x\n\
+                    0A0000100?      1400\n";
+        let d = disassemble(deck);
+        assert_eq!(d.lines.len(), 3);
+        assert_eq!(
+            d.lines[2],
+            format!("{:40}1 0002 transfer hlt 0000 1000", "")
+        );
+        assert_eq!(d.notes.len(), 1);
+        assert_eq!(d.notes[0].line, 2);
+        assert!(d.notes[0].message.starts_with("a load card that is not"));
     }
 }

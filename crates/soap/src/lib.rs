@@ -30,7 +30,7 @@ mod pseudo;
 mod reloc;
 mod symbols;
 
-pub use disasm::{disassemble, DisasmError};
+pub use disasm::{disassemble, DisasmNote, Disassembly};
 pub use optable::{mnemonic, Pseudo};
 pub use output::Flags;
 pub use symbols::{Origin, Symbol};
@@ -257,6 +257,8 @@ pub struct ListingEntry {
 /// The result of an assembly.
 #[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct Assembly {
+    /// The source file name ([`Options::file_name`]; may be empty).
+    pub file: String,
     /// The punched deck, one card per element, as SIMH writes it (trailing blanks removed,
     /// without the LF). See [`Assembly::deck_text`].
     pub deck: Vec<String>,
@@ -335,8 +337,10 @@ impl Assembly {
 
 /// Assembles a SOAP II source deck (text, one card per line).
 pub fn assemble(source: &str, opts: &Options) -> Assembly {
-    match opts.optimizer {
+    let mut a = match opts.optimizer {
         Optimizer::Soap => assembler::Soap::new(opts).run(source),
         Optimizer::Better => optimizer::assemble_better(source, opts),
-    }
+    };
+    a.file = opts.file_name.clone();
+    a
 }

@@ -165,7 +165,11 @@ fn entry_line(out: &mut String, e: &ListingEntry) {
 /// Renders the listing.
 pub fn render(a: &Assembly) -> String {
     let mut out = String::new();
-    out.push_str("SOAP II assembly listing (host)\n");
+    out.push_str("SOAP II assembly listing (host)");
+    if !a.file.is_empty() {
+        let _ = write!(out, " of {}", a.file);
+    }
+    out.push('\n');
     out.push_str(
         "DOPT/IOPT: optimum positions (0-49) SOAP aimed at; DLAT/ILAT: word times lost\n\n",
     );

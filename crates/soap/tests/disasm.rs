@@ -18,7 +18,9 @@ fn round_trip(rel: &str) {
     let path = kit::require!(rel);
     let deck_text = std::fs::read_to_string(path).unwrap();
     let deck: Vec<String> = deck_text.lines().map(str::to_string).collect();
-    let source = soap::disassemble(&deck_text).expect("SOAP II deck disassembles");
+    let d = soap::disassemble(&deck_text);
+    assert!(d.notes.is_empty(), "{rel}: {:?}", d.notes);
+    let source = d.lines;
     let again = soap::assemble(&(source.join("\n") + "\n"), &soap::Options::default());
     assert!(again.halt.is_none(), "{rel}: {:?}", again.halt);
     assert_eq!(
@@ -62,7 +64,7 @@ fn every_case_deck_round_trips() {
 #[test]
 fn example_disassembly_lines() {
     let path = kit::require!("soap2_example1/output/deck_out.dck");
-    let lines = soap::disassemble(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let lines = soap::disassemble(&std::fs::read_to_string(path).unwrap()).lines;
     let has = |l: &str| lines.iter().any(|x| x == l);
     // labels come first as EQU cards
     assert!(has(&format!("{:47}equsetx   0004", "")));
@@ -77,4 +79,23 @@ fn example_disassembly_lines() {
     assert!(has(&format!("{:41}-neg   00 0000  0006", "")));
     // pseudo-ops become comments
     assert!(has(&format!("{:40}1      blr 1951  1960 read area", "")));
+}
+
+#[test]
+fn the_soap_ii_deck_itself_lists_every_card_and_annotates_its_transfer_card() {
+    let path = kit::require!("soap2_example1/input/soap/soapII.dck");
+    let text = std::fs::read_to_string(path).unwrap();
+    let d = soap::disassemble(&text);
+    // 1400 cards: 1399 SOAP cards and the transfer card 0A0000100? (HLT 0000 1000)
+    assert_eq!(d.notes.len(), 1, "{:?}", d.notes);
+    assert_eq!(d.notes[0].line, 1400);
+    assert_eq!(
+        d.lines.last().unwrap(),
+        &format!("{:40}1 1400 transfer hlt 0000 1000", "")
+    );
+    let words = d
+        .lines
+        .iter()
+        .filter(|l| !l.contains("equ") && l.get(40..41) != Some("1"));
+    assert!(words.count() > 1000);
 }

@@ -82,7 +82,9 @@ fn random_decks_do_not_panic() {
         }
         let _ = a.to_json();
         let _ = a.listing_text();
-        let back = soap::disassemble(&a.deck_text()).expect("own decks disassemble");
+        let d = soap::disassemble(&a.deck_text());
+        assert!(d.notes.is_empty(), "own decks disassemble: {:?}", d.notes);
+        let back = d.lines;
         // A blank location after a tagged drum D can be 2000-7999 (SOAP II does not check it);
         // no source card can state such a location, so those decks cannot round-trip.
         let odd_location = a
