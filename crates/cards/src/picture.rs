@@ -147,7 +147,7 @@ pub fn svg(cards: &[(String, Card)]) -> String {
                 ));
             }
             let punches = card.column(c).unwrap_or(0);
-            for r in 0..12 {
+            for (r, row_name) in ROWS.iter().enumerate() {
                 let y = y0 + row_y(r);
                 if punches & row_bit(r) != 0 {
                     s.push_str(&format!(
@@ -161,7 +161,7 @@ pub fn svg(cards: &[(String, Card)]) -> String {
                     s.push_str(&format!(
                         "<text class=\"digit\" x=\"{x:.1}\" y=\"{:.1}\">{}</text>\n",
                         y + 2.5,
-                        ROWS[r]
+                        row_name
                     ));
                 }
             }
@@ -292,7 +292,7 @@ pub fn raster(cards: &[(String, Card)], scale: f64) -> Raster {
                 r.glyph(ch, (x - 4.0) * s, (y0 + 4.0) * s, 8.0 * s, INK);
             }
             let punches = card.column(c).unwrap_or(0);
-            for row in 0..12 {
+            for (row, row_name) in ROWS.iter().enumerate() {
                 let y = y0 + row_y(row);
                 if punches & row_bit(row) != 0 {
                     r.fill(
@@ -303,7 +303,7 @@ pub fn raster(cards: &[(String, Card)], scale: f64) -> Raster {
                         HOLE_RGB,
                     );
                 } else if row >= 2 {
-                    let d = ROWS[row].chars().next().unwrap_or('0');
+                    let d = row_name.chars().next().unwrap_or('0');
                     r.glyph(d, (x - 3.0) * s, (y - 3.0) * s, 6.0 * s, PRINT);
                 }
             }
