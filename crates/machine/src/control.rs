@@ -8,6 +8,7 @@
 
 use crate::devices;
 use crate::drum::Decoded;
+use crate::observer::{Executed, Observer};
 use crate::stop::{Stop, StopKind};
 use crate::{Machine, RunReport};
 use biquinary::Word;
@@ -106,6 +107,15 @@ pub(crate) fn validity(addr: u16, w: &Word) -> StopKind {
         address: addr,
         position: w.check().err().map_or(10, |e| e.position),
     }
+}
+
+/// How a run begins: SIMH's GO, or a continuation of the previous run.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Start {
+    /// GO: drum position 0, interlocks cleared.
+    Go,
+    /// Carry on: clock, drum phase and interlocks as the last run left them.
+    Continue,
 }
 
 /// Result of an execution step.
@@ -213,10 +223,24 @@ impl Machine {
         }
     }
 
-    /// SIMH's GO.
-    pub(crate) fn run(&mut self, limit: u64, word_limit: u64) -> RunReport {
-        self.timing.start_go();
-        self.io.start_go();
+    /// Run until a stop or a limit: SIMH's GO (`Start::Go`: drum position 0, interlocks
+    /// cleared) or a continuation of the last run (`Start::Continue`: the clock, the drum phase
+    /// and the interlocks carry on, so that N continuations of one instruction each give exactly
+    /// the word times, stops and cards of one run).
+    pub(crate) fn run<O: Observer>(
+        &mut self,
+        limit: u64,
+        word_limit: u64,
+        start: Start,
+        obs: &mut O,
+    ) -> RunReport {
+        match start {
+            Start::Go => {
+                self.timing.start_go();
+                self.io.start_go();
+            }
+            Start::Continue => self.timing.ready = self.timing.ready.max(self.timing.now + 1),
+        }
         if let Some((ar, ia)) = self.resume.take() {
             if ar == self.ar {
                 self.ar = ia;
@@ -228,15 +252,12 @@ impl Machine {
             if self.counters.instructions - start.instructions >= limit
                 || self.timing.ready - 1 - t0 >= word_limit
             {
-                self.timing.now = self.timing.ready - 1;
-                break Stop {
-                    kind: StopKind::Limit,
-                    ic: self.ar,
-                    ar: self.ar,
-                    instruction: None,
-                };
+                break self.stop_before_fetch(StopKind::Limit);
             }
-            if let Err(stop) = self.step() {
+            if O::ACTIVE && obs.before_fetch(self).is_break() {
+                break self.stop_before_fetch(StopKind::Break);
+            }
+            if let Err(stop) = self.step(obs) {
                 break stop;
             }
         };
@@ -249,6 +270,19 @@ impl Machine {
             instructions: self.counters.instructions - start.instructions,
             failed_fetches: self.counters.failed_fetches - start.failed_fetches,
             word_times: self.timing.now - t0,
+        }
+    }
+
+    /// A stop between instructions (limit, breakpoint): nothing fetched, the clock at the last
+    /// iteration consumed.
+    #[cold]
+    fn stop_before_fetch(&mut self, kind: StopKind) -> Stop {
+        self.timing.now = self.timing.ready - 1;
+        Stop {
+            kind,
+            ic: self.ar,
+            ar: self.ar,
+            instruction: None,
         }
     }
 
@@ -289,7 +323,8 @@ impl Machine {
 
     /// One instruction.
     #[inline]
-    fn step(&mut self) -> Result<(), Stop> {
+    fn step<O: Observer>(&mut self, obs: &mut O) -> Result<(), Stop> {
+        let ready = self.timing.ready;
         let (fetch_t, f) = self.fetch()?;
         let word = f;
         self.prop = f.op;
@@ -299,10 +334,12 @@ impl Machine {
             None => return Err(self.stop_at(fetch_t, StopKind::UnknownOpcode, Some(word))),
         };
         let (mut da, mut ia, mut e0) = (f.da, f.ia, fetch_t);
+        let mut tags = 0;
         if self.config.storage_unit {
             if let Some(tag) = isa::index_tag(da, ia, self.config.drum == crate::DrumSize::K4) {
                 da = self.index.developed(tag.da, tag.da_reg);
                 ia = self.index.developed(tag.ia, tag.ia_reg);
+                tags = tag.count() as u8;
                 if self.config.timing {
                     e0 += tag.count() as u64;
                 }
@@ -314,6 +351,7 @@ impl Machine {
             return Err(self.stop_at(e0, StopKind::AddressError, Some(word)));
         }
         let timing = self.config.timing;
+        let tagged = e0;
         if let Some(device) = devices::device_of(info.family) {
             e0 = self.io_wait(device, info.family, da, e0);
         }
@@ -351,6 +389,31 @@ impl Machine {
             p: self.timing.position(t),
             operand,
         };
+        // The record an observer is given (built only when one is watching).
+        let event = |m: &Machine, end: u64, s: u32, branched: bool, stop: Option<StopKind>| {
+            let write_wait = if timing && info.writes && end > t + s as u64 {
+                end - (t + s as u64)
+            } else {
+                0
+            };
+            Executed {
+                ic: m.ic,
+                info,
+                instruction: word.word(),
+                da,
+                ia,
+                tags,
+                ready,
+                fetch: fetch_t,
+                exec: t,
+                end,
+                drum_wait: (fetch_t - ready) + (t - e0) + write_wait,
+                interlock_wait: e0 - tagged,
+                execution: s,
+                branched,
+                stop,
+            }
+        };
         let done = match self.execute(&x) {
             Ok(done) => done,
             Err(kind) => {
@@ -367,7 +430,11 @@ impl Machine {
                 if kind == StopKind::Programmed {
                     self.resume = Some((self.ar, ia));
                 }
-                return Err(self.stop_at(t, kind, Some(word)));
+                let stop = self.stop_at(t, kind, Some(word));
+                if O::ACTIVE {
+                    let _ = obs.executed(self, &event(self, t, 0, false, Some(kind)));
+                }
+                return Err(stop);
             }
         };
         self.counters.instructions += 1;
@@ -383,9 +450,21 @@ impl Machine {
         self.timing.now = self.timing.ready - 1;
         if self.overflow && self.console.overflow_stop {
             let now = self.timing.now;
-            return Err(self.stop_at(now, StopKind::Overflow, Some(word)));
+            let stop = self.stop_at(now, StopKind::Overflow, Some(word));
+            if O::ACTIVE {
+                let e = event(self, now, done.s, false, Some(StopKind::Overflow));
+                let _ = obs.executed(self, &e);
+            }
+            return Err(stop);
         }
         self.ar = if done.branch { da } else { ia };
+        if O::ACTIVE {
+            let e = event(self, self.timing.now, done.s, done.branch, None);
+            if obs.executed(self, &e).is_break() {
+                let now = self.timing.now;
+                return Err(self.stop_at(now, StopKind::Break, Some(word)));
+            }
+        }
         Ok(())
     }
 }

@@ -21,6 +21,10 @@
 //! keep a decode cache that every write clears. The index registers are held as signed binary
 //! numbers (four digits and a sign; see `index`).
 //!
+//! Running: [`Machine::go`] is SIMH's GO; [`Machine::resume`] continues without GO's drum reset
+//! (exact single-stepping); the `_observed` forms take an [`Observer`] told of every instruction
+//! ([`observer`]: traces, breakpoints, watchpoints), at no cost to the unobserved loop.
+//!
 //! Layout: one module per hardware unit (`drum`, `accumulator`, `console`, `ias`, `index`,
 //! `timing`, `control` — the program/address registers and the instruction cycle — and `stop`),
 //! one module per op-code family under `ops`, and the peripheral devices behind one seam under
@@ -34,6 +38,7 @@ mod devices;
 mod drum;
 mod ias;
 mod index;
+pub mod observer;
 mod ops;
 mod stop;
 pub mod timing;
@@ -42,10 +47,12 @@ pub use cards::{Card, Wiring};
 pub use console::Console;
 pub use devices::Unit;
 pub use isa::IndexReg;
+pub use observer::{Executed, NoObserver, Observer};
 pub use stop::{Stop, StopKind};
 
 use accumulator::Accumulator;
 use biquinary::{Digit, Word};
+use control::Start;
 use devices::Io;
 use drum::Drum;
 use ias::Ias;
@@ -398,7 +405,7 @@ impl Machine {
     /// of a programmed stop if AR was not changed) until a stop or until `limit` instructions
     /// have been executed in this GO.
     pub fn go(&mut self, limit: u64) -> RunReport {
-        self.run(limit, u64::MAX)
+        self.run(limit, u64::MAX, Start::Go, &mut NoObserver)
     }
 
     /// GO with a limit on instructions and one on word times (SIMH's `RUNLIMIT`, which counts
@@ -406,7 +413,48 @@ impl Machine {
     /// [`StopKind::Limit`] before the next fetch once either is reached (the instruction that
     /// crosses the word-time limit completes).
     pub fn go_limited(&mut self, instructions: u64, word_times: u64) -> RunReport {
-        self.run(instructions, word_times)
+        self.run(instructions, word_times, Start::Go, &mut NoObserver)
+    }
+
+    /// Continue where the last run stopped, WITHOUT GO's reset: the clock, the drum phase and
+    /// the interlocks carry on (from AR, or from the IA of a programmed stop if AR was not
+    /// changed). Running `resume(1)` N times gives exactly the stops, word times and cards of
+    /// one run of N instructions: this is single-stepping. On a machine that has never run it
+    /// is the same as a GO.
+    pub fn resume(&mut self, limit: u64) -> RunReport {
+        self.run(limit, u64::MAX, Start::Continue, &mut NoObserver)
+    }
+
+    /// [`Machine::go_limited`] with an [`Observer`] told of every instruction (see
+    /// [`observer`]); it can stop the run with [`StopKind::Break`].
+    pub fn go_observed<O: Observer>(
+        &mut self,
+        instructions: u64,
+        word_times: u64,
+        observer: &mut O,
+    ) -> RunReport {
+        self.run(instructions, word_times, Start::Go, observer)
+    }
+
+    /// [`Machine::resume`] with limits and an [`Observer`].
+    pub fn resume_observed<O: Observer>(
+        &mut self,
+        instructions: u64,
+        word_times: u64,
+        observer: &mut O,
+    ) -> RunReport {
+        self.run(instructions, word_times, Start::Continue, observer)
+    }
+
+    /// The machine's clock: word times (loop iterations) since it was made, i.e. the last
+    /// iteration consumed. [`observer::Executed`]'s times are on this clock.
+    pub fn clock(&self) -> u64 {
+        self.timing.now
+    }
+
+    /// The drum position (0–49) at the machine's clock (SIMH's p; 0 right after a GO).
+    pub fn drum_position(&self) -> u32 {
+        self.timing.position(self.timing.now)
     }
 
     /// Cumulative counters.

@@ -39,11 +39,14 @@ pub enum StopKind {
     Halt,
     /// The instruction limit of this GO was reached (AR = the next instruction).
     Limit,
+    /// An [`Observer`](crate::Observer) asked to stop (a breakpoint or watchpoint; SIMH
+    /// "Breakpoint"). AR = the next instruction to fetch.
+    Break,
 }
 
 impl StopKind {
     /// Short name: `programmed`, `hopper-empty`, `io-error`, `address-error`, `overflow`,
-    /// `validity`, `unknown-opcode`, `execution-error`, `halt`, `limit`.
+    /// `validity`, `unknown-opcode`, `execution-error`, `halt`, `limit`, `break`.
     pub const fn name(&self) -> &'static str {
         match self {
             StopKind::Programmed => "programmed",
@@ -56,6 +59,7 @@ impl StopKind {
             StopKind::ExecutionError => "execution-error",
             StopKind::Halt => "halt",
             StopKind::Limit => "limit",
+            StopKind::Break => "break",
         }
     }
 
@@ -73,6 +77,7 @@ impl StopKind {
             StopKind::ExecutionError => "Opcode Execution Error".into(),
             StopKind::Halt => "HALT instruction".into(),
             StopKind::Limit => "Instruction limit reached".into(),
+            StopKind::Break => "Breakpoint".into(),
         }
     }
 }
