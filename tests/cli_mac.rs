@@ -110,3 +110,148 @@ fn mac_compile_errors_name_card_and_column() {
     assert!(err.contains("bad.mac: card 1, column 14"), "{err}");
     assert!(!deck.exists());
 }
+
+fn mac_run(
+    dir: &std::path::Path,
+    name: &str,
+    source: &str,
+    extra: &[&str],
+) -> (i32, String, String) {
+    let src = dir.join(name);
+    std::fs::write(&src, source).unwrap();
+    let out = ibm650()
+        .arg("mac")
+        .arg(&src)
+        .arg("--run")
+        .args(extra)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// `mac --run` prints the words each PUNCH produced (a 0 it punched too, not the padding), as
+/// plain decimal numbers; a PRINT card shows its tag.
+#[test]
+fn mac_run_prints_only_the_punched_words_readably() {
+    let dir = temp_dir("punch-words");
+    let (code, out, err) = mac_run(
+        &dir,
+        "p.mac",
+        "      X = SQRT(5000.0)\n      PUNCH X, -1, 0\n      PUNCH 0.5\n      PRINT X\n      STOP\n",
+        &[],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    let cards: Vec<&str> = out.lines().filter(|l| l.starts_with("card")).collect();
+    assert_eq!(cards[0], "card    1: 70.710678  -1  0");
+    assert_eq!(cards[1], "card    2: 0.5");
+    assert_eq!(cards[2], "card    3: PRINT (card 4):  70.710678");
+}
+
+/// A stop that is not the program's STOP names the source card and statement.
+#[test]
+fn mac_stops_name_the_source_card_and_statement() {
+    let dir = temp_dir("source-stops");
+    let (code, out, _) = mac_run(
+        &dir,
+        "dom.mac",
+        "      X = -4.0\n      Y = SQRT(X)\n      PUNCH Y\n      STOP\n",
+        &[],
+    );
+    assert_eq!(code, 1, "{out}");
+    let src = dir.join("dom.mac");
+    let want = format!("called from {}:2 (Y = SQRT(X))", src.display());
+    assert!(out.contains(&want), "{out}");
+    let (code, out, _) = mac_run(
+        &dir,
+        "loop.mac",
+        "      X = 1.0\n   10 X = X + 1.0\n      GO TO 10\n",
+        &["--max-instructions", "1000"],
+    );
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("stop: limit"), "{out}");
+    let src = dir.join("loop.mac");
+    assert!(
+        out.contains(&format!("stopped at {}:", src.display())),
+        "{out}"
+    );
+}
+
+/// The listing gives each SOAP card its drum location and each statement its addresses.
+#[test]
+fn mac_listing_has_drum_addresses() {
+    let dir = temp_dir("listing");
+    let src = dir.join("l.mac");
+    std::fs::write(&src, SMALL).unwrap();
+    let listing = dir.join("l.lst");
+    let out = ibm650()
+        .arg("mac")
+        .arg(&src)
+        .arg("--listing")
+        .arg(&listing)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&listing).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let y = lines
+        .iter()
+        .position(|l| l.contains("Y = X*X + 1.0"))
+        .unwrap();
+    assert!(lines[y + 1].trim_start().starts_with("drum 0"), "{text}");
+    // every SOAP card of the statement has its 4-digit location
+    let card = lines[y + 2];
+    assert!(
+        card.starts_with("    0") && card.as_bytes()[8] == b' ',
+        "{text}"
+    );
+}
+
+/// `mac --run --trace` shows the statement of each traced instruction; `--break` stops there.
+#[test]
+fn mac_run_trace_and_break_show_the_source() {
+    let dir = temp_dir("trace");
+    let trace = dir.join("t.jsonl");
+    let (code, out, err) = mac_run(
+        &dir,
+        "t.mac",
+        SMALL,
+        &[
+            "--trace",
+            trace.to_str().unwrap(),
+            "--trace-format",
+            "jsonl",
+        ],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("card    1: 5"), "{out}");
+    let text = std::fs::read_to_string(&trace).unwrap();
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert!(lines.len() > 10);
+    assert!(
+        lines.iter().any(|l| l["statement"] == "Y = X*X + 1.0"),
+        "{}",
+        &text[..text.len().min(2000)]
+    );
+    let untraced = mac_run(
+        &dir,
+        "t.mac",
+        &std::fs::read_to_string(dir.join("t.mac")).unwrap(),
+        &[],
+    );
+    assert_eq!(untraced.1, out, "the same run with and without the trace");
+    let (code, out, _) = mac_run(&dir, "t.mac", SMALL, &["--break-op", "WR1"]);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("stop: break"), "{out}");
+    assert!(out.contains("op-code breakpoint 71"), "{out}");
+}

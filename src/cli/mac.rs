@@ -5,9 +5,14 @@
 //! `-o` writes a load deck: the runtime routines the program uses, then the program (load it with
 //! the console `RD 1951 9999` at 8000 and start at 0000), or only the program with
 //! `--no-library`. `--run` compiles, loads and runs the program on the emulator in one go and
-//! prints each punched card as numbers. Exit codes: 0 success (a run that ended with the
-//! program's STOP), 1 the run ended another way (a library domain error, a limit), 2 bad input
-//! (compile errors, unreadable files).
+//! prints each punched card as the numbers its PUNCH (or PRINT) statement produced, in plain
+//! decimal; a stop other than the program's STOP names the source card and statement (for a
+//! library domain error, the statement that called the routine). The listing gives each SOAP
+//! card's drum location and each statement's drum addresses. `--trace`, `--break`, `--watch`
+//! observe the run (docs/inspect.md), with the program's symbols and source cards.
+//! Exit codes: 0 success (a run that ended with the program's STOP), 1 the run ended another
+//! way (a library domain error, a limit, a breakpoint), 2 bad input (compile errors, unreadable
+//! files).
 
 use cards::{Card, Deck};
 use clap::Args;
@@ -46,6 +51,9 @@ pub struct MacArgs {
     /// With --run: stop a runaway program after this many instructions.
     #[arg(long, value_name = "N", default_value_t = 200_000_000)]
     pub max_instructions: u64,
+    /// With --run: trace and breakpoints.
+    #[command(flatten)]
+    pub inspect: super::inspect_args::InspectArgs,
 }
 
 /// Run `ibm650 mac`; returns the exit code.
@@ -87,12 +95,22 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, JobError> {
             )));
         }
     };
-    let program = runtime::assemble_deck(&compiled.soap, &name).map_err(usage)?;
+    let (program, asm) = runtime::assemble_program(&compiled.soap, &name).map_err(usage)?;
+    let source = String::from_utf8_lossy(&bytes).to_string();
     if let Some(p) = &args.soap {
         files::write_atomic(p, compiled.soap.as_bytes())?;
     }
     if let Some(p) = &args.listing {
-        files::write_atomic(p, compiled.listing.as_bytes())?;
+        let mut locations = vec![None; compiled.soap.lines().count()];
+        for e in &asm.listing {
+            if let (Some(l), Some(_), false) = (e.location, e.word, e.flags.blank_l) {
+                if let Some(slot) = e.line.checked_sub(1).and_then(|k| locations.get_mut(k)) {
+                    *slot = u16::try_from(l).ok();
+                }
+            }
+        }
+        let text = mac::listing_with_addresses(&source, &compiled, &locations);
+        files::write_atomic(p, text.as_bytes())?;
     }
     if let Some(p) = &args.output {
         let mut cards = Vec::new();
@@ -104,12 +122,21 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, JobError> {
         files::write_atomic(p, Deck { cards }.to_text().as_bytes())?;
     }
     if args.run {
-        return run_on_emulator(args, &program, &at);
+        let symbols = inspect::Symbols::from_mac(&asm, &compiled.soap_cards, &name, &source);
+        return run_on_emulator(args, &program, symbols, &at);
+    }
+    if args.inspect.observed() {
+        return Err(usage("--trace, --break, --break-op and --watch need --run"));
     }
     Ok(0)
 }
 
-fn run_on_emulator(args: &MacArgs, program: &[Card], at: &Location) -> Result<i32, JobError> {
+fn run_on_emulator(
+    args: &MacArgs,
+    program: &[Card],
+    symbols: inspect::Symbols,
+    at: &Location,
+) -> Result<i32, JobError> {
     let data = match &args.data {
         Some(p) => files::read_deck(p, at)?.cards,
         None => Vec::new(),
@@ -118,17 +145,62 @@ fn run_on_emulator(args: &MacArgs, program: &[Card], at: &Location) -> Result<i3
         instructions: args.max_instructions,
         timing: !args.no_timing,
     };
-    let out = runtime::run_program(program, &data, &limits).map_err(usage)?;
+    let prepared = runtime::prepare_program(program, &data, &limits).map_err(usage)?;
+    let symbols = args.inspect.symbols(symbols)?;
+    let mut all = symbols.clone();
+    all.merge(&inspect::Symbols::from_assembly(&prepared.library).names_only());
+    let (out, hit) = if args.inspect.observed() {
+        let settings = args.inspect.settings(&all)?;
+        let mut trace = jobs::trace::TraceFile::open(args.inspect.trace.as_deref())?;
+        let mut ins = inspect::Inspector::new(settings, all.clone(), trace.writer());
+        ins.start_run(&prepared.machine);
+        let out = prepared.run(&limits, &mut ins);
+        let hit = ins.hit().map(|h| h.describe(&all));
+        trace.finish(&mut ins)?;
+        (out, hit)
+    } else {
+        (prepared.run(&limits, machine::NoObserver), None)
+    };
     if let Some(p) = &args.punch {
         let deck = Deck {
             cards: out.punched.clone(),
         };
         files::write_atomic(p, deck.to_text().as_bytes())?;
     }
+    super::print_stdout(&run_text(&out, &symbols, hit.as_deref()));
+    Ok(if out.stopped_normally() { 0 } else { 1 })
+}
+
+/// The words of a punched card that its statement filled, as plain decimal numbers.
+fn card_values(card: &Card, words: Option<runtime::PunchedWords>) -> String {
+    let w = cards::read_card(cards::Wiring::EightWord, card).words;
+    let n = words.map_or(8, |p| p.count).min(8);
+    let print = words.is_some_and(|p| p.print);
+    let mut items: Vec<String> = Vec::new();
+    for (k, word) in w[..n].iter().enumerate() {
+        if print && k == 0 {
+            let tag = word.magnitude().unwrap_or(0);
+            items.push(format!("PRINT (card {tag}):"));
+            continue;
+        }
+        items.push(cards::float_text(word).unwrap_or_else(|| "invalid".into()));
+    }
+    items.join("  ")
+}
+
+/// Where in the source an address's code comes from: ` at t.mac:3 (X = 1/0)`.
+fn source_of(symbols: &inspect::Symbols, addr: u16) -> Option<String> {
+    symbols.source(addr).map(|s| format!("{s} ({})", s.text))
+}
+
+fn run_text(out: &runtime::RunOutput, symbols: &inspect::Symbols, hit: Option<&str>) -> String {
     let mut text = String::new();
-    for (k, values) in out.values.iter().enumerate() {
-        let row: Vec<String> = values.iter().map(|v| format!("{v:>15.8e}")).collect();
-        text.push_str(&format!("card {:4}: {}\n", k + 1, row.join(" ")));
+    for (k, card) in out.punched.iter().enumerate() {
+        text.push_str(&format!(
+            "card {:4}: {}\n",
+            k + 1,
+            card_values(card, out.words.get(k).copied())
+        ));
     }
     text.push_str(&format!(
         "stop: {} ({}); {} instructions, {} word times = {:.1} s of 650 time\n",
@@ -138,12 +210,22 @@ fn run_on_emulator(args: &MacArgs, program: &[Card], at: &Location) -> Result<i3
         out.word_times,
         out.word_times as f64 * 0.096e-3
     ));
+    if let Some(h) = hit {
+        text.push_str(&format!("stopped by {h}\n"));
+    }
     if let Some(r) = out.domain_error() {
         text.push_str(&format!(
-            "the runtime routine {r:?} stopped with a domain error (code {:04})\n",
+            "the runtime routine {r:?} stopped with a domain error (code {:04})",
             r.error_stop().unwrap_or(0)
         ));
+        if let Some(src) = out.called_from.and_then(|a| source_of(symbols, a)) {
+            text.push_str(&format!(", called from {src}"));
+        }
+        text.push('\n');
+    } else if !out.stopped_normally() {
+        if let Some(src) = source_of(symbols, out.stop.ic) {
+            text.push_str(&format!("stopped at {src}\n"));
+        }
     }
-    super::print_stdout(&text);
-    Ok(if out.stopped_normally() { 0 } else { 1 })
+    text
 }

@@ -8,8 +8,10 @@
 
 use clap::{Parser, Subcommand};
 
+pub mod console;
 pub mod deck;
 pub mod deck_show;
+pub mod inspect_args;
 pub mod mac;
 pub mod run;
 pub mod soap;
@@ -37,6 +39,8 @@ pub enum Command {
     Mac(mac::MacArgs),
     /// The main job: the 1961 trajectory program on the emulated 650, compared with Table V.
     Trajectory(trajectory::TrajectoryArgs),
+    /// The operator's console, interactive: step, go, breakpoints, examine, deposit, the panel.
+    Console(console::ConsoleArgs),
 }
 
 /// Parse the command line and run; returns the exit code.
@@ -48,6 +52,7 @@ pub fn main() -> i32 {
         Command::Soap(args) => soap::run(&args),
         Command::Mac(args) => mac::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
+        Command::Console(args) => console::run(&args),
     }
 }
 

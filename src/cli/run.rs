@@ -1,5 +1,7 @@
 //! `ibm650 run JOB.toml [--out DIR] [--json] [--max-instructions N] [--no-timing]
-//! [--dump-drum FILE.dck]`: run a job file with the `jobs` crate and print the report.
+//! [--dump-drum FILE.dck] [--trace FILE ...] [--break ADDR ...] [--watch ADDR ...]`: run a job
+//! file with the `jobs` crate and print the report. A breakpoint or watchpoint ends the job
+//! where it stops (exit code 1), its stop and registers in the report.
 
 use clap::Args;
 use std::path::PathBuf;
@@ -24,15 +26,35 @@ pub struct RunArgs {
     /// At the end of the job, punch the drum as a load deck that reloads to the same state.
     #[arg(long, value_name = "FILE.dck")]
     pub dump_drum: Option<PathBuf>,
+    /// Trace and breakpoints.
+    #[command(flatten)]
+    pub inspect: super::inspect_args::InspectArgs,
 }
 
 /// Run the job; returns the exit code.
 pub fn run(args: &RunArgs) -> i32 {
+    let inspected = args
+        .inspect
+        .symbols(inspect::Symbols::new())
+        .and_then(|symbols| {
+            let settings = args.inspect.settings(&symbols)?;
+            Ok((symbols, settings))
+        });
+    let (symbols, settings) = match inspected {
+        Ok(x) => x,
+        Err(e) => {
+            super::report_error(&e);
+            return e.exit_code();
+        }
+    };
     let options = jobs::RunOptions {
         out_dir: args.out.clone(),
         max_instructions: args.max_instructions,
         timing: !args.no_timing,
         dump_drum: args.dump_drum.clone(),
+        trace: args.inspect.trace.clone(),
+        inspect: settings,
+        symbols,
     };
     match jobs::run_job(&args.job, &options) {
         Ok(report) => {

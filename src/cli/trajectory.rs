@@ -38,6 +38,9 @@ pub struct TrajectoryArgs {
     /// Keep the punched card deck in this file.
     #[arg(long, value_name = "FILE")]
     pub punch: Option<PathBuf>,
+    /// Trace and breakpoints (the emulator engine; symbols and source cards of trajectory.mac).
+    #[command(flatten)]
+    pub inspect: super::inspect_args::InspectArgs,
 }
 
 fn parse<T: std::str::FromStr<Err = String>>(s: &str) -> Result<T, String> {
@@ -61,7 +64,26 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
             return 2;
         }
     };
-    match harness::run(&opts) {
+    let (opts, trace) = match with_inspector(opts, &args.inspect) {
+        Ok(x) => x,
+        Err(e) => {
+            super::report_error(&e);
+            return e.exit_code();
+        }
+    };
+    let result = harness::run(&opts);
+    if let (Some(i), Some(t)) = (&opts.inspect, trace) {
+        if let Ok(mut ins) = i.0.lock() {
+            if let Some(h) = ins.hit() {
+                eprintln!("ibm650: stopped by {}", h.describe(ins.symbols()));
+            }
+            if let Err(e) = t.finish(&mut ins) {
+                super::report_error(&e);
+                return e.exit_code();
+            }
+        }
+    }
+    match result {
         Ok(report) => {
             let mut text = report.render(opts.format);
             if !text.ends_with('\n') {
@@ -75,4 +97,34 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
             2
         }
     }
+}
+
+/// Attach an inspector for `--trace`/`--break`/`--watch`, with the symbols and source cards of
+/// the compiled `programs/trajectory.mac`.
+fn with_inspector(
+    mut opts: Options,
+    a: &super::inspect_args::InspectArgs,
+) -> Result<(Options, Option<jobs::trace::TraceFile>), jobs::JobError> {
+    if !a.observed() {
+        return Ok((opts, None));
+    }
+    let usage = |e: String| jobs::JobError::Usage(e);
+    let build = harness::emulator::cached_build().map_err(|e| usage(e.to_string()))?;
+    let (_, asm) =
+        runtime::assemble_program(&build.compiled.soap, harness::engine::TRAJECTORY_MAC_NAME)
+            .map_err(|e| usage(e.to_string()))?;
+    let symbols = inspect::Symbols::from_mac(
+        &asm,
+        &build.compiled.soap_cards,
+        harness::engine::TRAJECTORY_MAC_NAME,
+        harness::engine::TRAJECTORY_MAC,
+    );
+    let symbols = a.symbols(symbols)?;
+    let settings = a.settings(&symbols)?;
+    let mut trace = jobs::trace::TraceFile::open(a.trace.as_deref())?;
+    let ins = inspect::Inspector::new(settings, symbols, trace.writer());
+    opts.inspect = Some(harness::Inspected(std::sync::Arc::new(
+        std::sync::Mutex::new(ins),
+    )));
+    Ok((opts, Some(trace)))
 }

@@ -68,9 +68,18 @@ pub fn data_deck(inputs: &[Inputs], model: Model) -> Result<Deck, Error> {
 
 /// Run `inputs` on the emulator; returns the trajectories and the punched deck.
 pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Error> {
+    run_inspected(inputs, model, None)
+}
+
+/// [`run`], every instruction of the trajectory runs shown to `inspect` (trace, breakpoints).
+pub fn run_inspected(
+    inputs: &[Inputs],
+    model: Model,
+    inspect: Option<&crate::Inspected>,
+) -> Result<(Vec<Computed>, Deck), Error> {
     let build = cached_build()?;
     let data = data_deck(inputs, model)?;
-    let (punched, sims) = execute(build, &data, inputs.len())?;
+    let (punched, sims) = execute(build, &data, inputs.len(), inspect)?;
     let trajs = deck::parse_punched(&punched)?;
     if trajs.len() != inputs.len() {
         return Err(Error::Deck(format!(
@@ -96,7 +105,12 @@ pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Err
 /// and the time per trajectory. Each trajectory is run on a fresh machine (its data card and
 /// the stop card), so that the simulated time is per trajectory.
 #[cfg(feature = "emulator")]
-fn execute(build: &Build, data: &Deck, n: usize) -> Result<(Deck, Vec<SimTime>), Error> {
+fn execute(
+    build: &Build,
+    data: &Deck,
+    n: usize,
+    inspect: Option<&crate::Inspected>,
+) -> Result<(Deck, Vec<SimTime>), Error> {
     let loaded = loaded_machine(build)?;
     let mut punched = Vec::new();
     let mut sims = Vec::new();
@@ -105,7 +119,17 @@ fn execute(build: &Build, data: &Deck, n: usize) -> Result<(Deck, Vec<SimTime>),
         m.load_reader(vec![*card, cards::Card::BLANK], cards::Wiring::EightWord);
         m.set_punch(cards::Wiring::EightWord);
         m.set_ar(mac::runtime::PROGRAM_ENTRY);
-        let r = m.go(runtime::Limits::default().instructions);
+        let limit = runtime::Limits::default().instructions;
+        let r = match inspect {
+            Some(i) => {
+                let mut ins =
+                    i.0.lock()
+                        .map_err(|_| Error::Emulator("trace poisoned".into()))?;
+                ins.start_run(&m);
+                m.go_observed(limit, u64::MAX, &mut *ins)
+            }
+            None => m.go(limit),
+        };
         let out = m.take_punched();
         let normal =
             r.stop.kind == machine::StopKind::Programmed && r.stop.ar == mac::runtime::STOP_CODE;
@@ -161,7 +185,12 @@ fn loaded_machine(build: &Build) -> Result<&'static machine::Machine, Error> {
 }
 
 #[cfg(not(feature = "emulator"))]
-fn execute(_: &Build, _: &Deck, _: usize) -> Result<(Deck, Vec<SimTime>), Error> {
+fn execute(
+    _: &Build,
+    _: &Deck,
+    _: usize,
+    _: Option<&crate::Inspected>,
+) -> Result<(Deck, Vec<SimTime>), Error> {
     Err(Error::Unsupported(
         "this build has no emulator engine (feature `emulator` off); use --engine native or native-f64".into(),
     ))

@@ -49,7 +49,7 @@ use std::path::PathBuf;
 
 pub use agree::{agreement, Agreement, QuantityAgreement};
 pub use engine::{Computed, Inputs, SimTime};
-pub use options::{CaseSelection, Engine, Format, Options};
+pub use options::{CaseSelection, Engine, Format, Inspected, Options};
 pub use report::{Report, RunReport};
 
 /// Why a run failed.
@@ -109,7 +109,7 @@ pub fn run(opts: &Options) -> Result<Report, Error> {
     let started = std::time::Instant::now();
     let (computed, punched) = match opts.engine {
         Engine::Emulator => {
-            let (c, d) = emulator::run(&inputs, opts.model)?;
+            let (c, d) = emulator::run_inspected(&inputs, opts.model, opts.inspect.as_ref())?;
             (c, Some(d))
         }
         e => (engine::compute(e, &inputs, opts.model)?, None),

@@ -150,6 +150,19 @@ pub struct Options {
     pub format: Format,
     /// Keep the punched card deck (emulator) or the equivalent cards (native) in this file.
     pub punch: Option<PathBuf>,
+    /// Trace / breakpoints / watchpoints for the emulator's runs (`--trace`, `--break`, …).
+    pub inspect: Option<Inspected>,
+}
+
+/// An inspector (crates/inspect) shared with the caller, who flushes its trace and reads what
+/// stopped the run. Two options are equal when they share the same inspector.
+#[derive(Clone, Debug)]
+pub struct Inspected(pub std::sync::Arc<std::sync::Mutex<inspect::Inspector>>);
+
+impl PartialEq for Inspected {
+    fn eq(&self, other: &Self) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
 }
 
 impl Options {

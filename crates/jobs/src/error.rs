@@ -132,6 +132,19 @@ pub enum JobError {
         /// The limit.
         limit: u64,
     },
+    /// A breakpoint or watchpoint (`--break`, `--break-op`, `--watch`) stopped the machine:
+    /// the job ends there, its remaining steps not run.
+    #[error("{at}: step {step} ({name}): stopped by {what}; the rest of the job was not run")]
+    Break {
+        /// The step in the job file.
+        at: Location,
+        /// 1-based step number.
+        step: usize,
+        /// Step name.
+        name: String,
+        /// The breakpoint or watchpoint and what it saw.
+        what: String,
+    },
 }
 
 impl JobError {
@@ -139,7 +152,7 @@ impl JobError {
     /// for everything else.
     pub fn exit_code(&self) -> i32 {
         match self {
-            JobError::Expect { .. } | JobError::Limit { .. } => 1,
+            JobError::Expect { .. } | JobError::Limit { .. } | JobError::Break { .. } => 1,
             _ => 2,
         }
     }

@@ -20,6 +20,7 @@ pub mod paths;
 pub mod report;
 pub mod schema;
 pub mod session;
+pub mod trace;
 
 pub use error::{JobError, Location};
 pub use report::{JobReport, StepReport, StopReport};
@@ -43,6 +44,19 @@ pub struct RunOptions {
     pub timing: bool,
     /// Punch the drum as a load deck at the end of the job.
     pub dump_drum: Option<PathBuf>,
+    /// Trace every instruction into this file (`-` = standard error), see [`inspect`].
+    pub trace: Option<PathBuf>,
+    /// What to trace, where to stop (breakpoints, watchpoints).
+    pub inspect: inspect::Settings,
+    /// Names and source cards for the trace and the stops (`--symbols LISTING`).
+    pub symbols: inspect::Symbols,
+}
+
+impl RunOptions {
+    /// True when the runs must be observed (a trace, a breakpoint or a watchpoint).
+    pub fn observed(&self) -> bool {
+        self.trace.is_some() || !self.inspect.stops_nothing()
+    }
 }
 
 impl Default for RunOptions {
@@ -52,6 +66,9 @@ impl Default for RunOptions {
             max_instructions: DEFAULT_MAX_INSTRUCTIONS,
             timing: true,
             dump_drum: None,
+            trace: None,
+            inspect: inspect::Settings::default(),
+            symbols: inspect::Symbols::default(),
         }
     }
 }
@@ -109,8 +126,40 @@ fn run_steps(path: &Path, options: &RunOptions, report: &mut JobReport) -> Resul
     let mut paths = Paths::new(path, options.out_dir.as_deref(), kit_key);
     session::preflight(&src, &paths, &job)?;
     let mut session = session::Session::new(&job, options);
+    let mut trace = match options.observed() {
+        true => Some(trace::TraceFile::open(options.trace.as_deref())?),
+        false => None,
+    };
+    if let Some(t) = &mut trace {
+        session.observe(inspect::Inspector::new(
+            options.inspect.clone(),
+            options.symbols.clone(),
+            t.writer(),
+        ));
+    }
+    let result = run_session(&src, &mut paths, &job, &mut session, report);
+    let finished = match (session.take_inspector(), trace) {
+        (Some(mut ins), Some(t)) => t.finish(&mut ins),
+        _ => Ok(()),
+    };
+    result?;
+    finished?;
+    if let Some(dump_path) = &options.dump_drum {
+        let p = dump::dump_drum(session.machine(), dump_path)?;
+        note_outputs(&mut report.outputs, &[p.display().to_string()]);
+    }
+    Ok(())
+}
+
+fn run_session(
+    src: &Source,
+    paths: &mut Paths,
+    job: &JobFile,
+    session: &mut session::Session,
+    report: &mut JobReport,
+) -> Result<(), JobError> {
     for (i, step) in job.steps.iter().enumerate() {
-        let (step_report, failure) = match session.step(&src, &mut paths, i + 1, step) {
+        let (step_report, failure) = match session.step(src, paths, i + 1, step) {
             Ok(r) => (Some(r), None),
             Err(f) => (f.report.map(|b| *b), Some(f.error)),
         };
@@ -122,10 +171,6 @@ fn run_steps(path: &Path, options: &RunOptions, report: &mut JobReport) -> Resul
         if let Some(e) = failure {
             return Err(e);
         }
-    }
-    if let Some(dump_path) = &options.dump_drum {
-        let p = dump::dump_drum(session.machine(), dump_path)?;
-        note_outputs(&mut report.outputs, &[p.display().to_string()]);
     }
     Ok(())
 }

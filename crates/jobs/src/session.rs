@@ -65,6 +65,8 @@ pub struct Session {
     printer: Option<PrinterFile>,
     max_instructions: u64,
     executed: u64,
+    /// The trace, breakpoints and watchpoints, when the runs are observed.
+    inspector: Option<inspect::Inspector>,
 }
 
 /// Check the whole job before anything runs: step shapes, and every input deck that no earlier
@@ -171,7 +173,23 @@ impl Session {
             printer: None,
             max_instructions: options.max_instructions,
             executed: 0,
+            inspector: None,
         }
+    }
+
+    /// Observe every run from now on (trace, breakpoints, watchpoints).
+    pub fn observe(&mut self, inspector: inspect::Inspector) {
+        self.inspector = Some(inspector);
+    }
+
+    /// The inspector, taken back (to flush its trace).
+    pub fn take_inspector(&mut self) -> Option<inspect::Inspector> {
+        self.inspector.take()
+    }
+
+    /// The inspector, if the runs are observed.
+    pub fn inspector(&self) -> Option<&inspect::Inspector> {
+        self.inspector.as_ref()
     }
 
     /// The machine (for `--dump-drum`).
@@ -319,7 +337,13 @@ impl Session {
 
     fn go(&mut self) -> RunReport {
         let left = self.max_instructions.saturating_sub(self.executed);
-        let run = self.machine.go(left);
+        let run = match &mut self.inspector {
+            Some(ins) => {
+                ins.start_run(&self.machine);
+                self.machine.go_observed(left, u64::MAX, ins)
+            }
+            None => self.machine.go(left),
+        };
         self.executed += run.instructions;
         run
     }
@@ -391,6 +415,19 @@ impl Session {
             Some(e) => src.at(e.span()),
             None => src.at(spanned.span()),
         };
+        if kind == "break" {
+            let what = self
+                .inspector
+                .as_ref()
+                .and_then(|ins| ins.hit().map(|h| h.describe(ins.symbols())))
+                .unwrap_or_else(|| "a breakpoint".into());
+            return Err(JobError::Break {
+                at,
+                step: number,
+                name: r.name.clone(),
+                what: format!("{what} ({})", run.stop),
+            });
+        }
         if kind == "limit" && !expects_limit {
             return Err(JobError::Limit {
                 at,

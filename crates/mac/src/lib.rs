@@ -41,6 +41,9 @@ pub struct Compiled {
     pub data_first: u16,
     /// Number of distinct SOAP symbols used (SOAP II holds 400).
     pub symbols: usize,
+    /// For each line of [`Compiled::soap`], the source card (1-based line of the MAC source)
+    /// whose statement it was compiled from; 0 for the header, the stop and the constants.
+    pub soap_cards: Vec<usize>,
 }
 
 /// Parse a source into its block structure (for tests and tools); diagnostics on error.
@@ -89,7 +92,77 @@ pub fn compile(source: &str, file_name: &str) -> Result<Compiled, Vec<Diagnostic
         entry: runtime::PROGRAM_ENTRY,
         data_first: out.data_first,
         symbols: layout::symbols(&out.cards).len(),
+        soap_cards: out
+            .cards
+            .iter()
+            .map(|c| match c {
+                soap::Card::Ins(ins) => ins.card,
+                _ => 0,
+            })
+            .collect(),
     })
+}
+
+/// The listing with each SOAP card's drum location (as the assembler placed it) and, under
+/// each statement, the drum addresses of its code: `locations[k]` is the location of line k + 1
+/// of [`Compiled::soap`] (None for a card that loads no word).
+pub fn listing_with_addresses(source: &str, c: &Compiled, locations: &[Option<u16>]) -> String {
+    let mut by_card: std::collections::BTreeMap<usize, Vec<(&str, Option<u16>)>> =
+        Default::default();
+    let mut other = Vec::new();
+    for (k, img) in c.soap.lines().enumerate() {
+        let loc = locations.get(k).copied().flatten();
+        let text = img.get(40..).unwrap_or("");
+        match c.soap_cards.get(k).copied().unwrap_or(0) {
+            0 => other.push((text, loc)),
+            card => by_card.entry(card).or_default().push((text, loc)),
+        }
+    }
+    let card_line = |(text, loc): &(&str, Option<u16>)| match loc {
+        Some(a) => format!("    {a:04}  {text}\n"),
+        None => format!("          {text}\n"),
+    };
+    let mut s = String::new();
+    for (k, line) in source.lines().enumerate() {
+        s += &format!("{:4}  {}\n", k + 1, line.trim_end());
+        let cards = by_card.get(&(k + 1));
+        let mut addrs: Vec<u16> = cards
+            .into_iter()
+            .flatten()
+            .filter_map(|(_, l)| *l)
+            .collect();
+        if !addrs.is_empty() {
+            addrs.sort_unstable();
+            s += &format!("          drum {}\n", ranges(&addrs));
+        }
+        for card in cards.into_iter().flatten() {
+            s += &card_line(card);
+        }
+    }
+    s += "\n      header, stop, constants:\n";
+    for card in &other {
+        s += &card_line(card);
+    }
+    s
+}
+
+/// Sorted addresses as runs: `0003-0005 0012`.
+fn ranges(addrs: &[u16]) -> String {
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < addrs.len() {
+        let mut j = i;
+        while j + 1 < addrs.len() && addrs[j + 1] == addrs[j] + 1 {
+            j += 1;
+        }
+        out.push(if j == i {
+            format!("{:04}", addrs[i])
+        } else {
+            format!("{:04}-{:04}", addrs[i], addrs[j])
+        });
+        i = j + 1;
+    }
+    out.join(" ")
 }
 
 /// Source cards interleaved with the SOAP cards compiled from them.

@@ -345,6 +345,12 @@ pub fn library_source() -> String {
 
 /// Assemble SOAP II source text into a deck of 1-word load cards.
 pub fn assemble_deck(source: &str, what: &str) -> Result<Vec<Card>, Error> {
+    assemble_program(source, what).map(|(deck, _)| deck)
+}
+
+/// Assemble SOAP II source text: the deck of 1-word load cards and the host assembly (its
+/// listing places every card, its symbol table names the words).
+pub fn assemble_program(source: &str, what: &str) -> Result<(Vec<Card>, soap::Assembly), Error> {
     let asm = soap::assemble(
         source,
         &soap::Options {
@@ -368,7 +374,8 @@ pub fn assemble_deck(source: &str, what: &str) -> Result<Vec<Card>, Error> {
             message: message.join("; "),
         });
     }
-    Ok(asm.deck.iter().map(|l| Card::from_text(l)).collect())
+    let deck = asm.deck.iter().map(|l| Card::from_text(l)).collect();
+    Ok((deck, asm))
 }
 
 /// The whole library as a load deck (assembled with the host SOAP II). All routines together
@@ -403,8 +410,23 @@ pub fn library_build(routines: &[Routine]) -> Result<(Vec<Card>, Variant), Error
 
 /// The library for a selection with a given variant, or [`Error::TooLarge`].
 pub fn library_deck_variant(routines: &[Routine], variant: Variant) -> Result<Vec<Card>, Error> {
+    library_assembly_variant(routines, variant).map(|(deck, _)| deck)
+}
+
+/// The library's deck and its host assembly (symbols: routine entries, exit words, the card
+/// routines' pointers) for a selection with a given variant.
+pub fn library_assembly_variant(
+    routines: &[Routine],
+    variant: Variant,
+) -> Result<(Vec<Card>, soap::Assembly), Error> {
     let src = library_source_variant(routines, variant);
-    let asm = soap::assemble(&src, &soap::Options::default());
+    let asm = soap::assemble(
+        &src,
+        &soap::Options {
+            file_name: "programs/lib".into(),
+            ..soap::Options::default()
+        },
+    );
     if matches!(
         asm.halt.as_ref().map(|h| &h.kind),
         Some(soap::HaltKind::DrumPacked)
@@ -413,7 +435,14 @@ pub fn library_deck_variant(routines: &[Routine], variant: Variant) -> Result<Ve
             routines: routines.to_vec(),
         });
     }
-    assemble_deck(&src, "programs/lib")
+    let deck = assemble_deck(&src, "programs/lib")?;
+    Ok((deck, asm))
+}
+
+/// The library's deck and assembly for a selection: the variant [`library_build`] chooses.
+pub fn library_assembly(routines: &[Routine]) -> Result<(Vec<Card>, soap::Assembly), Error> {
+    let (_, variant) = library_build(routines)?;
+    library_assembly_variant(routines, variant)
 }
 
 /// The number of drum words (inside 1000-1999, bands excluded) the library for these routines
@@ -456,8 +485,13 @@ pub struct RunOutput {
     /// word decoded as a float too (it is an unnormalised word); use [`RunOutput::punched`] for
     /// exact words.
     pub values: Vec<Vec<f64>>,
+    /// Per punched card, how many words its PUNCH/PRINT statement filled.
+    pub words: Vec<PunchedWords>,
     /// Why the machine stopped.
     pub stop: Stop,
+    /// For a library domain error: the address of the program instruction that called the
+    /// routine (the last one that entered the library area 1000-1999).
+    pub called_from: Option<u16>,
     /// Instructions executed by the program (loading excluded).
     pub instructions: u64,
     /// Word times of the program run (loading excluded).
@@ -507,25 +541,124 @@ pub fn load_deck(m: &mut Machine, deck: &[Card], what: &str) -> Result<(), Error
     Ok(())
 }
 
+/// What one PUNCH or PRINT card held: how many of its 8 words the statement filled, and
+/// whether it is a PRINT card (word 1 = the statement's card number).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PunchedWords {
+    /// Words 1..=count were filled (the rest are +0 padding).
+    pub count: usize,
+    /// A PRINT card (its word 1 is the integer tag).
+    pub print: bool,
+}
+
+/// A program loaded and ready to run: the machine (library and program loaded, data cards in
+/// the reader, the punch attached, AR at the entry) and the library's symbols.
+#[derive(Clone, Debug)]
+pub struct Prepared {
+    /// The machine.
+    pub machine: Machine,
+    /// The library's host assembly (its symbol table locates the routines).
+    pub library: soap::Assembly,
+}
+
 /// Load the library and a compiled program (a load deck) into a fresh machine, attach the
-/// data cards (8WORD) and the punch (8WORD), start at [`mac::runtime::PROGRAM_ENTRY`] and run
-/// to the stop.
-pub fn run_program(program: &[Card], data: &[Card], limits: &Limits) -> Result<RunOutput, Error> {
-    let lib = library_deck_for(&routines_used(program))?;
+/// data cards (8WORD) and the punch (8WORD) and set AR to [`mac::runtime::PROGRAM_ENTRY`].
+pub fn prepare_program(
+    program: &[Card],
+    data: &[Card],
+    limits: &Limits,
+) -> Result<Prepared, Error> {
+    let (lib, library) = library_assembly(&routines_used(program))?;
     let mut m = new_machine(limits.timing);
     load_deck(&mut m, &lib, "the library deck")?;
     load_deck(&mut m, program, "the program deck")?;
     m.load_reader(data.to_vec(), Wiring::EightWord);
     m.set_punch(Wiring::EightWord);
     m.set_ar(mac::runtime::PROGRAM_ENTRY);
-    let r = m.go(limits.instructions);
-    let punched = m.take_punched();
-    let values = punched.iter().map(decode_card).collect();
-    Ok(RunOutput {
-        punched,
-        values,
-        stop: r.stop,
-        instructions: r.instructions,
-        word_times: r.word_times,
+    Ok(Prepared {
+        machine: m,
+        library,
     })
+}
+
+/// Watches a program run: at every WR1 the library's punch pointer `pcp` says how many words
+/// of the card the PUNCH/PRINT statement filled, `pbase` whether it prints; and the last
+/// program instruction that entered the library area is the call of the routine running.
+struct PunchCounter<O> {
+    pcp: Option<u16>,
+    pbase: Option<u16>,
+    counts: Vec<PunchedWords>,
+    last_call: Option<u16>,
+    inner: O,
+}
+
+impl<O: machine::Observer> machine::Observer for PunchCounter<O> {
+    fn before_fetch(&mut self, m: &Machine) -> std::ops::ControlFlow<()> {
+        self.inner.before_fetch(m)
+    }
+    fn executed(&mut self, m: &Machine, e: &machine::Executed) -> std::ops::ControlFlow<()> {
+        let lib = mac::runtime::LIB_FIRST..=mac::runtime::LIB_LAST;
+        if !lib.contains(&e.ic) && lib.contains(&m.ar()) {
+            self.last_call = Some(e.ic);
+        }
+        if e.info.code == 71 && e.stop.is_none() {
+            let int = |a: Option<u16>| {
+                a.and_then(|a| m.read(a))
+                    .and_then(|w| w.magnitude().ok())
+                    .unwrap_or(8)
+            };
+            let count = int(self.pcp).clamp(0, 8) as usize;
+            self.counts.push(PunchedWords {
+                count: if count == 0 { 8 } else { count },
+                print: self.pbase.is_some() && int(self.pbase) == 1,
+            });
+        }
+        self.inner.executed(m, e)
+    }
+}
+
+impl Prepared {
+    /// The address of a library symbol (`pcp`, `xsqrt`, …).
+    pub fn library_symbol(&self, name: &str) -> Option<u16> {
+        self.library
+            .symbols
+            .iter()
+            .find(|s| s.name.trim().eq_ignore_ascii_case(name))
+            .and_then(|s| u16::try_from(s.value).ok())
+    }
+
+    /// Run to the stop, every instruction shown to `observer` (a trace, breakpoints).
+    pub fn run<O: machine::Observer>(self, limits: &Limits, observer: O) -> RunOutput {
+        let mut counter = PunchCounter {
+            pcp: self.library_symbol("pcp"),
+            pbase: self.library_symbol("pbase"),
+            counts: Vec::new(),
+            last_call: None,
+            inner: observer,
+        };
+        let mut m = self.machine;
+        let r = m.go_observed(limits.instructions, u64::MAX, &mut counter);
+        let punched = m.take_punched();
+        let values = punched.iter().map(decode_card).collect();
+        let mut out = RunOutput {
+            punched,
+            values,
+            words: counter.counts,
+            stop: r.stop,
+            instructions: r.instructions,
+            word_times: r.word_times,
+            called_from: None,
+        };
+        if out.domain_error().is_some() {
+            out.called_from = counter.last_call;
+        }
+        out
+    }
+}
+
+/// Load the library and a compiled program (a load deck) into a fresh machine, attach the
+/// data cards (8WORD) and the punch (8WORD), start at [`mac::runtime::PROGRAM_ENTRY`] and run
+/// to the stop.
+pub fn run_program(program: &[Card], data: &[Card], limits: &Limits) -> Result<RunOutput, Error> {
+    Ok(prepare_program(program, data, limits)?.run(limits, machine::NoObserver))
 }
