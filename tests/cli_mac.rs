@@ -111,6 +111,9 @@ fn mac_compile_errors_name_card_and_column() {
     assert!(!deck.exists());
 }
 
+/// A small program: one statement with code worth listing and tracing.
+const SMALL: &str = "      X = 2.0\n      Y = X*X + 1.0\n      PUNCH Y\n      STOP\n";
+
 fn mac_run(
     dir: &std::path::Path,
     name: &str,

@@ -175,3 +175,56 @@ fn show_of_a_card_beyond_the_deck_is_a_clear_error() {
     let o = ibm650(&[&"deck", &"show", &deck, &"--cards", &"3..2"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// The card pictures in docs/reproduction.md are what `deck show` draws today, from the
+/// project's data deck and from the cards the emulated 650 punches for case A.
+#[test]
+fn the_card_pictures_of_the_docs_are_current() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let s = Scratch::new("docs-cards");
+    let data = s.join("data.svg");
+    let o = ibm650(&[
+        &"deck",
+        &"show",
+        &root.join("programs/table_v.dck"),
+        &"--cards",
+        &"1",
+        &"--svg",
+        &data,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let punched = s.join("a.dck");
+    let o = ibm650(&[
+        &"trajectory",
+        &"--case",
+        &"A",
+        &"--format",
+        &"csv",
+        &"--punch",
+        &punched,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let result = s.join("result.svg");
+    let o = ibm650(&[
+        &"deck", &"show", &punched, &"--cards", &"2", &"--svg", &result,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for (ours, doc) in [
+        (&data, "docs/img/trajectory-data-card.svg"),
+        (&result, "docs/img/trajectory-result-card.svg"),
+    ] {
+        let want = std::fs::read_to_string(root.join(doc)).unwrap();
+        let got = std::fs::read_to_string(ours).unwrap();
+        // the caption names the deck file; compare the card itself
+        let strip = |t: &str| -> String {
+            t.lines()
+                .filter(|l| !l.contains("<title>") && !l.contains("class=\"caption\""))
+                .collect::<Vec<_>>()
+                .join("\n")
+        };
+        assert!(
+            strip(&got) == strip(&want),
+            "{doc} is stale: regenerate it (docs/reproduction.md, \"The cards\")"
+        );
+    }
+}
