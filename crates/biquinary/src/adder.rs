@@ -149,12 +149,6 @@ pub(crate) fn add10_wide(a: &Digits, b: &Digits, carry_in: bool) -> (Digits, boo
     serial_full(&ADD, a, b, carry_in)
 }
 
-/// The number of significant positions of `b` (0 for zero).
-#[inline]
-pub(crate) fn width10(b: &Digits) -> usize {
-    significant(b)
-}
-
 /// a − b − borrow_in over ten positions by complement addition: (difference mod 10^10,
 /// `true` when NO borrow left the top, i.e. a ≥ b + borrow_in).
 #[inline]
@@ -293,6 +287,30 @@ pub(crate) fn first_invalid10(a: &Digits) -> Option<(u8, u8)> {
         .rev()
         .find(|&i| !a[i].is_valid())
         .map(|i| (i as u8 + 1, a[i].code()))
+}
+
+/// The lines of each code byte rearranged so that the bytes order as the digits do: the bi-5
+/// line above the five quinary lines (a digit with bi-5 on is larger than any without, and
+/// within one bi line the higher quinary line is the larger digit). This is how a comparator on
+/// the lines decides, all positions at once; it is not a conversion to numbers.
+#[inline(always)]
+fn ranks(x: u64, ones: u64) -> u64 {
+    ((x << 5) & (ones * 0x40)) | ((x >> 2) & (ones * 0x1F))
+}
+
+/// Compare the 11-digit numbers `a11:a` and `b11:b` (valid codes), high order first.
+#[inline]
+pub(crate) fn compare11(a11: Digit, a: &Digits, b11: Digit, b: &Digits) -> std::cmp::Ordering {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    let (alo, ahi) = pack(a);
+    let (blo, bhi) = pack(b);
+    let key = |top: Digit, hi: u16, lo: u64| {
+        (
+            ranks(((top.code() as u64) << 16) | hi as u64, 0x01_0101),
+            ranks(lo, ONES),
+        )
+    };
+    key(a11, ahi, alo).cmp(&key(b11, bhi, blo))
 }
 
 #[cfg(test)]

@@ -1,6 +1,8 @@
 //! FMP 39 and FDV 34 on bi-quinary digits, in SIMH's order of steps and with its word-time
-//! counts (MACHINE.md §2.8). Both use the fixed-point loops of [`crate::muldiv`] (repeated
-//! digit-serial addition / subtraction) and end in the common round-and-normalise step.
+//! counts (MACHINE.md §2.8). FMP uses the fixed-point multiply of [`crate::muldiv`] (one
+//! partial product per multiplier digit, the additions counted); FDV finds each quotient digit
+//! by comparison with the divisor's multiples and subtracts once, counting the subtractions the
+//! 650 makes. Both end in the common round-and-normalise step.
 //!
 //! As in SIMH, the lower accumulator is not cleared first: a non-zero lower half perturbs the
 //! result (in practice it is 0). Two points MACHINE.md leaves open are decided here: the FDV
@@ -12,6 +14,7 @@ use crate::accumulator::check_operand;
 use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, Digits, ZEROS};
 use crate::float::{FloatDivideError, FloatOutcome};
 use crate::float_add::{characteristic, mantissa, mantissa_left, with_characteristic, UNIT};
+use crate::muldiv::Multiples;
 use crate::{Accumulator, Digit, InvalidDigit, Word};
 
 /// 10: one unit in position 2 (the FDV quotient step).
@@ -100,7 +103,35 @@ pub(crate) fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcom
 
 /// Subtract `d` from the 11-digit `eleventh:upper` as often as it goes, adding 10 to the 20-digit
 /// accumulator each time; returns the number of subtractions.
-fn subtract_as_often(acc: &mut Accumulator, eleventh: &mut Digit, d: &Digits) -> u32 {
+///
+/// By digit when at most nine subtractions go and the tens added to the lower cannot carry out
+/// of it (then nothing the subtractions do depends on the additions): q from the multiples,
+/// one subtraction of q × d, 10 q added once. Otherwise literally, as below.
+fn subtract_as_often(
+    acc: &mut Accumulator,
+    eleventh: &mut Digit,
+    d: &Digits,
+    multiples: &mut Multiples,
+) -> u32 {
+    if let Some(q) = multiples.quotient_digit(*eleventh, &acc.upper) {
+        let mut tens = ZEROS;
+        tens[1] = Digit::from_value(q as u8);
+        let (lower, carry) = add10(&acc.lower, &tens, false);
+        if !carry {
+            if q > 0 {
+                acc.upper = sub10(&acc.upper, multiples.get(q).0, false).0;
+                acc.lower = lower;
+            }
+            *eleventh = Digit::ZERO;
+            return q;
+        }
+    }
+    subtract_one_by_one(acc, eleventh, d)
+}
+
+/// [`subtract_as_often`] literally: one subtraction at a time.
+#[cold]
+fn subtract_one_by_one(acc: &mut Accumulator, eleventh: &mut Digit, d: &Digits) -> u32 {
     if *eleventh == Digit::ZERO && is_zero10(&acc.lower) {
         return subtract_in_blocks(acc, d);
     }
@@ -171,8 +202,9 @@ pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome,
     acc.upper = right_aligned(a.digits());
     let divisor = right_aligned(dist.digits());
     let mut eleventh = Digit::ZERO;
+    let mut multiples = Multiples::new(&divisor);
     for digit in 1..=10 {
-        out.word_times += 18 * subtract_as_often(acc, &mut eleventh, &divisor);
+        out.word_times += 18 * subtract_as_often(acc, &mut eleventh, &divisor, &mut multiples);
         if digit == 10 {
             break;
         }

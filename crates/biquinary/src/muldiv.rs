@@ -1,26 +1,111 @@
-//! Multiply (MPY 19) by repeated digit-serial addition and divide (DIV 14, DVR 64) by repeated
-//! digit-serial subtraction, exactly in SIMH's order of steps (MACHINE.md §2.2, §2.3).
+//! Multiply (MPY 19) and divide (DIV 14, DVR 64) by digit, in SIMH's order of steps
+//! (MACHINE.md §2.2, §2.3), with the counts of the 650's repeated additions and subtractions.
 //!
 //! Multiply: ten times, shift the 20-digit accumulator left one place; the digit that leaves the
-//! top of the upper half is the next multiplier digit, and the multiplicand is added into the
-//! lower half (carrying into the upper) that many times. The result is therefore
-//! original-lower × 10^10 + upper × operand; an overflow (only possible with a non-zero original
-//! lower) stops the whole multiply at that addition, leaving the partial result.
+//! top of the upper half is the next multiplier digit d, and the 650 adds the multiplicand into
+//! the lower half (carrying into the upper) d times. Here the d additions are one: the partial
+//! product d × multiplicand is formed from the bi-quinary digit-product table ([`Multiples`]) and
+//! added once, and `additions` is still counted up by d (the timing depends on it). Adding d × m
+//! once is the same as adding m d times unless the accumulator overflows on the way, which is
+//! only possible with a non-zero original lower; then that digit's additions are redone one by
+//! one, so that the multiply stops at exactly the addition that overflowed, as SIMH's does.
 //!
 //! Divide: ten times, shift left one place keeping the digit that leaves the upper half as an
-//! 11th upper digit, then subtract the divisor from the 11-digit upper as often as it goes,
-//! stepping the lower units digit each time.
+//! 11th upper digit; the 650 then subtracts the divisor as often as it goes, stepping the lower
+//! units digit each time. Here the quotient digit q is found by comparing the 11-digit upper
+//! with the multiples of the divisor (a comparison on the lines: [`crate::adder::compare11`]),
+//! q × divisor is subtracted once, the units digit set to q and `subtractions` counted up by q.
 
 use crate::accumulator::check_operand;
 use crate::adder::{
-    add10, add10_wide, increment10, is_zero10, pred_digit, sub10, succ_digit, width10, ZEROS,
+    add10, add10_wide, compare11, increment10, is_zero10, pred_digit, sub10, succ_digit, Digits,
+    ZEROS,
 };
+use crate::lines::PRODUCT;
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
+use std::cmp::Ordering;
 
 /// The number of times a digit says to add (the 650's digit counter counts the code down).
 #[inline]
 fn count_of(d: Digit) -> u32 {
     d.value().unwrap_or(0) as u32
+}
+
+/// k × `base` for k = 1..=9 as 11-digit numbers (ten low digits and the 11th), each formed once,
+/// when first needed, from the digit-product table: the units digits of the ten digit products
+/// plus their tens digits one place up.
+pub(crate) struct Multiples {
+    base: Digits,
+    made: u16,
+    low: [Digits; 10],
+    top: [Digit; 10],
+}
+
+impl Multiples {
+    #[inline]
+    pub(crate) fn new(base: &Digits) -> Multiples {
+        Multiples {
+            base: *base,
+            made: 0,
+            low: [ZEROS; 10],
+            top: [Digit::ZERO; 10],
+        }
+    }
+
+    /// k × base (1 ≤ k ≤ 9): (ten low digits, 11th digit).
+    #[inline]
+    pub(crate) fn get(&mut self, k: u32) -> (&Digits, Digit) {
+        let k = k as usize;
+        if self.made & (1 << k) == 0 {
+            self.make(k);
+        }
+        (&self.low[k], self.top[k])
+    }
+
+    #[inline(never)]
+    fn make(&mut self, k: usize) {
+        let kc = Digit::from_value(k as u8).code() as usize;
+        let mut units = ZEROS;
+        let mut tens = ZEROS;
+        let mut top = Digit::ZERO;
+        for (i, d) in self.base.iter().enumerate() {
+            let e = PRODUCT[(d.code() as usize) << 7 | kc];
+            units[i] = Digit::from_code(e as u8 & 0x7F);
+            let t = Digit::from_code((e >> 7) as u8 & 0x7F);
+            if i < 9 {
+                tens[i + 1] = t;
+            } else {
+                top = t;
+            }
+        }
+        let (low, carry) = add10_wide(&units, &tens, false);
+        self.low[k] = low;
+        self.top[k] = if carry { succ_digit(top) } else { top };
+        self.made |= 1 << k;
+    }
+
+    /// The largest q in 0..=9 with q × base ≤ (eleventh, upper), or `None` when the 11-digit
+    /// number is 10 × base or more (more than nine subtractions would go).
+    #[inline]
+    pub(crate) fn quotient_digit(&mut self, eleventh: Digit, upper: &Digits) -> Option<u32> {
+        // 10 × base: the base one place up.
+        let mut ten = ZEROS;
+        ten[1..].copy_from_slice(&self.base[..9]);
+        if compare11(eleventh, upper, self.base[9], &ten) != Ordering::Less {
+            return None;
+        }
+        let (mut lo, mut hi) = (0u32, 9u32);
+        while lo < hi {
+            let mid = (lo + hi + 1) / 2;
+            let (low, top) = self.get(mid);
+            if compare11(eleventh, upper, top, low) == Ordering::Less {
+                hi = mid - 1;
+            } else {
+                lo = mid;
+            }
+        }
+        Some(lo)
+    }
 }
 
 impl Accumulator {
@@ -47,29 +132,49 @@ impl Accumulator {
         Ok(outcome)
     }
 
-    /// The shift-and-add loop on magnitudes (signs are left to the caller).
+    /// The shift-and-add loop on magnitudes (signs are left to the caller), one partial product
+    /// per multiplier digit.
     pub(crate) fn multiply_magnitudes(&mut self, m: &[Digit; 10]) -> MulOutcome {
         let mut outcome = MulOutcome::default();
-        let wide = width10(m) >= 8;
+        let mut multiples = Multiples::new(m);
         for _ in 0..10 {
             let digit = self.shift_left_digits(1);
-            for _ in 0..count_of(digit) {
-                outcome.additions += 1;
-                let (l, carry) = if wide {
-                    add10_wide(&self.lower, m, false)
-                } else {
-                    add10(&self.lower, m, false)
-                };
-                self.lower = l;
-                let (u, overflow) = increment10(&self.upper, carry);
-                self.upper = u;
-                if overflow {
-                    outcome.overflow = true;
-                    return outcome;
-                }
+            let d = count_of(digit);
+            if d == 0 {
+                continue;
             }
+            let (low, top) = multiples.get(d);
+            let (l, carry) = add10_wide(&self.lower, low, false);
+            let mut t = ZEROS;
+            t[0] = top;
+            let (u, overflow) = add10(&self.upper, &t, carry);
+            if overflow {
+                // One of the d additions overflows: make them one by one, stopping there.
+                self.add_repeatedly(m, d, &mut outcome);
+                outcome.overflow = true;
+                return outcome;
+            }
+            self.lower = l;
+            self.upper = u;
+            outcome.additions += d;
         }
         outcome
+    }
+
+    /// The 650's additions of one multiplier digit, one at a time, up to the one that
+    /// overflows (which is counted and ends the multiply).
+    #[cold]
+    fn add_repeatedly(&mut self, m: &Digits, d: u32, outcome: &mut MulOutcome) {
+        for _ in 0..d {
+            outcome.additions += 1;
+            let (l, carry) = add10(&self.lower, m, false);
+            self.lower = l;
+            let (u, overflow) = increment10(&self.upper, carry);
+            self.upper = u;
+            if overflow {
+                return;
+            }
+        }
     }
 
     pub(crate) fn div(
@@ -94,26 +199,129 @@ impl Accumulator {
         Ok(outcome)
     }
 
-    /// Ten shift-and-subtract steps on magnitudes; the upper must be below the divisor.
+    /// Ten shift-and-subtract steps on magnitudes; the upper must be below the divisor, so every
+    /// quotient digit is at most 9.
     pub(crate) fn divide_magnitudes(&mut self, d: &[Digit; 10]) -> DivOutcome {
         let mut outcome = DivOutcome::default();
+        let mut multiples = Multiples::new(d);
         for _ in 0..10 {
-            let mut eleventh = self.shift_left_digits(1);
-            loop {
-                let (r, no_borrow) = sub10(&self.upper, d, false);
-                if !no_borrow {
-                    // Borrow from the 11th digit, if it has anything to lend.
-                    let (e, had) = pred_digit(eleventh);
-                    if !had {
-                        break;
-                    }
-                    eleventh = e;
-                }
-                self.upper = r;
-                self.lower[0] = succ_digit(self.lower[0]);
-                outcome.subtractions += 1;
+            let eleventh = self.shift_left_digits(1);
+            let Some(q) = multiples.quotient_digit(eleventh, &self.upper) else {
+                // Not reached (the upper is below the divisor before every step, so at most
+                // nine subtractions go); the literal loop keeps even that case exact.
+                outcome.subtractions += self.subtract_repeatedly(eleventh, d);
+                continue;
+            };
+            if q > 0 {
+                let (low, _) = multiples.get(q);
+                self.upper = sub10(&self.upper, low, false).0;
+                self.lower[0] = Digit::from_value(q as u8);
+                outcome.subtractions += q;
             }
         }
         outcome
+    }
+
+    /// Subtract `d` from the 11-digit `eleventh:upper` as often as it goes, one subtraction at
+    /// a time, stepping the lower units digit; returns the number of subtractions.
+    #[cold]
+    fn subtract_repeatedly(&mut self, mut eleventh: Digit, d: &Digits) -> u32 {
+        let mut n = 0;
+        loop {
+            let (r, no_borrow) = sub10(&self.upper, d, false);
+            if !no_borrow {
+                let (e, had) = pred_digit(eleventh);
+                if !had {
+                    return n;
+                }
+                eleventh = e;
+            }
+            self.upper = r;
+            self.lower[0] = succ_digit(self.lower[0]);
+            n += 1;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn digits(v: u64) -> Digits {
+        *Word::from_magnitude(false, v).unwrap().digits()
+    }
+
+    fn value(top: Digit, low: &Digits) -> u64 {
+        top.value().unwrap() as u64 * 10_000_000_000
+            + Word::from_digits(*low, false).magnitude().unwrap()
+    }
+
+    const BASES: [u64; 8] = [
+        1,
+        7,
+        9_999_999_999,
+        1_234_567_891,
+        5_000_000_000,
+        987_654_321,
+        1_111_111_111,
+        9_090_909_090,
+    ];
+
+    #[test]
+    fn multiples_from_the_digit_products_are_exact() {
+        for b in BASES {
+            let mut m = Multiples::new(&digits(b));
+            for k in 1..=9u32 {
+                let (low, top) = m.get(k);
+                assert_eq!(value(top, low), b * k as u64, "{b} × {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_quotient_digit_is_the_number_of_subtractions() {
+        for b in BASES {
+            let mut m = Multiples::new(&digits(b));
+            for e in [0u64, 1, 3, 9] {
+                for u in [0u64, 1, 4_999_999_999, 9_999_999_999, 123_456_789] {
+                    let n = e * 10_000_000_000 + u;
+                    let got = m.quotient_digit(Digit::from_value(e as u8), &digits(u));
+                    let q = n / b;
+                    assert_eq!(got, (q <= 9).then_some(q as u32), "{n} / {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_line_comparator_orders_like_the_numbers() {
+        let vals = [
+            0u64,
+            1,
+            4,
+            5,
+            9,
+            10,
+            45,
+            54,
+            99,
+            4_999_999_999,
+            5_000_000_000,
+        ];
+        for &a in &vals {
+            for &b in &vals {
+                for (ea, eb) in [(0u8, 0u8), (4, 5), (5, 4), (9, 9)] {
+                    let na = ea as u64 * 10_000_000_000 + a;
+                    let nb = eb as u64 * 10_000_000_000 + b;
+                    let c = compare11(
+                        Digit::from_value(ea),
+                        &digits(a),
+                        Digit::from_value(eb),
+                        &digits(b),
+                    );
+                    assert_eq!(c, na.cmp(&nb), "{na} vs {nb}");
+                }
+            }
+        }
     }
 }

@@ -29,6 +29,15 @@ impl Accumulator {
     /// last (zero when `n` is 0).
     #[inline]
     pub(crate) fn shift_left_digits(&mut self, n: usize) -> Digit {
+        if n == 1 {
+            // The multiply and divide loops' step: one place, in place.
+            let out = self.upper[9];
+            self.upper.copy_within(0..9, 1);
+            self.upper[0] = self.lower[9];
+            self.lower.copy_within(0..9, 1);
+            self.lower[0] = Digit::ZERO;
+            return out;
+        }
         if n == 0 {
             return Digit::ZERO;
         }
