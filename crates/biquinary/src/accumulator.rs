@@ -287,7 +287,7 @@ impl Accumulator {
 /// Validity-check an operand word (positions 1..=10).
 #[inline(always)]
 pub(crate) fn check_operand(w: &Word) -> Result<(), InvalidDigit> {
-    if all_valid10(w.digits()) {
+    if all_valid10(w.digits()) && w.sign_is_valid() {
         Ok(())
     } else {
         invalid_operand(w)

@@ -3,19 +3,48 @@
 //! Digit positions are numbered as in the 650 manual: 10 (leftmost, high order) down to 1 (units).
 //! Internally `digits[0]` is position 1. Every conversion to a number checks validity and returns
 //! an [`InvalidDigit`] error value naming the position; nothing here panics on bad codes.
+//!
+//! The sign is held as a checked code too, on two lines of which exactly one is on (like a
+//! digit's two bi lines): [`SIGN_PLUS`] or [`SIGN_MINUS`]. Any single-bit fault in it leaves no
+//! line or both lines on, which the validity check finds (reported as position 0, "the sign").
+//! Negating swaps the two lines and taking the absolute value turns a minus into a plus, so
+//! neither can turn a faulty sign into a valid one.
 
 use crate::digit::{Digit, CODES, VALUE_OF_CODE};
 use std::fmt;
 use std::str::FromStr;
 
-/// A digit that failed the validity check: which position (1..=10) and its raw code.
+/// A digit (or the sign) that failed the validity check: which position and its raw code.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("validity check: digit position {position} holds the invalid bi-quinary code {code:07b}")]
+#[error("{}", describe_invalid(*position, *code))]
 pub struct InvalidDigit {
-    /// Digit position, 10 = high order, 1 = units (for the accumulator, 1..=20).
+    /// Digit position, 10 = high order, 1 = units (for the accumulator, 1..=20); 0 = the sign.
     pub position: u8,
-    /// The 7-bit pattern found.
+    /// The 7-bit pattern found (for the sign, its 2-bit code).
     pub code: u8,
+}
+
+fn describe_invalid(position: u8, code: u8) -> String {
+    if position == 0 {
+        format!("validity check: the sign holds the invalid code {code:02b}")
+    } else {
+        format!("validity check: digit position {position} holds the invalid bi-quinary code {code:07b}")
+    }
+}
+
+/// The sign code of a plus word: the plus line on.
+pub const SIGN_PLUS: u8 = 0b01;
+/// The sign code of a minus word: the minus line on.
+pub const SIGN_MINUS: u8 = 0b10;
+
+/// The sign code for a flag.
+#[inline(always)]
+const fn sign_code(negative: bool) -> u8 {
+    if negative {
+        SIGN_MINUS
+    } else {
+        SIGN_PLUS
+    }
 }
 
 /// Error from parsing a word written as text.
@@ -35,7 +64,8 @@ pub enum ParseWordError {
 pub struct Word {
     /// `digits[i]` is digit position `i + 1` (units first).
     digits: [Digit; 10],
-    negative: bool,
+    /// [`SIGN_PLUS`] or [`SIGN_MINUS`] (anything else is a fault).
+    sign: u8,
 }
 
 /// 10^10, the modulus of a word's magnitude.
@@ -51,19 +81,22 @@ impl Word {
     /// +0.
     pub const ZERO: Word = Word {
         digits: [Digit::ZERO; 10],
-        negative: false,
+        sign: SIGN_PLUS,
     };
     /// -0.
     pub const MINUS_ZERO: Word = Word {
         digits: [Digit::ZERO; 10],
-        negative: true,
+        sign: SIGN_MINUS,
     };
 
     /// A word from its digits, high order first (`hi[0]` is position 10).
     pub fn from_digits_high_first(hi: [Digit; 10], negative: bool) -> Word {
         let mut digits = hi;
         digits.reverse();
-        Word { digits, negative }
+        Word {
+            digits,
+            sign: sign_code(negative),
+        }
     }
 
     /// A word from its digits, units first (`lo[0]` is position 1).
@@ -71,7 +104,7 @@ impl Word {
     pub const fn from_digits(lo: [Digit; 10], negative: bool) -> Word {
         Word {
             digits: lo,
-            negative,
+            sign: sign_code(negative),
         }
     }
 
@@ -93,7 +126,10 @@ impl Word {
             *d = Digit::from_value((x % 10) as u8);
             x /= 10;
         }
-        Some(Word { digits, negative })
+        Some(Word {
+            digits,
+            sign: sign_code(negative),
+        })
     }
 
     /// A word with the value `v` (|v| < 10^10); `None` if out of range. Zero is +0.
@@ -113,21 +149,56 @@ impl Word {
     /// The signed value (−0 gives 0), validity-checked.
     pub fn to_i64(&self) -> Result<i64, InvalidDigit> {
         let m = self.magnitude()? as i64;
-        Ok(if self.negative { -m } else { m })
+        self.check_sign()?;
+        Ok(if self.is_negative() { -m } else { m })
     }
 
-    /// Check every digit; the error names the highest-order bad position.
+    /// Check every digit, then the sign; the error names the highest-order bad digit position,
+    /// or position 0 for a bad sign.
     pub fn check(&self) -> Result<(), InvalidDigit> {
         for pos in (1..=10u8).rev() {
             self.digit_value(pos)?;
         }
-        Ok(())
+        self.check_sign()
     }
 
-    /// True when every digit is valid.
+    /// Check the sign code alone (position 0).
+    #[inline]
+    pub fn check_sign(&self) -> Result<(), InvalidDigit> {
+        if self.sign_is_valid() {
+            Ok(())
+        } else {
+            Err(InvalidDigit {
+                position: 0,
+                code: self.sign,
+            })
+        }
+    }
+
+    /// True when every digit and the sign are valid codes.
     #[inline]
     pub fn is_valid(&self) -> bool {
-        self.digits.iter().all(|d| d.is_valid())
+        self.sign_is_valid() && self.digits.iter().all(|d| d.is_valid())
+    }
+
+    /// True when the sign is a valid code (exactly one of its two lines on).
+    #[inline(always)]
+    pub const fn sign_is_valid(&self) -> bool {
+        self.sign == SIGN_PLUS || self.sign == SIGN_MINUS
+    }
+
+    /// The raw 2-bit sign code ([`SIGN_PLUS`], [`SIGN_MINUS`], or a fault).
+    #[inline]
+    pub const fn sign_code(&self) -> u8 {
+        self.sign
+    }
+
+    /// This word with the raw sign code `code` (bits above the second dropped): a test hook for
+    /// the validity check, like [`Digit::from_code`].
+    #[inline]
+    pub const fn with_sign_code(mut self, code: u8) -> Word {
+        self.sign = code & 0b11;
+        self
     }
 
     /// The digit at position `pos` (1..=10).
@@ -187,10 +258,10 @@ impl Word {
             .with_field(4, 1, ia as u32)
     }
 
-    /// True for a negative word (including −0).
+    /// True for a negative word (including −0): the minus line is on.
     #[inline]
     pub const fn is_negative(&self) -> bool {
-        self.negative
+        self.sign & SIGN_MINUS != 0
     }
 
     /// True when all ten digits are the zero code (either sign).
@@ -202,26 +273,31 @@ impl Word {
     /// True for −0.
     #[inline]
     pub fn is_minus_zero(&self) -> bool {
-        self.negative && self.is_zero()
+        self.sign == SIGN_MINUS && self.is_zero()
     }
 
     /// The same digits with the given sign.
     #[inline]
     pub const fn with_sign(mut self, negative: bool) -> Word {
-        self.negative = negative;
+        self.sign = sign_code(negative);
         self
     }
 
-    /// The same digits with the opposite sign (+0 becomes −0).
+    /// The same digits with the opposite sign (+0 becomes −0): the two sign lines swap, so a
+    /// faulty sign stays faulty.
     #[inline]
-    pub const fn negated(self) -> Word {
-        self.with_sign(!self.negative)
+    pub const fn negated(mut self) -> Word {
+        self.sign = ((self.sign & 1) << 1) | (self.sign >> 1);
+        self
     }
 
-    /// The same digits with a plus sign.
+    /// The same digits with a plus sign (a faulty sign stays faulty).
     #[inline]
-    pub const fn abs(self) -> Word {
-        self.with_sign(false)
+    pub const fn abs(mut self) -> Word {
+        if self.sign == SIGN_MINUS {
+            self.sign = SIGN_PLUS;
+        }
+        self
     }
 
     /// Format as SIMH does: ten digits then the sign, `0000000005+`. Invalid digits show as `?`.
@@ -233,7 +309,11 @@ impl Word {
                 None => s.push('?'),
             }
         }
-        s.push(if self.negative { '-' } else { '+' });
+        s.push(match self.sign {
+            SIGN_PLUS => '+',
+            SIGN_MINUS => '-',
+            _ => '?',
+        });
         s
     }
 }
@@ -326,6 +406,24 @@ mod tests {
         assert_eq!(e.position, 2);
         assert!(w.check().is_err());
         assert_eq!(w.to_string(), "00000001?3+");
+    }
+
+    #[test]
+    fn a_single_bit_fault_in_the_sign_is_caught() {
+        for w in [Word::ZERO, Word::MINUS_ZERO, Word::from_i64(-42).unwrap()] {
+            for bit in 0..2 {
+                let f = w.with_sign_code(w.sign_code() ^ (1 << bit));
+                assert!(!f.is_valid() && !f.sign_is_valid(), "{w} bit {bit}");
+                assert_eq!(f.check().unwrap_err().position, 0);
+                assert!(!f.negated().is_valid() && !f.abs().is_valid());
+                assert!(f.to_i64().is_err());
+                assert!(f.to_string().ends_with('?'));
+            }
+        }
+        assert_eq!(
+            Word::from_i64(-5).unwrap().abs(),
+            Word::from_i64(5).unwrap()
+        );
     }
 
     #[test]

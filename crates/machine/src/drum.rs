@@ -33,9 +33,13 @@ impl Decoded {
         ia: 0,
     };
 
-    /// Check and decode a word; `None` if a digit is invalid.
+    /// Check and decode a word; `None` if a digit or the sign is invalid (the sign of an
+    /// instruction is ignored by the decoding, not by the validity check).
     #[inline]
     pub(crate) fn of(w: &Word) -> Option<Decoded> {
+        if !w.sign_is_valid() {
+            return None;
+        }
         let f = (
             w.field(10, 9).ok()?,
             w.field(8, 5).ok()?,

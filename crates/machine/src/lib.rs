@@ -143,8 +143,8 @@ pub enum FaultError {
     /// Not a drum or IAS address of this machine.
     #[error("address {0:04} is not a drum or IAS address of this machine")]
     NotStorage(u16),
-    /// Digit position outside 1..=10.
-    #[error("digit position {0} is not 1..=10")]
+    /// Position outside 0..=10 (0 is the sign).
+    #[error("digit position {0} is not 1..=10 (or 0, the sign)")]
     Position(u8),
 }
 
@@ -335,16 +335,22 @@ impl Machine {
     }
 
     /// Replace digit `position` (1..=10) of the drum or IAS word at `addr` by the raw bi-quinary
-    /// `code` (a test hook for the validity check).
+    /// `code`, or with `position` 0 its sign by the raw 2-bit sign code (a test hook for the
+    /// validity check; [`biquinary::word::SIGN_PLUS`] and `SIGN_MINUS` are the valid ones).
     pub fn inject_fault(&mut self, addr: u16, position: u8, code: u8) -> Result<(), FaultError> {
-        if !(1..=10).contains(&position) {
+        if position > 10 {
             return Err(FaultError::Position(position));
         }
         let w = self
             .read(addr)
             .filter(|_| self.drum_or_ias(addr))
             .ok_or(FaultError::NotStorage(addr))?;
-        self.write(addr, w.with_digit(position, Digit::from_code(code)));
+        let faulty = if position == 0 {
+            w.with_sign_code(code)
+        } else {
+            w.with_digit(position, Digit::from_code(code))
+        };
+        self.write(addr, faulty);
         Ok(())
     }
 

@@ -28,7 +28,7 @@ pub enum StopKind {
     Validity {
         /// Where the word came from (drum/IAS address, or 8000–8003 for a register).
         address: u16,
-        /// The highest-order bad digit position (1..=10).
+        /// The highest-order bad digit position (1..=10), or 0 for the sign.
         position: u8,
     },
     /// An undefined op code or one whose option is not enabled. AR = the instruction's address.
@@ -70,6 +70,10 @@ impl StopKind {
             StopKind::HopperEmpty | StopKind::IoError => "I/O Error".into(),
             StopKind::AddressError => "Address Error".into(),
             StopKind::Overflow => "Overflow".into(),
+            StopKind::Validity {
+                address,
+                position: 0,
+            } => format!("Validity Check at {address:04} sign"),
             StopKind::Validity { address, position } => {
                 format!("Validity Check at {address:04} digit {position}")
             }
