@@ -112,6 +112,39 @@ pub enum Timing {
     None,
 }
 
+impl Timing {
+    /// The part of S that the formula fixes once the drum position `p` of execution is known:
+    /// its constant and its parity term (and MPY's 2 × 10 shifts). The op adds what depends on
+    /// the data: a complement (+2), 18 per addition or subtraction, 2 per shift place, 1 for a
+    /// taken branch, the words of a table lookup or IAS transfer, and for floating point the
+    /// step counts of the core (which include the 9 or 25).
+    #[inline]
+    pub const fn fixed_part(self, p: u32) -> u32 {
+        let odd = p & 1;
+        let even = odd ^ 1;
+        match self {
+            Timing::Fixed(n) => n as u32,
+            Timing::PlusEven(b) => b as u32 + even,
+            Timing::PlusOdd(b) => b as u32 + odd,
+            Timing::AddUpper => 5 + even,
+            Timing::AddLower => 5 + odd,
+            Timing::Multiply => 4 + odd + 2 * 10,
+            Timing::Divide => 64 + odd,
+            Timing::Shift(b) => b as u32 + odd,
+            Timing::ShiftCount => 3 + odd,
+            Timing::Branch => 2,
+            Timing::BranchOdd => 2 + odd,
+            Timing::BranchEven => 1 + even,
+            Timing::FloatAdd | Timing::FloatMultiply | Timing::FloatDivide => odd,
+            Timing::TableLookup => 6 + odd,
+            Timing::IasTransfer => 3,
+            Timing::CardRead => 312,
+            Timing::CardPunch => 364,
+            Timing::None => 0,
+        }
+    }
+}
+
 /// How the machine executes an op code: one family per function of the machine's dispatcher.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Family {
@@ -249,7 +282,7 @@ pub struct OpInfo {
     pub reads: bool,
     /// W: writes the distributor to DA (waits for the drum).
     pub writes: bool,
-    /// Timing formula.
+    /// Timing formula: the machine charges [`Timing::fixed_part`] plus what the op counted.
     pub timing: Timing,
     /// Execution family.
     pub family: Family,

@@ -83,6 +83,7 @@ const fn ias_tag(addr: u16) -> (u16, Option<IndexReg>) {
 
 /// Split the DA and IA of an instruction into base and index register, for a 4K drum
 /// (`four_k`) or a 1K/2K drum. Returns `None` when neither address is tagged (the common case).
+#[inline]
 pub const fn index_tag(da: u16, ia: u16, four_k: bool) -> Option<Tagged> {
     let t = if !four_k {
         let (d, dr) = small_drum(da);

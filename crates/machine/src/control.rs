@@ -48,8 +48,8 @@ impl std::fmt::Debug for OpTable {
     }
 }
 
-/// An instruction ready to execute: its table row, developed addresses, the iteration and drum
-/// position at which it executes, and its operand (for R ops).
+/// An instruction ready to execute: its table row, developed addresses, the iteration at which
+/// it executes, the fixed part of its execution time, and its operand (for R ops).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Instr {
     pub(crate) info: &'static OpInfo,
@@ -57,8 +57,9 @@ pub(crate) struct Instr {
     pub(crate) ia: u16,
     /// Iteration of execution.
     pub(crate) t: u64,
-    /// Drum position at execution.
-    pub(crate) p: u32,
+    /// The fixed part of the execution time S (the op table's formula at `p`); each op adds
+    /// what it counted.
+    pub(crate) s0: u32,
     /// The operand read from DA (R ops), already in the distributor. Not yet validity-checked
     /// for the ops the arithmetic core executes (it checks), checked for the others.
     pub(crate) operand: Word,
@@ -381,12 +382,13 @@ impl Machine {
         if ias_da {
             self.ias.ring = (da - 9000) as u8;
         }
+        let p = self.timing.position(t);
         let x = Instr {
             info,
             da,
             ia,
             t,
-            p: self.timing.position(t),
+            s0: info.timing.fixed_part(p),
             operand,
         };
         // The record an observer is given (built only when one is watching).

@@ -16,10 +16,8 @@ pub fn word_times_to_ms(word_times: u64) -> f64 {
 pub const READ_INTERLOCK: u64 = 3125;
 /// Interlock after a punch: 600 ms.
 pub const PUNCH_INTERLOCK: u64 = 6250;
-/// Execution word times of a card read (30 ms).
-pub const READ_TIME: u32 = 312;
-/// Execution word times of a punch (35 ms).
-pub const PUNCH_TIME: u32 = 364;
+// The execution times of the card ops (312 and 364 word times), like every op's, are the op
+// table's timing column (`isa::Timing::fixed_part`).
 
 /// The clock and the interlocks. Times are absolute iteration numbers since the machine was
 /// made; `base` is the iteration count at the last GO (its iteration `base + 1` has p = 1).
@@ -52,18 +50,6 @@ impl Timing {
         let p = self.position(t);
         t + ((pos + 50 - p) % 50) as u64
     }
-}
-
-/// 1 when p is odd.
-#[inline]
-pub(crate) const fn odd(p: u32) -> u32 {
-    p & 1
-}
-
-/// 1 when p is even.
-#[inline]
-pub(crate) const fn even(p: u32) -> u32 {
-    (p & 1) ^ 1
 }
 
 #[cfg(test)]

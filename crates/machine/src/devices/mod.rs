@@ -268,7 +268,7 @@ impl Device for IasUnit {
         match x.info.family {
             Family::IasLoad { block } => m.ias_load(x, block),
             Family::IasStore { block } => m.ias_store(x, block),
-            _ => Ok(crate::control::Done::next(3)), // SET: the ring is moved by the DA
+            _ => Ok(crate::control::Done::next(x.s0)), // SET: the ring is moved by the DA
         }
     }
 }

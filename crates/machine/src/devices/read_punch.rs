@@ -17,7 +17,7 @@
 use super::{Device, Lock};
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
-use crate::timing::{PUNCH_INTERLOCK, PUNCH_TIME, READ_INTERLOCK, READ_TIME};
+use crate::timing::{PUNCH_INTERLOCK, READ_INTERLOCK};
 use crate::Machine;
 use biquinary::Word;
 use cards::{Card, Wiring};
@@ -169,7 +169,7 @@ impl Machine {
             Lock::Sync23Read
         };
         self.io.locks.hold(lock, x.t + READ_INTERLOCK);
-        Ok(Done::branch(READ_TIME, out.load_card))
+        Ok(Done::branch(x.s0, out.load_card))
     }
 
     /// WR1 (sync 1), WR2 (2), WR3 (3).
@@ -196,6 +196,6 @@ impl Machine {
             Lock::Sync23Punch
         };
         self.io.locks.hold(lock, x.t + PUNCH_INTERLOCK);
-        Ok(Done::next(PUNCH_TIME))
+        Ok(Done::next(x.s0))
     }
 }

@@ -5,7 +5,6 @@
 use crate::accumulator::Fault;
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
-use crate::timing::{even, odd};
 use crate::Machine;
 use biquinary::{DivideError, Word};
 
@@ -51,8 +50,7 @@ impl Machine {
         if let Err(e) = r {
             return Err(self.fault_stop(x.da, Fault::locate(e, &op)));
         }
-        let parity = if upper { even(x.p) } else { odd(x.p) };
-        Ok(Done::next(5 + parity))
+        Ok(Done::next(x.s0))
     }
 
     /// AUP, SUP, ALO, SLO, AML, SML.
@@ -67,8 +65,7 @@ impl Machine {
             return Ok(Done::next(0));
         }
         self.overflow |= r.overflow;
-        let parity = if upper { even(x.p) } else { odd(x.p) };
-        Ok(Done::next(5 + parity + 2 * r.complemented as u32))
+        Ok(Done::next(x.s0 + 2 * r.complemented as u32))
     }
 
     /// MPY: upper × operand, the original lower entering the product's upper half (§2.2).
@@ -82,7 +79,7 @@ impl Machine {
             return Ok(Done::next(0));
         }
         self.overflow |= out.overflow;
-        Ok(Done::next(4 + odd(x.p) + 20 + 18 * out.additions))
+        Ok(Done::next(x.s0 + 18 * out.additions))
     }
 
     /// DIV / DVR: quotient to the lower half, remainder to the upper (§2.3); a zero divisor or
@@ -90,7 +87,7 @@ impl Machine {
     pub(super) fn divide(&mut self, x: &Instr, reset_upper: bool) -> Exec {
         let op = x.operand;
         match self.acc.apply(|a| a.divide(op, reset_upper)) {
-            Ok(out) => Ok(Done::next(64 + odd(x.p) + 18 * out.subtractions)),
+            Ok(out) => Ok(Done::next(x.s0 + 18 * out.subtractions)),
             Err(DivideError::Overflow) => {
                 self.overflow = true;
                 Err(StopKind::Overflow)

@@ -6,7 +6,6 @@
 use crate::accumulator::Fault;
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
-use crate::timing::odd;
 use crate::Machine;
 use biquinary::float::{self, AddKind, FloatDivideError};
 
@@ -19,7 +18,7 @@ impl Machine {
             Ok(out) => {
                 self.dist = dist;
                 self.overflow |= out.overflow;
-                Ok(Done::next(out.word_times + odd(x.p)))
+                Ok(Done::next(x.s0 + out.word_times))
             }
             Err(e) => Err(self.fault_stop(x.da, Fault::locate(e, &operand))),
         }
@@ -31,7 +30,7 @@ impl Machine {
         match self.acc.apply(|a| float::multiply(a, &dist)) {
             Ok(out) => {
                 self.overflow |= out.overflow;
-                Ok(Done::next(out.word_times + odd(x.p)))
+                Ok(Done::next(x.s0 + out.word_times))
             }
             Err(e) => Err(self.fault_stop(x.da, Fault::locate(e, &dist))),
         }
@@ -43,7 +42,7 @@ impl Machine {
         match self.acc.apply(|a| float::divide(a, &dist)) {
             Ok(out) => {
                 self.overflow |= out.overflow;
-                Ok(Done::next(out.word_times + odd(x.p)))
+                Ok(Done::next(x.s0 + out.word_times))
             }
             Err(FloatDivideError::DivideByZero) => {
                 self.overflow = true;

@@ -28,7 +28,7 @@ impl Machine {
             }
         }
         self.ias.ring = (r % 60) as u8;
-        Ok(Done::next(3 + n))
+        Ok(Done::next(x.s0 + n))
     }
 
     /// LDI (09), LIB (08).

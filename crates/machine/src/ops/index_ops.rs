@@ -26,7 +26,7 @@ impl Machine {
     pub(super) fn index_load(&mut self, x: &Instr, r: IndexReg, negate: bool) -> Exec {
         let v = self.index_operand(x)?;
         self.index.set(r.index(), if negate { -v } else { v });
-        Ok(Done::next(3))
+        Ok(Done::next(x.s0))
     }
 
     /// AXA, SXA, AXB, SXB, AXC, SXC.
@@ -35,6 +35,6 @@ impl Machine {
         let cur = self.index.get(r.index()) as i32;
         self.index
             .set(r.index(), if negate { cur - v } else { cur + v });
-        Ok(Done::next(3))
+        Ok(Done::next(x.s0))
     }
 }

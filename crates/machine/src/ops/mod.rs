@@ -40,18 +40,18 @@ impl Machine {
             F::StoreDataAddress => self.store_address(x, 8, 5),
             F::StoreInstructionAddress => self.store_address(x, 4, 1),
             F::StoreDistributor => self.store_distributor(x),
-            F::LoadDistributor => Ok(Done::next(4)),
+            F::LoadDistributor => Ok(Done::next(x.s0)),
             F::ShiftRight => self.shift_right(x),
             F::ShiftRightRound => self.shift_right_round(x),
             F::ShiftLeft => self.shift_left(x),
             F::ShiftLeftCount => self.shift_left_count(x),
             F::BranchUpperNonZero => self.branch_upper_non_zero(x),
             F::BranchNonZero => self.branch_non_zero(x),
-            F::BranchMinus => self.branch_minus(),
-            F::BranchOverflow => self.branch_overflow(),
-            F::BranchIndexNonZero(r) => self.branch_index(r, false),
-            F::BranchIndexMinus(r) => self.branch_index(r, true),
-            F::BranchDigit8 { position } => self.branch_digit_8(position),
+            F::BranchMinus => self.branch_minus(x),
+            F::BranchOverflow => self.branch_overflow(x),
+            F::BranchIndexNonZero(r) => self.branch_index(x, r, false),
+            F::BranchIndexMinus(r) => self.branch_index(x, r, true),
+            F::BranchDigit8 { position } => self.branch_digit_8(x, position),
             F::IndexLoad { reg, negate } => self.index_load(x, reg, negate),
             F::IndexAdd { reg, negate } => self.index_add(x, reg, negate),
             F::FloatAdd(kind) => self.float_add(x, kind),
@@ -72,7 +72,7 @@ impl Machine {
             self.ar = 0;
             return Err(StopKind::Halt);
         }
-        Ok(Done::next(0))
+        Ok(Done::next(x.s0))
     }
 
     /// HLT: stop if the programmed-stop switch is on STOP (AR shows the DA).

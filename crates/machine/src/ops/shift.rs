@@ -3,7 +3,6 @@
 
 use crate::accumulator::Fault;
 use crate::control::{Done, Exec, Instr};
-use crate::timing::odd;
 use crate::Machine;
 use biquinary::InvalidDigit;
 
@@ -20,7 +19,7 @@ impl Machine {
         if let Err(e) = self.acc.apply(|a| a.shift_right(n)) {
             return Err(self.accumulator_fault(x, e));
         }
-        Ok(Done::next(3 + odd(x.p) + 2 * n))
+        Ok(Done::next(x.s0 + 2 * n))
     }
 
     /// SRD: count 0 shifts 10 (but is charged as 0, as in SIMH); round on the last digit out.
@@ -29,7 +28,7 @@ impl Machine {
         if let Err(e) = self.acc.apply(|a| a.shift_right_round(u)) {
             return Err(self.accumulator_fault(x, e));
         }
-        Ok(Done::next(4 + odd(x.p) + 2 * u))
+        Ok(Done::next(x.s0 + 2 * u))
     }
 
     /// SLT: digits leaving the top are lost; no overflow.
@@ -38,7 +37,7 @@ impl Machine {
         if let Err(e) = self.acc.apply(|a| a.shift_left(n)) {
             return Err(self.accumulator_fault(x, e));
         }
-        Ok(Done::next(3 + odd(x.p) + 2 * n))
+        Ok(Done::next(x.s0 + 2 * n))
     }
 
     /// SCT: shift left until digit 20 is non-zero, counting from 10 − u (0 when u = 0); the
@@ -50,6 +49,6 @@ impl Machine {
             Err(e) => return Err(self.accumulator_fault(x, e)),
         };
         self.overflow |= out.overflow;
-        Ok(Done::next(3 + odd(x.p) + 2 * out.shifts))
+        Ok(Done::next(x.s0 + 2 * out.shifts))
     }
 }

@@ -2,7 +2,6 @@
 //! (MACHINE.md §2.5). The control unit charges the wait for the drum.
 
 use crate::control::{Done, Exec, Instr};
-use crate::timing::{even, odd};
 use crate::Machine;
 
 impl Machine {
@@ -11,7 +10,7 @@ impl Machine {
     pub(super) fn store_lower(&mut self, x: &Instr) -> Exec {
         self.dist = self.acc.lower();
         self.store_word(x.da, self.dist);
-        Ok(Done::next(5 + even(x.p)))
+        Ok(Done::next(x.s0))
     }
 
     /// STU.
@@ -19,7 +18,7 @@ impl Machine {
     pub(super) fn store_upper(&mut self, x: &Instr) -> Exec {
         self.dist = self.acc.upper();
         self.store_word(x.da, self.dist);
-        Ok(Done::next(5 + odd(x.p)))
+        Ok(Done::next(x.s0))
     }
 
     /// SDA (positions 8–5) / SIA (4–1): the lower half's digits replace those of the
@@ -31,13 +30,13 @@ impl Machine {
             self.dist = self.dist.with_digit(pos, lower.digit(pos));
         }
         self.store_word(x.da, self.dist);
-        Ok(Done::next(4 + odd(x.p)))
+        Ok(Done::next(x.s0))
     }
 
     /// STD.
     #[inline]
     pub(super) fn store_distributor(&mut self, x: &Instr) -> Exec {
         self.store_word(x.da, self.dist);
-        Ok(Done::next(4))
+        Ok(Done::next(x.s0))
     }
 }

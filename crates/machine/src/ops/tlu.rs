@@ -7,7 +7,6 @@
 
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
-use crate::timing::odd;
 use crate::Machine;
 use biquinary::Word;
 use std::cmp::Ordering;
@@ -54,7 +53,7 @@ impl Machine {
         let n = (a - start) as u32;
         let result = ((x.da as u32 + n) % 10_000) as u16;
         self.acc.set_lower_address(result);
-        Ok(Done::next(6 + odd(x.p) + n))
+        Ok(Done::next(x.s0 + n))
     }
 }
 
