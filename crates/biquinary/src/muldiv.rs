@@ -96,7 +96,7 @@ impl Multiples {
         }
         let (mut lo, mut hi) = (0u32, 9u32);
         while lo < hi {
-            let mid = (lo + hi + 1) / 2;
+            let mid = (lo + hi).div_ceil(2);
             let (low, top) = self.get(mid);
             if compare11(eleventh, upper, top, low) == Ordering::Less {
                 hi = mid - 1;
