@@ -1,6 +1,7 @@
 //! `ibm650 console` as a user drives it: started in a tmux session, commands typed with
 //! `send-keys`, the screen captured with `capture-pane` and compared with a reviewed snapshot.
 //! The deck is the kit's SOAP II deck: the console starts at the bootstrap (RD 1951 at 8000).
+//! A second test feeds the console from a pipe over the kit's SOAP II job.
 
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -79,9 +80,10 @@ impl Tmux {
 
 impl Drop for Tmux {
     fn drop(&mut self) {
+        // the console may have quit already and the tmux server with it: output is not checked
         let _ = Command::new("tmux")
             .args(["kill-session", "-t", &self.name])
-            .status();
+            .output();
     }
 }
 
@@ -114,4 +116,55 @@ fn console_steps_the_soap_ii_bootstrap_under_tmux() {
     let s = t.command("cards");
     assert!(s.contains("card(s) in the hopper"), "{s}");
     t.keys(&["quit", "Enter"]);
+}
+
+/// Over a job: the job runs up to its last run step, the console takes over before its START
+/// (commands from a pipe, as a script would give them).
+#[test]
+fn console_over_the_soap_ii_job_from_a_pipe() {
+    use std::io::Write;
+    kit::require!("soap2_example1/expected_steps.json");
+    let listing = kit::require!("soap2_example1/output/print.txt");
+    let job =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/jobs/soap2_example1.toml");
+    let out = std::env::temp_dir().join(format!("ibm650-console-job-{}", std::process::id()));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_ibm650"))
+        .arg("console")
+        .arg(&job)
+        .arg("--out")
+        .arg(&out)
+        .arg("--symbols")
+        .arg(&listing)
+        .env("IBM650_KIT", kit::decks_dir().unwrap())
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"disasm 1000 1\nstep 3\nexamine ar\nquit\n")
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        o.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(
+        text.contains("at step 4 (Run assembled program), before its START"),
+        "{text}"
+    );
+    // the example's first instruction, with SOAP II's own listing for names and cards
+    assert!(
+        text.contains("1000 START 0000000004+  NOP 0000 0004"),
+        "{text}"
+    );
+    assert!(text.contains("print.txt:15"), "{text}");
+    // NOP, RAU ONE, STU P0001: three steps from 1000 lead to 0030 (MPY A)
+    assert!(text.contains("ar: 0030"), "{text}");
+    let _ = std::fs::remove_dir_all(&out);
 }

@@ -1,9 +1,12 @@
-//! `ibm650 console [--deck DECK.dck] [--wiring W] [--drum 1000|2000|4000] [--storage-unit]
-//! [--symbols LISTING] [--start ADDR]`: the operator's console of an emulated 650, interactive.
+//! `ibm650 console [JOB.toml [--step N] [--out DIR]] [--deck DECK.dck] [--wiring W] [--drum
+//! 1000|2000|4000] [--storage-unit] [--symbols LISTING] [--start ADDR]`: the operator's console
+//! of an emulated 650, interactive.
 //!
-//! The machine starts as the kit's scripts leave it before a load: the deck in the hopper of
-//! reader 1, the storage-entry switches at `70 1951 9999` (RD 1951, the bootstrap) and the
-//! address register at 8000 (or `--start`). Commands (type `help`): `step [N]`, `go [N]`,
+//! Over a deck the machine starts as the kit's scripts leave it before a load: the deck in the
+//! hopper of reader 1, the storage-entry switches at `70 1951 9999` (RD 1951, the bootstrap) and
+//! the address register at 8000 (or `--start`). Over a job, the job runs up to its last run step
+//! (or `--step N`) as `ibm650 run` would, that step's decks, switches and start address are set,
+//! and the console takes over before its START. Commands (type `help`): `step [N]`, `go [N]`,
 //! `break ADDR|OP`, `watch ADDR`, `delete`, `examine ADDR [N]` (drum, IAS, 8000–8007, or a
 //! register: ar, pr, dist, upper, lower, acc, a, b, c, csw, ov), `deposit ADDR|REG WORD`,
 //! `disasm ADDR [N]`, `cards`, `stop`, `panel`, `set csw|ps|os VALUE`, `quit`. After every
@@ -24,6 +27,14 @@ use std::path::PathBuf;
 /// Arguments of `ibm650 console`.
 #[derive(Debug, Args)]
 pub struct ConsoleArgs {
+    /// A job file: run it up to its last run step (or --step N) and take over there.
+    pub job: Option<PathBuf>,
+    /// With a job: the 1-based step at which the console takes over (before its START).
+    #[arg(long, value_name = "N", requires = "job")]
+    pub step: Option<usize>,
+    /// With a job: write its outputs into this folder instead of beside the job file.
+    #[arg(long, value_name = "DIR", requires = "job")]
+    pub out: Option<PathBuf>,
     /// A deck to put in the hopper of reader 1.
     #[arg(long, value_name = "DECK.dck")]
     pub deck: Option<PathBuf>,
@@ -95,28 +106,43 @@ fn console(args: &ConsoleArgs) -> Result<(), JobError> {
         }
     };
     let wiring: cards::Wiring = args.wiring.parse().map_err(usage)?;
-    let mut m = Machine::new(Config {
-        drum,
-        storage_unit: args.storage_unit,
-        ..Config::default()
-    });
     let at = Location::file(std::path::Path::new("command line"));
+    let (mut m, banner) = match &args.job {
+        Some(job) => {
+            let options = jobs::RunOptions {
+                out_dir: args.out.clone(),
+                ..Default::default()
+            };
+            let (m, n, name) = jobs::job_up_to(job, &options, args.step)?;
+            (
+                m,
+                format!("{}: at step {n} ({name}), before its START", job.display()),
+            )
+        }
+        None => {
+            let mut m = Machine::new(Config {
+                drum,
+                storage_unit: args.storage_unit,
+                ..Config::default()
+            });
+            m.set_punch(cards::Wiring::EightWord);
+            m.console.storage_entry = Word::instruction(70, 1951, 9999);
+            m.set_ar(8000);
+            (m, String::new())
+        }
+    };
     if let Some(p) = &args.deck {
         m.load_reader(files::read_deck(p, &at)?.cards, wiring);
     }
-    m.set_punch(cards::Wiring::EightWord);
-    m.console.storage_entry = Word::instruction(70, 1951, 9999);
     let mut symbols = Symbols::new();
     if let Some(p) = &args.symbols {
         let bytes = files::read_bytes(p, &at)?;
         symbols = Symbols::from_listing(&String::from_utf8_lossy(&bytes), &p.display().to_string())
             .map_err(usage)?;
     }
-    let start = match &args.start {
-        Some(a) => inspect::parse_address(a, &symbols).map_err(usage)?,
-        None => 8000,
-    };
-    m.set_ar(start);
+    if let Some(a) = &args.start {
+        m.set_ar(inspect::parse_address(a, &symbols).map_err(usage)?);
+    }
     let mut c = Console {
         m,
         ins: Inspector::new(Settings::default(), symbols, None),
@@ -125,6 +151,9 @@ fn console(args: &ConsoleArgs) -> Result<(), JobError> {
     };
     let mut rl = rustyline::DefaultEditor::new().map_err(usage)?;
     println!("IBM 650 console. Type help for the commands.");
+    if !banner.is_empty() {
+        println!("{banner}");
+    }
     print!("{}", c.panel());
     loop {
         let line = match rl.readline("650> ") {
@@ -365,14 +394,18 @@ impl Console {
         for k in 0..n {
             let addr = a.saturating_add(k);
             let Some(word) = self.m.read(addr) else { break };
-            let sym = |x: u16| s.name(x).map(|n| format!(" {n}")).unwrap_or_default();
+            let sym = |what: &str, x: u16| {
+                s.name(x)
+                    .map(|n| format!(" {what}={n}"))
+                    .unwrap_or_default()
+            };
             let mut line = format!(
                 "{addr:04} {:<5} {word}  {}",
                 s.name(addr).unwrap_or(""),
                 isa::disassemble(&word)
             );
             if let Ok(f) = isa::Fields::from_word(&word) {
-                let (d, i) = (sym(f.da), sym(f.ia));
+                let (d, i) = (sym("D", f.da), sym("I", f.ia));
                 if !d.is_empty() || !i.is_empty() {
                     line.push_str(&format!("   ;{}{}", d, i));
                 }

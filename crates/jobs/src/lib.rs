@@ -175,6 +175,54 @@ fn run_session(
     Ok(())
 }
 
+/// A job run up to one of its run steps, for the operator's console: the steps before it done
+/// as [`run_job`] does them (their outputs written), that step's settings made, its START not
+/// pressed. `at` is the 1-based step (default: the last step that runs the machine). Returns the
+/// machine and the step's number and name.
+pub fn job_up_to(
+    path: &Path,
+    options: &RunOptions,
+    at: Option<usize>,
+) -> Result<(machine::Machine, usize, String), JobError> {
+    let (src, job) = load_job(path)?;
+    let kit_key = job.paths.kit.as_ref().map(|k| k.get_ref().as_str());
+    let mut paths = Paths::new(path, options.out_dir.as_deref(), kit_key);
+    session::preflight(&src, &paths, &job)?;
+    let runs = |s: &schema::Step| s.start.is_some() || s.go;
+    let n = match at {
+        Some(n) if n >= 1 && n <= job.steps.len() => n,
+        Some(n) => {
+            return Err(JobError::Usage(format!(
+                "{}: the job has {} step(s); there is no step {n}",
+                path.display(),
+                job.steps.len()
+            )))
+        }
+        None => job
+            .steps
+            .iter()
+            .rposition(|s| runs(s.get_ref()))
+            .map_or(job.steps.len().max(1), |k| k + 1),
+    };
+    let mut session = session::Session::new(&job, options);
+    for (i, step) in job.steps.iter().enumerate().take(n - 1) {
+        session
+            .step(&src, &mut paths, i + 1, step)
+            .map_err(|f| f.error)?;
+    }
+    let name = match job.steps.get(n - 1) {
+        Some(step) => {
+            session.set_up(&src, &mut paths, step.get_ref())?;
+            step.get_ref()
+                .name
+                .clone()
+                .unwrap_or_else(|| format!("step {n}"))
+        }
+        None => "no steps".into(),
+    };
+    Ok((session.into_machine(), n, name))
+}
+
 fn note_outputs(all: &mut Vec<String>, new: &[String]) {
     for o in new {
         if !all.contains(o) {

@@ -197,6 +197,24 @@ impl Session {
         &self.machine
     }
 
+    /// The machine, taken over by the operator's console.
+    pub fn into_machine(self) -> Machine {
+        self.machine
+    }
+
+    /// Do the settings of a run step without pressing START (for the console, which takes
+    /// over there): detach, attach the decks and files, set the console switches and registers,
+    /// and the address register for `start`.
+    pub fn set_up(&mut self, src: &Source, paths: &mut Paths, step: &Step) -> Result<(), JobError> {
+        self.detach(&step.detach);
+        self.attach(src, paths, step)?;
+        self.set_console(step);
+        if let Some(a) = step.start {
+            self.machine.set_ar(a.0);
+        }
+        Ok(())
+    }
+
     /// Perform step `number` (1-based).
     pub fn step(
         &mut self,
