@@ -1,11 +1,13 @@
 //! `ibm650 trajectory [--case A|B|C|D|all] [--ni N --tv S --um DEG] [--engine
 //! emulator|native|native-f64] [--model reconstructed|as-printed] [--format table|csv|json]
-//! [--punch FILE]` — the project's main job (crates/harness).
+//! [--punch FILE] [--check]` — the project's main job (crates/harness).
 //!
 //! With no arguments: compile `programs/trajectory.mac`, assemble it, run Table V's cases A–D on
 //! the emulated 650 and print a Table V-like report (thesis value, emulator value, relative
 //! difference per row; max and median per case) with the simulated 650 time per trajectory.
+//! `--check` makes the exit code 1 when a threshold the report prints is not met.
 
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use harness::{CaseSelection, Engine, Format, Options};
 use reference::Model;
@@ -14,43 +16,119 @@ use std::path::PathBuf;
 /// Arguments of `ibm650 trajectory`.
 #[derive(Debug, Args)]
 pub struct TrajectoryArgs {
-    /// Which Table V case(s): A, B, C, D or all.
-    #[arg(long, default_value = "all", value_parser = parse::<CaseSelection>)]
-    pub case: CaseSelection,
-    /// A custom trajectory: initial thrust-to-weight ratio n_i (with --tv and --um).
-    #[arg(long)]
+    /// Which Table V case(s) [default: all].
+    #[arg(long, value_parser = case_values(), conflicts_with_all = ["ni", "tv", "um"])]
+    pub case: Option<CaseSelection>,
+    /// A custom trajectory: initial thrust-to-weight ratio n_i, in (1, 250] (with --tv and --um).
+    #[arg(long, allow_negative_numbers = true, value_name = "N")]
     pub ni: Option<f64>,
-    /// A custom trajectory: end of vertical flight Tv in seconds (with --ni and --um).
-    #[arg(long)]
+    /// A custom trajectory: vertical flight time Tv in seconds, in [0, 0.9*300/n_i) (with --ni
+    /// and --um).
+    #[arg(long, allow_negative_numbers = true, value_name = "S")]
     pub tv: Option<f64>,
-    /// A custom trajectory: maximum tilt angle Um in degrees (with --ni and --tv).
-    #[arg(long)]
+    /// A custom trajectory: maximum tilt angle Um in degrees, in [0, 90] (with --ni and --tv).
+    #[arg(long, allow_negative_numbers = true, value_name = "DEG")]
     pub um: Option<f64>,
-    /// The engine: the emulated 650, or the native reference in 8-digit decimal or f64.
-    #[arg(long, default_value = "emulator", value_parser = parse::<Engine>)]
+    /// The engine: the emulated 650, or the native model in 8-digit decimal or f64.
+    #[arg(long, default_value = "emulator", value_parser = engine_values())]
     pub engine: Engine,
     /// The model: reconstructed (reproduces Table V) or as-printed (the thesis text alone).
-    #[arg(long, default_value = "reconstructed", value_parser = parse::<Model>)]
+    #[arg(long, default_value = "reconstructed", value_parser = model_values())]
     pub model: Model,
     /// The output: a Table V-like report, CSV (one row per interval) or JSON.
-    #[arg(long, default_value = "table", value_parser = parse::<Format>)]
+    #[arg(long, default_value = "table", value_parser = format_values())]
     pub format: Format,
     /// Keep the punched card deck in this file.
     #[arg(long, value_name = "FILE")]
     pub punch: Option<PathBuf>,
+    /// Exit with 1 when a threshold the report prints is not met (vs Table V, emulator vs native).
+    #[arg(long)]
+    pub check: bool,
     /// Trace and breakpoints (the emulator engine; symbols and source cards of trajectory.mac).
     #[command(flatten)]
     pub inspect: super::inspect_args::InspectArgs,
 }
 
-fn parse<T: std::str::FromStr<Err = String>>(s: &str) -> Result<T, String> {
-    s.parse()
+/// A value parser that lists `names` in `--help` and in its error, then parses with `FromStr`.
+fn choices<T>(names: Vec<PossibleValue>) -> impl TypedValueParser<Value = T>
+where
+    T: std::str::FromStr<Err = String> + Clone + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(names).try_map(|s: String| s.parse::<T>())
+}
+
+/// The `--engine` values (`native-decimal` is an alias of `native`).
+pub fn engine_values() -> impl TypedValueParser<Value = Engine> {
+    choices(
+        Engine::ALL
+            .iter()
+            .map(|e| {
+                let v = PossibleValue::new(e.name()).help(e.description());
+                if *e == Engine::Native {
+                    v.alias("native-decimal")
+                } else {
+                    v
+                }
+            })
+            .collect(),
+    )
+}
+
+/// The `--model` values.
+pub fn model_values() -> impl TypedValueParser<Value = Model> {
+    choices(
+        Model::ALL
+            .iter()
+            .map(|m| PossibleValue::new(m.name()))
+            .collect(),
+    )
+}
+
+fn format_values() -> impl TypedValueParser<Value = Format> {
+    choices(
+        Format::ALL
+            .iter()
+            .map(|f| PossibleValue::new(f.name()))
+            .collect(),
+    )
+}
+
+fn case_values() -> impl TypedValueParser<Value = CaseSelection> {
+    let names = [
+        ("A", "a"),
+        ("B", "b"),
+        ("C", "c"),
+        ("D", "d"),
+        ("all", "ALL"),
+    ];
+    choices(
+        names
+            .iter()
+            .map(|(n, alias)| PossibleValue::new(*n).alias(*alias))
+            .collect(),
+    )
+}
+
+/// A parameter error in the words of the command line (`--ni 1: must be > 1: ...`).
+pub fn params_message(e: &harness::Error) -> String {
+    match e {
+        harness::Error::Params(p) => {
+            let flag = match p.name {
+                "n_i" => "--ni",
+                "tv" => "--tv",
+                "um_deg" => "--um",
+                other => other,
+            };
+            format!("{flag} {}: {}", p.value, p.reason)
+        }
+        other => other.to_string(),
+    }
 }
 
 /// Run `ibm650 trajectory`; returns the exit code.
 pub fn run(args: &TrajectoryArgs) -> i32 {
     let opts = Options {
-        case: args.case,
+        case: args.case.unwrap_or_default(),
         engine: args.engine,
         model: args.model,
         format: args.format,
@@ -90,10 +168,17 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
                 text.push('\n');
             }
             super::print_stdout(&text);
+            let failures = report.check_failures();
+            if args.check && !failures.is_empty() {
+                for f in &failures {
+                    super::report_error(&format!("--check: {f}"));
+                }
+                return 1;
+            }
             0
         }
         Err(e) => {
-            super::report_error(&e);
+            super::report_error(&params_message(&e));
             2
         }
     }

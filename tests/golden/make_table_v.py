@@ -6,8 +6,8 @@ out.write("""# Table V of Jayne & Wilkinson (1961), "Computer Results for Repres
 # cleaned of OCR damage. One line per printed value. Provenance and flag meanings: README.md.
 # flag: empty = printed value read as is; reconstructed = not legible, recomputed from
 # E = V^2/2 + g0*Y; corrected = OCR damage repaired (ocr column holds the OCR text);
-# suspect = printed value doubtful; inferred = not printed, inferred; final-row = burnout-row
-# value the model is known not to reproduce. t_flag = inferred when the T column is missing.
+# suspect = printed value doubtful; inferred = not printed, inferred. t_flag = inferred when
+# the T column is missing.
 """)
 w=csv.writer(out,lineterminator='\n')
 w.writerow(['case','n_i','Tv','Um','T','t_flag','star','quantity','value','flag','ocr','note'])
@@ -31,10 +31,7 @@ for r in rows:
                 flag='corrected'; ocr=f[len('OCR-fixed('):-1]
             elif f.startswith('suspect('):
                 flag='suspect'
-                note={'Y':'off the error trend of its neighbours by 5e-5; the model (docs/reproduction.md) gives 190264.98: probably 190264.9 (a 6 read as 5); B V(86) is reconstructed from it',
-                      'gamma':'0.32 deg off the trend of rows 100-124 and off the model (about 21.87)'}[q]
-            elif f.startswith('final-row'):
-                flag='final-row'; note='burnout-row gamma; not reproduced by the model (MODEL.md, open research)'
+                note={'Y':'off the error trend of its neighbours by 5e-5; the model (docs/reproduction.md) gives 190264.98: probably 190264.9 (a 6 read as 5); B V(86) is reconstructed from it'}[q]
             elif f.startswith('blank'):
                 flag='inferred'; val='0'; note='blank in the table; the model gives exactly 0'
             elif f.startswith('8th digit lost'):

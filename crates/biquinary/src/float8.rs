@@ -126,14 +126,24 @@ impl Float8 {
         Float8(self.0.abs())
     }
 
-    /// The nearest `Float8` to `x`: eight significant digits, rounded half up (on the exact
-    /// binary value). ±0 gives [`Float8::ZERO`].
+    /// The nearest `Float8` to `x`: eight significant digits, rounded half away from zero
+    /// (the 653's "half up" on the magnitude) on the exact binary value of `x`. ±0 gives
+    /// [`Float8::ZERO`]; |x| < 10^−51 after rounding is [`FloatError::Underflow`], |x| ≥ 10^49
+    /// [`FloatError::Overflow`].
+    ///
+    /// This is THE conversion of the workspace (the native model's constants, data cards,
+    /// library tests, MAC literals through [`FromStr`], which applies the same rule to the
+    /// exact decimal text): one rounding rule everywhere. Ties are exact halves only, e.g.
+    /// 12345678.5 → 12345679 (`format!("{:.7e}")` would round it to even, 12345678).
     pub fn from_f64(x: f64) -> Result<Float8, FloatError> {
         if !x.is_finite() {
             return Err(FloatError::NotFinite);
         }
         if x == 0.0 {
             return Ok(Float8::ZERO);
+        }
+        if let Some(f) = fast_from_f64(x) {
+            return f;
         }
         // 40 digits are exact enough to decide every half-way case of a double.
         let text = format!("{:.40e}", x.abs());
@@ -143,10 +153,22 @@ impl Float8 {
         round_digits(x < 0.0, &digits, exp + 1)
     }
 
-    /// The value as the nearest `f64`.
+    /// The value as the nearest `f64` (correctly rounded).
     pub fn to_f64(self) -> f64 {
+        let m = self.mantissa();
+        if m == 0 {
+            return 0.0;
+        }
         let e = self.characteristic() as i32 - 58;
-        let v: f64 = format!("{}e{e}", self.mantissa()).parse().unwrap_or(0.0);
+        // m < 10^8 and 10^|e| ≤ 10^22 are exact doubles: one multiplication or division is
+        // correctly rounded. Beyond, go through the decimal text.
+        let v = if (0..=22).contains(&e) {
+            m as f64 * POW10[e as usize]
+        } else if (-22..0).contains(&e) {
+            m as f64 / POW10[(-e) as usize]
+        } else {
+            format!("{m}e{e}").parse().unwrap_or(0.0)
+        };
         if self.is_negative() {
             -v
         } else {
@@ -240,6 +262,51 @@ fn round_digits(negative: bool, digits: &str, exp10: i32) -> Result<Float8, Floa
     Ok(Float8::from_parts(negative, m as u32, c as u8).unwrap_or(Float8::ZERO))
 }
 
+/// Exact powers of ten as doubles (10^0 … 10^22).
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// [`Float8::from_f64`] without text when the answer is certain: |x| scaled to 8 integer
+/// digits by an exact power of ten (one rounding, relative error ≤ 2^−53, i.e. at most 2e-8 of
+/// a unit of the 8th digit) and not within 1e-6 units of a half, where the rounding direction
+/// could depend on that error. `None`: decide on the exact digits.
+fn fast_from_f64(x: f64) -> Option<Result<Float8, FloatError>> {
+    let a = x.abs();
+    let e10 = a.log10().floor() as i32 + 1; // a ≈ 0.d × 10^e10
+    let shift = 8 - e10; // a × 10^shift in [10^7, 10^8)
+    let scaled = if (0..=22).contains(&shift) {
+        a * POW10[shift as usize]
+    } else if (-22..0).contains(&shift) {
+        a / POW10[(-shift) as usize]
+    } else {
+        return None;
+    };
+    if !(1e7..1e8).contains(&scaled) {
+        return None; // log10 was off by one near a power of ten
+    }
+    let floor = scaled.floor();
+    let frac = scaled - floor;
+    if (frac - 0.5).abs() < 1e-6 {
+        return None;
+    }
+    let mut m = floor as u64 + u64::from(frac > 0.5);
+    let mut exp = e10;
+    if m == 100_000_000 {
+        m = 10_000_000;
+        exp += 1;
+    }
+    let c = exp + 50;
+    Some(if c > 99 {
+        Err(FloatError::Overflow)
+    } else if c < 0 {
+        Err(FloatError::Underflow)
+    } else {
+        Ok(Float8::from_parts(x < 0.0, m as u32, c as u8).unwrap_or(Float8::ZERO))
+    })
+}
+
 impl fmt::Display for Float8 {
     /// `3.1415927e0`: sign, eight digits, decimal exponent; `0` for zero. Unnormalised words
     /// print their digits as they are (`0.0012000e-1`).
@@ -304,5 +371,75 @@ impl FromStr for Float8 {
             text: s.to_string(),
             error,
         })
+    }
+}
+
+#[cfg(test)]
+mod conversion_tests {
+    use super::*;
+
+    /// The conversion on the exact digits alone (no fast path).
+    fn by_digits(x: f64) -> Result<Float8, FloatError> {
+        let text = format!("{:.40e}", x.abs());
+        let (digits, exp) = text.split_once('e').unwrap();
+        let digits: String = digits.chars().filter(char::is_ascii_digit).collect();
+        round_digits(x < 0.0, &digits, exp.parse::<i32>().unwrap() + 1)
+    }
+
+    #[test]
+    fn fast_path_agrees_with_the_exact_digits() {
+        // a deterministic spread of magnitudes and mantissas, ties and near-ties included
+        let mut x = 1.234_567_891e-45_f64;
+        let mut n = 0;
+        while x < 1e47 {
+            for v in [
+                x,
+                -x,
+                x * 1.000_000_05,
+                x * 0.999_999_95,
+                (x * 1e3).round() / 1e3,
+            ] {
+                if v != 0.0 && v.is_finite() {
+                    assert_eq!(Float8::from_f64(v), by_digits(v), "{v:e}");
+                    n += 1;
+                }
+            }
+            x *= 1.618_033_99;
+        }
+        assert!(n > 1000);
+        for v in [
+            12345678.5,
+            0.5,
+            1.0,
+            99999999.5,
+            999999995.0,
+            1e-51,
+            9.99999995e48,
+            1e49,
+        ] {
+            assert_eq!(Float8::from_f64(v), by_digits(v), "{v:e}");
+        }
+    }
+
+    #[test]
+    fn one_rounding_rule_exact_halves_away_from_zero() {
+        assert_eq!(Float8::from_f64(12345678.5).unwrap().to_f64(), 12345679.0);
+        assert_eq!(Float8::from_f64(-12345678.5).unwrap().to_f64(), -12345679.0);
+        assert_eq!(Float8::from_f64(99999999.5).unwrap().to_f64(), 100000000.0);
+        // the same rule on decimal text
+        assert_eq!("12345678.5".parse::<Float8>().unwrap().to_f64(), 12345679.0);
+        assert_eq!(Float8::from_f64(1e49), Err(FloatError::Overflow));
+        assert_eq!(Float8::from_f64(1e-52), Err(FloatError::Underflow));
+    }
+
+    #[test]
+    fn to_f64_is_correctly_rounded_everywhere() {
+        for c in [0u8, 10, 35, 36, 50, 58, 80, 81, 99] {
+            for m in [10_000_000u32, 12_345_678, 99_999_999] {
+                let f = Float8::from_parts(false, m, c).unwrap();
+                let text: f64 = format!("{m}e{}", c as i32 - 58).parse().unwrap();
+                assert_eq!(f.to_f64(), text, "{m} c{c}");
+            }
+        }
     }
 }

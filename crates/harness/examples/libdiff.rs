@@ -1,4 +1,4 @@
-//! Diagnosis: the mirror with the library's own SIN/COS/EXP/SQRT (called on the emulator)
+//! Diagnosis: the native model with the library's own SIN/COS/EXP/SQRT (called on the emulator)
 //! instead of f64 rounded to 8 digits; compares it with the emulator and lists the calls where
 //! the library differs from correct rounding.
 
@@ -20,8 +20,8 @@ fn main() {
         };
     for (i, e) in inputs.iter().zip(&emu) {
         take_differences();
-        let m = harness::mirror::run::<Lib653>(&i.card(Model::Reconstructed));
-        let a = harness::agreement(&e.trajectory, &m.trajectory, "mirror+library");
+        let m = reference::run::<Lib653>(&i.params(), Model::Reconstructed);
+        let a = harness::agreement(&e.trajectory, &m, "mirror+library");
         let diffs = take_differences();
         println!(
             "case {}: emulator vs mirror with the library's functions: max rel. diff {:.2e}; {} calls differ from correct rounding",

@@ -28,10 +28,12 @@ pub fn rel_diff_floor(a: f64, b: f64, floor: f64) -> f64 {
     }
 }
 
-/// The floor of [`rel_diff_floor`] per punched quantity: 1 ft for X, which is pure roundoff in
-/// vertical flight (f64 cos(π/2) ≈ 6e-17, the 650's cos(1.5707963) ≈ 3.3e-8, so X is 1e-13 ft
-/// in one and 1e-5 ft in the other); none for the others.
-pub const FLOORS: [f64; 7] = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+/// The noise floor per punched quantity: where both values are below it in magnitude the
+/// quantity is roundoff, not a result, and gets no relative difference. 10 ft for X, which is
+/// pure roundoff in vertical flight (f64 cos(π/2) ≈ 6e-17, the 650's cos(1.5707963) ≈ 3.3e-8:
+/// X is 1e-13 ft in one and up to a few ft in the other, e.g. a whole flight with Um = 0); none
+/// for the others.
+pub const FLOORS: [f64; 7] = [0.0, 0.0, 10.0, 0.0, 0.0, 0.0, 0.0];
 
 /// Decimal digits of agreement for a relative difference (8 digits and more: exact to the
 /// 650's precision; capped at 16).
@@ -56,6 +58,8 @@ pub struct QuantityAgreement {
     pub median_rel: f64,
     /// Number of rows where the two values are identical.
     pub identical: usize,
+    /// Number of rows compared (rows where both values are below the noise floor are not).
+    pub compared: usize,
 }
 
 /// Agreement of a trajectory with another one.
@@ -101,11 +105,11 @@ pub fn agreement(test: &Trajectory, other: &Trajectory, with: &str) -> Agreement
         .map(|k| {
             let mut d: Vec<(f64, f64, bool)> = pairs
                 .iter()
-                .map(|(a, b)| {
-                    let (x, y) = (quantity(a, k), quantity(b, k));
-                    (rel_diff_floor(x, y, FLOORS[k]), a.t, x == y)
-                })
+                .map(|(a, b)| (quantity(a, k), quantity(b, k), a.t))
+                .filter(|(x, y, _)| FLOORS[k] == 0.0 || x.abs().max(y.abs()) >= FLOORS[k])
+                .map(|(x, y, t)| (rel_diff_floor(x, y, FLOORS[k]), t, x == y))
                 .collect();
+            let compared = d.len();
             let identical = d.iter().filter(|x| x.2).count();
             let (max_rel, max_at_t) = d.iter().map(|x| (x.0, x.1)).fold((0.0, f64::NAN), |m, x| {
                 if x.0 > m.0 || m.1.is_nan() {
@@ -123,6 +127,7 @@ pub fn agreement(test: &Trajectory, other: &Trajectory, with: &str) -> Agreement
                 max_at_t,
                 median_rel,
                 identical,
+                compared,
             }
         })
         .collect();

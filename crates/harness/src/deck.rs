@@ -7,54 +7,40 @@
 //! **Data deck** (`programs/table_v.dck`): one card per trajectory, words n_i, Tv (s), Um
 //! (radians, as the program held it: 4 significant digits under the reconstructed model), the
 //! drag constant K, the tilt step (rad per 1-s step) and the C_D0 table (0 fitted, 1 Table I)
-//! — see [`crate::engine::DataCard`]; a final card with n_i = 0 (a blank card) stops the
-//! program.
+//! and the near-burnout fraction — see [`reference::DataCard`]; a final card with n_i = 0 (a
+//! blank card) stops the program.
 //!
 //! **Punched deck**, per trajectory, in time order:
 //! - one *interval card* per integration interval: T, V, Y, X, γ (degrees, at the interval's
 //!   start), E, V_D, V_G — T > 0;
 //! - right after the card of the interval that ends the tilt phase (the star of Table V), a
 //!   *tilt-end card*: −1, T, U (rad), α (rad) at that T;
-//! - after the last interval, a *burnout card*: −2, T_b, V_b, Y_b, X_b, γ_b (degrees, at burnout
-//!   itself, not at the start of the last step), E_b, the number of interval cards.
+//! - after the last interval, a *lift card*: −3, the largest lift load factor n_L = (L/m)/g0 of
+//!   the tilt phase;
+//! - then a *burnout card*: −2, T_b, V_b, Y_b, X_b, γ_b (degrees, at burnout itself, not at the
+//!   start of the last step), E_b, the number of interval cards; or, when the vehicle came back
+//!   below Y = 0 before burnout, a *ground card*: −4, T, the number of interval cards.
 
-use biquinary::Word;
+use biquinary::{Float8, Word};
 use cards::{punch_card, read_card, Card, Deck, Wiring};
+
+use reference::Outcome;
 
 use crate::Error;
 
-/// A 653 floating word for `x` (8-digit mantissa, rounded; zero is +0000000000).
+/// A 653 floating word for `x` (the one conversion, `biquinary::Float8::from_f64`: 8-digit
+/// mantissa, exact halves away from zero; zero is +0000000000).
 pub fn float_word(x: f64) -> Result<Word, Error> {
-    if !x.is_finite() {
-        return Err(Error::Deck(format!(
-            "{x} cannot be punched as a 653 floating word"
-        )));
-    }
-    if x == 0.0 {
-        return Ok(Word::from_magnitude(false, 0).expect("zero word"));
-    }
-    let s = format!("{:.7e}", x.abs());
-    let (mant, exp) = s.split_once('e').expect("exponent form");
-    let digits: String = mant.chars().filter(|c| c.is_ascii_digit()).collect();
-    let m: u64 = digits.parse().expect("mantissa digits");
-    let e: i64 = exp.parse::<i64>().expect("exponent") + 1; // 0.mmmmmmmm × 10^e
-    let c = e + 50;
-    if !(0..=99).contains(&c) {
-        return Err(Error::Deck(format!("{x} is outside the 653's range")));
-    }
-    Ok(Word::from_magnitude(x < 0.0, m * 100 + c as u64).expect("10-digit word"))
+    Float8::from_f64(x)
+        .map(Float8::word)
+        .map_err(|e| Error::Deck(format!("{x} cannot be punched as a 653 floating word: {e}")))
 }
 
 /// The value of a 653 floating word (unnormalised mantissas allowed; zero mantissa is 0).
 pub fn word_value(w: &Word) -> Result<f64, Error> {
-    let mag = w
-        .magnitude()
-        .map_err(|e| Error::Deck(format!("invalid digit in a punched word: {e}")))?;
-    let (m, c) = (mag / 100, (mag % 100) as i32);
-    let v = m as f64 * 10f64.powi(c - 58);
-    // exact decimal → nearest double: go through the decimal text
-    let v: f64 = format!("{m}e{}", c - 58).parse().unwrap_or(v);
-    Ok(if w.is_negative() { -v } else { v })
+    Float8::from_word(*w)
+        .map(Float8::to_f64)
+        .map_err(|e| Error::Deck(format!("invalid digit in a punched word: {e}")))
 }
 
 /// One card punched from up to 8 values (missing words +0).
@@ -79,7 +65,7 @@ pub fn values_of(card: &Card) -> Result<[f64; 8], Error> {
 }
 
 /// The data deck for trajectories given by their card words, with the stop card.
-pub fn data_deck(runs: &[[f64; 6]]) -> Result<Deck, Error> {
+pub fn data_deck(runs: &[[f64; 7]]) -> Result<Deck, Error> {
     let mut cards = Vec::new();
     for words in runs {
         cards.push(card_of(words)?);
@@ -98,23 +84,49 @@ pub struct IntervalCard {
 }
 
 /// The cards of one trajectory, decoded.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct PunchedTrajectory {
     /// The interval cards in order.
     pub intervals: Vec<IntervalCard>,
     /// The tilt-end card's (T, U, α), if one was punched.
     pub tilt_end: Option<[f64; 3]>,
-    /// The burnout card's T, V, Y, X, γ_b, E, N.
+    /// The lift card's largest lift load factor.
+    pub n_l_max: f64,
+    /// How the trajectory ended: its burnout card or its ground card.
+    pub outcome: Outcome,
+    /// The burnout card's T, V, Y, X, γ_b, E, N (zeros after a ground card).
     pub burnout: [f64; 7],
 }
 
-/// Split a punched deck into trajectories (each ends with its burnout card).
+impl Default for PunchedTrajectory {
+    fn default() -> Self {
+        PunchedTrajectory {
+            intervals: Vec::new(),
+            tilt_end: None,
+            n_l_max: 0.0,
+            outcome: Outcome::Burnout,
+            burnout: [0.0; 7],
+        }
+    }
+}
+
+/// Split a punched deck into trajectories (each ends with its burnout or ground card).
 pub fn parse_punched(deck: &Deck) -> Result<Vec<PunchedTrajectory>, Error> {
     let mut out = Vec::new();
     let mut cur = PunchedTrajectory::default();
     for (k, card) in deck.cards.iter().enumerate() {
         let v = values_of(card)?;
         let at = |msg: &str| Error::Deck(format!("punched card {}: {msg}", k + 1));
+        let count = |n: f64, cur: &PunchedTrajectory| {
+            if n as usize == cur.intervals.len() {
+                Ok(())
+            } else {
+                Err(at(&format!(
+                    "the final card counts {n} intervals, {} were punched",
+                    cur.intervals.len()
+                )))
+            }
+        };
         if v[0] > 0.0 {
             cur.intervals.push(IntervalCard {
                 values: v,
@@ -127,15 +139,16 @@ pub fn parse_punched(deck: &Deck) -> Result<Vec<PunchedTrajectory>, Error> {
                 .ok_or_else(|| at("tilt-end card before any interval card"))?;
             last.tilt_end = true;
             cur.tilt_end = Some([v[1], v[2], v[3]]);
+        } else if v[0] == -3.0 {
+            cur.n_l_max = v[1];
         } else if v[0] == -2.0 {
             cur.burnout.copy_from_slice(&v[1..8]);
-            if cur.burnout[6] as usize != cur.intervals.len() {
-                return Err(at(&format!(
-                    "burnout card counts {} intervals, {} were punched",
-                    cur.burnout[6],
-                    cur.intervals.len()
-                )));
-            }
+            count(cur.burnout[6], &cur)?;
+            cur.outcome = Outcome::Burnout;
+            out.push(std::mem::take(&mut cur));
+        } else if v[0] == -4.0 {
+            count(v[2], &cur)?;
+            cur.outcome = Outcome::Ground;
             out.push(std::mem::take(&mut cur));
         } else {
             return Err(at(&format!("unknown card code {}", v[0])));
@@ -176,6 +189,15 @@ mod tests {
         );
         assert!(float_word(f64::NAN).is_err());
         assert!(float_word(1e60).is_err());
+        // the one rounding rule: exact halves away from zero (not to even)
+        assert_eq!(
+            word_value(&float_word(12345678.5).unwrap()).unwrap(),
+            12345679.0
+        );
+        assert_eq!(
+            word_value(&float_word(-12345678.5).unwrap()).unwrap(),
+            -12345679.0
+        );
     }
 
     #[test]

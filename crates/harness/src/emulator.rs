@@ -62,7 +62,7 @@ pub fn build() -> Result<Build, Error> {
 
 /// The data deck for `inputs` under `model`.
 pub fn data_deck(inputs: &[Inputs], model: Model) -> Result<Deck, Error> {
-    let cards: Vec<[f64; 6]> = inputs.iter().map(|i| i.card(model).words()).collect();
+    let cards: Vec<[f64; 7]> = inputs.iter().map(|i| i.card(model).words()).collect();
     deck::data_deck(&cards)
 }
 
@@ -94,7 +94,6 @@ pub fn run_inspected(
         .enumerate()
         .map(|(k, (p, i))| Computed {
             trajectory: rows_of(p, i.tv),
-            gamma_burnout: Some(p.burnout[4]),
             sim: sims.get(k).copied(),
         })
         .collect();
@@ -134,7 +133,8 @@ fn execute(
         let normal =
             r.stop.kind == machine::StopKind::Programmed && r.stop.ar == mac::runtime::STOP_CODE;
         let last = out.last().map(runtime::decode_card);
-        let burnout = last.is_some_and(|v| v.first() == Some(&-2.0));
+        // the trajectory's final card: burnout (-2) or ground (-4)
+        let burnout = last.is_some_and(|v| matches!(v.first(), Some(&-2.0) | Some(&-4.0)));
         if !normal || !burnout {
             let routine = (r.stop.kind == machine::StopKind::Programmed)
                 .then(|| {

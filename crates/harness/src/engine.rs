@@ -4,10 +4,9 @@
 use std::time::Duration;
 
 use reference::decimal::overflow_count;
-use reference::{Case, Decimal653, Model, Params, Phase, Row, Trajectory, F64};
+use reference::{Case, DataCard, Decimal653, Model, Outcome, Params, Phase, Row, Trajectory, F64};
 use serde::Serialize;
 
-use crate::decimal::round8;
 use crate::deck::{self, PunchedTrajectory};
 use crate::{Engine, Error};
 
@@ -58,49 +57,7 @@ impl Inputs {
 
     /// The data card of this trajectory under `model`.
     pub fn card(&self, model: Model) -> DataCard {
-        let p = self.params();
-        let (rate, um) = p.tilt_radians(model);
-        DataCard {
-            n_i: self.n_i,
-            tv: self.tv,
-            um: round8(um),
-            k: round8(p.drag_constant(model)),
-            tilt_step: round8(rate * p.h_tilt),
-            table_i: model == Model::AsPrinted,
-        }
-    }
-}
-
-/// The words of one data card of `programs/trajectory.mac` (the model is data: the 1961 program
-/// read its parameters from cards).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct DataCard {
-    /// Initial thrust-to-weight ratio.
-    pub n_i: f64,
-    /// Vertical flight time, s.
-    pub tv: f64,
-    /// Maximum tilt angle in radians (reconstructed: 4 digits, e.g. 0.3491 for 20°).
-    pub um: f64,
-    /// Drag constant K of D/m = K·V²·R·C_D·Tu/(Tu − T) (reconstructed 1.27E-5; as printed
-    /// ½ρ0·g0/(W_i/A) = 1.2703405E-5).
-    pub k: f64,
-    /// U increment per 1-s tilt step, radians (reconstructed .03491; as printed .034906585).
-    pub tilt_step: f64,
-    /// C_D0 from Table I as printed (word 6 = 1) instead of the fitted curve (0).
-    pub table_i: bool,
-}
-
-impl DataCard {
-    /// The six words in card order.
-    pub fn words(&self) -> [f64; 6] {
-        [
-            self.n_i,
-            self.tv,
-            self.um,
-            self.k,
-            self.tilt_step,
-            f64::from(u8::from(self.table_i)),
-        ]
+        DataCard::new(&self.params(), model)
     }
 }
 
@@ -123,35 +80,25 @@ impl SimTime {
 /// A computed trajectory with what the engine reports beside the rows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Computed {
-    /// One row per interval.
+    /// One row per interval, γ at burnout, the largest lift load factor, how it ended.
     pub trajectory: Trajectory,
-    /// γ at burnout itself (the burnout card), degrees, if the engine punches it.
-    pub gamma_burnout: Option<f64>,
     /// Simulated 650 time (emulator only).
     pub sim: Option<SimTime>,
 }
 
-/// Compute `inputs` natively: in f64 with the reference model (`reference::run`), or in the
-/// 653's decimal floating point with the program's own order of operations ([`crate::mirror`]).
+/// Compute `inputs` natively with the model (`reference::run`, the program written once): in
+/// the 653's decimal floating point (`decimal`, the `native` engine) or in f64 (`native-f64`).
 pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, Error> {
     let p = inputs.params();
     p.validate()?;
     if !decimal {
         return Ok(Computed {
             trajectory: reference::try_run::<F64>(&p, model)?,
-            gamma_burnout: None,
             sim: None,
         });
     }
     let faults = overflow_count();
-    let c = {
-        let m = crate::mirror::run::<Decimal653>(&inputs.card(model));
-        Computed {
-            trajectory: m.trajectory,
-            gamma_burnout: Some(m.gamma_burnout),
-            sim: None,
-        }
-    };
+    let trajectory = reference::try_run::<Decimal653>(&p, model)?;
     if overflow_count() != faults {
         return Err(Error::Unsupported(format!(
             "the trajectory leaves the 653's floating-point range ({} operations overflowed, \
@@ -159,7 +106,10 @@ pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, 
             overflow_count() - faults
         )));
     }
-    Ok(c)
+    Ok(Computed {
+        trajectory,
+        sim: None,
+    })
 }
 
 /// Compute `inputs` with `engine`.
@@ -171,10 +121,12 @@ pub fn compute(engine: Engine, inputs: &[Inputs], model: Model) -> Result<Vec<Co
     }
 }
 
-/// The rows of a punched trajectory, as reference rows (phase inferred from Tv and the star).
+/// The trajectory of a punched deck part, as the model's type (phase inferred from Tv and the
+/// star).
 pub fn rows_of(p: &PunchedTrajectory, tv: f64) -> Trajectory {
     let n = p.intervals.len();
     let mut after_star = false;
+    let burnout = p.outcome == Outcome::Burnout;
     let rows = p
         .intervals
         .iter()
@@ -199,20 +151,26 @@ pub fn rows_of(p: &PunchedTrajectory, tv: f64) -> Trajectory {
                 v_d,
                 v_g,
                 tilt_end: c.tilt_end,
-                burnout: k + 1 == n,
+                burnout: burnout && k + 1 == n,
                 phase,
             }
         })
         .collect();
-    Trajectory { rows }
+    Trajectory {
+        rows,
+        outcome: p.outcome,
+        gamma_burnout: if burnout { p.burnout[4] } else { f64::NAN },
+        n_l_max: p.n_l_max,
+    }
 }
 
-/// The cards a trajectory punches (interval cards, tilt-end card, burnout card), for `--punch`
-/// with a native engine: what the 650 program punches, from the native values.
+/// The cards a trajectory punches (interval cards, tilt-end card, lift card, burnout or ground
+/// card), for `--punch` with a native engine: what the 650 program punches, from the native
+/// values.
 pub fn cards_of(c: &Computed) -> Result<Vec<cards::Card>, Error> {
     let mut out = Vec::new();
-    let rows = &c.trajectory.rows;
-    for r in rows {
+    let t = &c.trajectory;
+    for r in &t.rows {
         out.push(deck::card_of(&[
             r.t,
             r.v,
@@ -227,18 +185,15 @@ pub fn cards_of(c: &Computed) -> Result<Vec<cards::Card>, Error> {
             out.push(deck::card_of(&[-1.0, r.t])?);
         }
     }
-    if let Some(b) = rows.last() {
-        let g = c.gamma_burnout.unwrap_or(b.gamma_deg);
-        out.push(deck::card_of(&[
-            -2.0,
-            b.t,
-            b.v,
-            b.y,
-            b.x,
-            g,
-            b.e,
-            rows.len() as f64,
-        ])?);
+    out.push(deck::card_of(&[-3.0, t.n_l_max])?);
+    let n = t.rows.len() as f64;
+    if let Some(b) = t.rows.last() {
+        out.push(match t.outcome {
+            Outcome::Burnout => {
+                deck::card_of(&[-2.0, b.t, b.v, b.y, b.x, t.gamma_burnout, b.e, n])?
+            }
+            _ => deck::card_of(&[-4.0, b.t, n])?,
+        });
     }
     Ok(out)
 }

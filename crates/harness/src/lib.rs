@@ -21,27 +21,26 @@
 //! table|csv|json` → [`Options::format`], `--punch FILE` → [`Options::punch`]; then
 //! `harness::run(&opts)?.render(opts.format)`. Every option value parses with `FromStr`.
 //!
-//! Engines: `emulator` (the default; the program on the 650), `native` (the program mirrored
-//! statement for statement in Rust, [`mirror`], in `reference::Decimal653`), `native-f64`
-//! (`reference::run` in f64). Both models run on all three engines: the model is data on the
-//! program's data card ([`engine::DataCard`]). The emulator engine is the cargo feature
+//! Engines: `emulator` (the default; the program on the 650), `native` (the same program
+//! written natively, once, in `crates/reference` — `reference::run` — in the 653's decimal
+//! arithmetic `reference::Decimal653`), `native-f64` (`reference::run` in f64). Both models
+//! run on all three engines: the model is data on the program's data card
+//! (`reference::DataCard`). The emulator engine is the cargo feature
 //! `emulator` (default on; it needs `crates/runtime`).
 //!
 //! Modules: [`options`] (what to run), [`engine`] (the engines and the data card), [`emulator`]
-//! (build and run the 650 program), [`mirror`] (the program as native code), [`deck`] (card
-//! formats), [`decimal`] (decimal helpers), [`agree`] (trajectory vs trajectory), [`report`]
-//! (rendering, the docs section), [`limits`] (the acceptance thresholds), `libarith` (the
-//! library's own functions for the mirror, a diagnostic; feature `emulator`).
+//! (build and run the 650 program), [`deck`] (card formats), [`agree`] (trajectory vs
+//! trajectory), [`report`] (rendering, the docs section), [`limits`] (the acceptance
+//! thresholds), `libarith` (the library's own functions for the native model, a diagnostic;
+//! feature `emulator`).
 
 pub mod agree;
-pub mod decimal;
 pub mod deck;
 pub mod emulator;
 pub mod engine;
 #[cfg(feature = "emulator")]
 pub mod libarith;
 pub mod limits;
-pub mod mirror;
 pub mod options;
 pub mod report;
 
@@ -73,6 +72,9 @@ pub enum Error {
     /// A card could not be made or read.
     #[error("cards: {0}")]
     Deck(String),
+    /// The trajectory ended before burnout (back below the ground, or the interval bound).
+    #[error("no burnout: {0}")]
+    NoBurnout(String),
     /// The combination of options is not supported.
     #[error("{0}")]
     Unsupported(String),
@@ -99,6 +101,27 @@ pub fn inputs(opts: &Options) -> Vec<Inputs> {
     }
 }
 
+/// A trajectory that did not reach burnout is an error of `ibm650 trajectory` (the study
+/// records it instead).
+pub fn check_outcome(i: &Inputs, t: &reference::Trajectory) -> Result<(), Error> {
+    let last = t.rows.last().map_or(0.0, |r| r.t);
+    match t.outcome {
+        reference::Outcome::Burnout => Ok(()),
+        reference::Outcome::Ground => Err(Error::NoBurnout(format!(
+            "n_i = {}, Tv = {} s, Um = {} deg: the vehicle falls back below Y = 0 at T = {last} s, \
+             before burnout at 0.9*Tu = {} s",
+            i.n_i,
+            i.tv,
+            i.um_deg,
+            i.params().tb()
+        ))),
+        reference::Outcome::IntervalLimit => Err(Error::NoBurnout(format!(
+            "the trajectory stopped after {} intervals (T = {last} s), the bound of every engine",
+            reference::MAX_INTERVALS
+        ))),
+    }
+}
+
 /// Run what `opts` asks: compute with the engine, compare with the other engines and Table V,
 /// write the punched deck if asked.
 pub fn run(opts: &Options) -> Result<Report, Error> {
@@ -115,6 +138,9 @@ pub fn run(opts: &Options) -> Result<Report, Error> {
         e => (engine::compute(e, &inputs, opts.model)?, None),
     };
     let wall = started.elapsed();
+    for (i, c) in inputs.iter().zip(&computed) {
+        check_outcome(i, &c.trajectory)?;
+    }
     if let Some(path) = &opts.punch {
         let deck = match punched {
             Some(d) => d,

@@ -1,6 +1,6 @@
 //! [`Lib653`]: the 653's arithmetic (`reference::Decimal653`) with the runtime library's own
 //! SQRT, SIN, COS and EXP, each call run on the emulator (`runtime::Session`). A diagnostic: the
-//! mirror of the program in this arithmetic reproduces the emulator's cards digit for digit,
+//! native model (the program written once, `reference::run`) in this arithmetic reproduces the emulator's cards digit for digit,
 //! which shows that the only difference between the emulator and the native decimal engine is
 //! the library's rounding of a few near-halfway function values.
 

@@ -60,6 +60,9 @@ pub enum Engine {
 }
 
 impl Engine {
+    /// Every engine, in the order `--help` lists them.
+    pub const ALL: [Engine; 3] = [Engine::Emulator, Engine::Native, Engine::NativeF64];
+
     /// The name used on the command line and in reports.
     pub fn name(self) -> &'static str {
         match self {
@@ -111,6 +114,11 @@ pub enum Format {
     Json,
 }
 
+impl Format {
+    /// Every format, in the order `--help` lists them.
+    pub const ALL: [Format; 3] = [Format::Table, Format::Csv, Format::Json];
+}
+
 impl FromStr for Format {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
@@ -125,13 +133,20 @@ impl FromStr for Format {
     }
 }
 
-impl fmt::Display for Format {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
+impl Format {
+    /// The name used on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
             Format::Table => "table",
             Format::Csv => "csv",
             Format::Json => "json",
-        })
+        }
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
     }
 }
 

@@ -79,12 +79,20 @@ pub fn build(
     })
 }
 
-/// 8 significant digits, plain decimal (as the 650 punched them).
+/// 8 significant digits (as the 650 punched them): plain decimal from 1e-4 to below 1e10,
+/// scientific notation (`1.2345678e-11`, `2.5092332e18`) outside, so that columns keep their
+/// width.
 pub fn fmt8(x: f64) -> String {
     if x == 0.0 {
         return "0".into();
     }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
     let e = x.abs().log10().floor() as i32;
+    if !(-4..10).contains(&e) {
+        return format!("{x:.7e}");
+    }
     let decimals = (7 - e).max(0) as usize;
     format!("{x:.decimals$}")
 }
@@ -185,12 +193,38 @@ impl Report {
         for r in &self.runs {
             run_table(&mut s, r, self.engine);
         }
-        if self.runs.len() > 1 {
-            self.overall(&mut s);
-        }
+        self.overall(&mut s);
         s
     }
 
+    /// The thresholds the report prints that are not met (what `--check` turns into exit 1):
+    /// vs Table V (median, max, every value, the star) and, on the emulator, the agreement
+    /// with the native decimal model.
+    pub fn check_failures(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for r in &self.runs {
+            if let Some(c) = &r.vs_table_v {
+                if !meets_table_v(c) {
+                    out.push(format!(
+                        "case {}: Table V not within median {TABLE_V_MEDIAN:.0e} / max {TABLE_V_MAX:.0e} / every value {TABLE_V_EVERY_VALUE:.0e} (or a different star)",
+                        c.case
+                    ));
+                }
+            }
+            if self.engine == Engine::Emulator {
+                if let Some(a) = r.agreement_with(Engine::Native) {
+                    if !(a.same_times && a.max_rel() <= EMULATOR_VS_NATIVE_DECIMAL) {
+                        out.push(format!(
+                            "{}: the emulator differs from the native decimal model by {} (limit {EMULATOR_VS_NATIVE_DECIMAL:.0e})",
+                            r.title(),
+                            fmt_rel(a.max_rel())
+                        ));
+                    }
+                }
+            }
+        }
+        out
+    }
     fn overall(&self, s: &mut String) {
         let _ = writeln!(s, "Overall");
         let cmps: Vec<&CaseComparison> = self
@@ -198,12 +232,34 @@ impl Report {
             .iter()
             .filter_map(|r| r.vs_table_v.as_ref())
             .collect();
+        let yes = |ok: bool| if ok { "yes" } else { "NO" };
         if !cmps.is_empty() {
             let ok = cmps.iter().all(|c| meets_table_v(c));
             let _ = writeln!(
                 s,
                 "  vs Table V: every case and quantity within median {TABLE_V_MEDIAN:.0e} / max {TABLE_V_MAX:.0e}: {}",
-                if ok { "yes" } else { "NO" }
+                yes(ok)
+            );
+            let every = cmps.iter().all(|c| {
+                c.quantities
+                    .iter()
+                    .all(|q| q.max.is_none_or(|m| m <= TABLE_V_EVERY_VALUE))
+            });
+            let _ = writeln!(
+                s,
+                "  vs Table V: every unflagged value within {TABLE_V_EVERY_VALUE:.0e}: {}",
+                yes(every)
+            );
+        }
+        if self.engine == Engine::Emulator {
+            let ok = self.runs.iter().all(|r| {
+                r.agreement_with(Engine::Native)
+                    .is_some_and(|a| a.same_times && a.max_rel() <= EMULATOR_VS_NATIVE_DECIMAL)
+            });
+            let _ = writeln!(
+                s,
+                "  emulator vs native decimal: every punched value within {EMULATOR_VS_NATIVE_DECIMAL:.0e}: {}",
+                yes(ok)
             );
         }
         let sims: Vec<f64> = self
@@ -231,7 +287,9 @@ impl Report {
 pub fn meets_table_v(c: &CaseComparison) -> bool {
     c.star_golden == c.star_model
         && c.quantities.iter().all(|q| {
-            q.median.is_none_or(|m| m <= TABLE_V_MEDIAN) && q.max.is_none_or(|m| m <= TABLE_V_MAX)
+            q.median.is_none_or(|m| m <= TABLE_V_MEDIAN)
+                && q.max
+                    .is_none_or(|m| m <= TABLE_V_MAX.min(TABLE_V_EVERY_VALUE))
         })
 }
 
@@ -261,6 +319,20 @@ fn run_table(s: &mut String, r: &RunReport, engine: Engine) {
             "identical cards".to_string()
         } else {
             format!("{:.1} digits", a.min_digits())
+        };
+        let noise: Vec<&str> = a
+            .quantities
+            .iter()
+            .filter(|q| q.compared == 0)
+            .map(|q| q.quantity)
+            .collect();
+        let digits = if noise.is_empty() {
+            digits
+        } else {
+            format!(
+                "{digits}; {} not compared: below its noise floor throughout",
+                noise.join(", ")
+            )
         };
         let _ = writeln!(
             s,
@@ -417,12 +489,23 @@ fn run_json(r: &RunReport) -> Value {
     json!({
         "inputs": r.inputs,
         "rows": rows,
-        "gamma_burnout": r.computed.gamma_burnout,
+        "outcome": format!("{:?}", r.computed.trajectory.outcome).to_lowercase(),
+        "gamma_burnout": finite(r.computed.trajectory.gamma_burnout),
+        "n_l_max": r.computed.trajectory.n_l_max,
         "sim": r.computed.sim.map(|t| json!({"instructions": t.instructions,
             "word_times": t.word_times, "seconds": t.duration().as_secs_f64()})),
         "vs_table_v": table_v,
         "agreements": r.agreements,
     })
+}
+
+/// A finite number as JSON, anything else as null.
+fn finite(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
 }
 
 /// Per case and quantity, median and max relative error vs Table V, as a Markdown table.
@@ -523,8 +606,8 @@ pub fn reproduction_section() -> Result<String, Error> {
         "Generated by `HARNESS_UPDATE=1 cargo test -p harness --test docs` from the harness's own \
          runs; the test fails when this section is stale. Relative differences; Table V statistics \
          over the unflagged values only. Acceptance: vs Table V median ≤ 2e-4 and max ≤ 1e-3 per \
-         case and quantity (reconstructed model), tilt-end stars at the same T; emulator vs native \
-         decimal ≤ 1e-6 for every punched value.\n\n",
+         case and quantity, every unflagged value ≤ 5e-5 (reconstructed model), tilt-end stars at \
+         the same T; emulator vs native decimal ≤ 1e-6 for every punched value.\n\n",
     );
     s.push_str(PROGRAM_NOTES);
     let f64r = engine_report(Engine::NativeF64)?;
@@ -575,38 +658,41 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
 - `programs/trajectory.mac` is the trajectory program in the project's MAC-like language (three-line
   notation for the squares, INTEGRATE for Gill's method), compiled by `mac`, assembled by `soap`
   and run with the runtime library on the emulated 650. It implements the reconstructed model
-  (the rules above) with the constants held to 8 digits: π/2 = 1.5707963, 57.29578 deg/rad
-  (1.5707963 × 57.29578 prints 89.999999 as Table V does; 57.295779 would print 89.999998),
-  c = 9652.215, the C_D0 slopes 1.2200091, −.29197009, −.014305272. γ comes from the program's
-  own arctangent (SUBROUTINE GAMMA: reduction to |z| ≤ tan 15° and the series to z¹³), written
-  when the library area (then 1400–1999) could not hold ATAN2 beside SQRT, SIN, COS, EXP and the
-  card routines; it is kept because the native mirror follows its exact operations.
+  (the rules above, the near-burnout rule included) with the constants held to 8 digits:
+  π/2 = 1.5707963, 57.29578 deg/rad (1.5707963 × 57.29578 prints 89.999999 as Table V does;
+  57.295779 would print 89.999998), c = 9652.215, the C_D0 slopes 1.2200091, −.29197009,
+  −.014305272. γ comes from the program's own arctangent (SUBROUTINE GAMMA: reduction to
+  |z| ≤ tan 15° and the series to z¹³), written when the library area (then 1400–1999) could not
+  hold ATAN2 beside SQRT, SIN, COS, EXP and the card routines; it is kept as part of the model.
 - Data deck (`programs/table_v.dck`): one card per trajectory, n_i, Tv, **Um in radians to 4
   digits** (0.3491, 0.4538, 0.3142, 0.2094), the drag constant K = 1.27E-5, the tilt step
-  .03491 rad and the C_D0 table (0: the fitted curve), then a blank card that stops the
-  program. Um and DU/DT punched by hand in radians is the natural 1961 origin of the 4-digit
-  radian rule. The model is data: the as-printed model is the same program with Um and the tilt
-  step in 8-digit radians, K = 1.2703405E-5 and Table I (word 6 = 1).
+  .03491 rad, the C_D0 table (0: the fitted curve) and the near-burnout fraction .85, then a
+  blank card that stops the program. Um and DU/DT punched by hand in radians is the natural
+  1961 origin of the 4-digit radian rule. The model is data: the as-printed model is the same
+  program with Um and the tilt step in 8-digit radians, K = 1.2703405E-5, Table I (word 6 = 1)
+  and no near-burnout rule (word 7 = .9).
 - Punched cards: per interval T, V, Y, X, γ (at the interval start), E, V_D, V_G; after the starred
-  interval a tilt-end card (−1, T, U, α); after the last interval a burnout card (−2, T, V, Y, X,
-  γ at burnout itself, E, number of intervals).
-- Engines: `native-f64` is `reference::run` in f64; `native` (decimal) is the program mirrored
-  statement for statement in Rust (`crates/harness/src/mirror.rs`) in the 653's floating point
-  (`reference::Decimal653`: the arithmetic core's FAD/FMP/FDV, the emulator's own routines), with the elementary functions
-  as f64 rounded to 8 digits; `emulator` is the program itself.
+  interval a tilt-end card (−1, T, U, α); after the last interval a lift card (−3, the largest lift
+  load factor of the tilt) and a burnout card (−2, T, V, Y, X, γ at burnout itself, E, number of
+  intervals), or, if the vehicle came back below Y = 0 first, a ground card (−4, T, number of
+  intervals).
+- Engines: `native-f64` and `native` are the same model code, `reference::run` — the program
+  written once, statement for statement — in f64 and in the 653's floating point
+  (`reference::Decimal653`: the arithmetic core's FAD/FMP/FDV, the emulator's own routines, with
+  the elementary functions as f64 rounded to 8 digits); `emulator` is the program itself.
 
 ";
 
 /// What limits the emulator vs native-decimal agreement (measured with `examples/libdiff.rs`).
 const DIGITS_NOTE: &str = "
-Digits reached: the emulator and the native decimal mirror punch the same 8 digits for every
+Digits reached: the emulator and the native decimal model punch the same 8 digits for every
 value of cases A, B and C. In case D one value differs by one unit of the 8th digit from T = 96
 on (V, then E, ...; 1.7e-7 at most). The cause is the library's SIN, not the arithmetic or the
 order of operations: over the four trajectories it rounds three arguments whose exact sine lies
 just below a half unit (e.g. sin 1.0800941 = 0.88200215498: library 0.88200216, native
 0.88200215), i.e. errors of 0.50–0.52 units, within its documented 0.58. With the library's own
 SIN, COS, EXP and SQRT called on the emulator (`cargo run -p harness --example libdiff`) the
-mirror reproduces the emulator's cards digit for digit in all four cases.
+model reproduces the emulator's cards digit for digit in all four cases.
 ";
 
 /// `doc` with the text between the markers replaced by `section` (markers appended if absent).

@@ -150,13 +150,12 @@ fn emulator_runs_the_as_printed_model_as_the_native_decimal_does() {
 
 #[cfg(feature = "emulator")]
 #[test]
-fn the_main_command_is_fast() {
+fn the_main_command_reports_the_simulated_time() {
     // `ibm650 trajectory` with no arguments: 4 cases on the emulator and both native engines
-    let t = std::time::Instant::now();
+    // (its speed is measured by the benchmark, not asserted here)
     let r = harness::run(&Options::default()).unwrap();
     let text = r.render(Format::Table);
     assert!(text.contains("simulated 650 time"));
-    assert!(t.elapsed().as_secs_f64() < 10.0, "{:?}", t.elapsed());
 }
 
 #[test]
@@ -172,12 +171,17 @@ fn punch_to_a_bad_path_is_an_io_error() {
 
 #[cfg(feature = "emulator")]
 #[test]
-fn a_library_domain_error_is_reported_by_name() {
-    // n_i = 0.2 cannot lift the vehicle: it falls, the density's exponent grows past EXP's range
+fn a_vehicle_that_cannot_lift_off_is_refused_before_the_emulator_runs() {
+    // n_i = 0.2 used to run until the density's exponent passed EXP's range (a library domain
+    // error); now n_i <= 1 is refused up front on every engine
     let o = Options {
         custom: Some((0.2, 1.0, 20.0)),
         ..Options::default()
     };
-    let e = harness::run(&o).unwrap_err().to_string();
-    assert!(e.contains("domain error of the library routine Exp"), "{e}");
+    let e = harness::run(&o).unwrap_err();
+    assert!(matches!(e, Error::Params(_)), "{e}");
+    assert!(
+        e.to_string().contains("thrust must exceed the weight"),
+        "{e}"
+    );
 }

@@ -4,7 +4,8 @@
 //! - native-f64 (reconstructed) vs Table V: median ≤ 2e-4, max ≤ 1e-3 per case and quantity
 //!   over the unflagged values; tilt-end stars at the same T as Table V;
 //! - emulator vs Table V: the same;
-//! - emulator vs native-decimal: every punched value ≤ 1e-6 relative.
+//! - emulator vs native-decimal: every punched value ≤ 1e-6 relative;
+//! - every unflagged value, burnout rows included, within 5e-5 of Table V (issue 8).
 
 use harness::limits::*;
 use harness::report::{agreement_markdown, meets_table_v, table_v_markdown};
@@ -36,7 +37,7 @@ fn table_v_failures(r: &Report) -> Vec<String> {
                 continue;
             };
             checked += 1;
-            if med > TABLE_V_MEDIAN || max > TABLE_V_MAX {
+            if med > TABLE_V_MEDIAN || max > TABLE_V_MAX || max > TABLE_V_EVERY_VALUE {
                 out.push(format!(
                     "{} {}: median {med:.2e}, max {max:.2e}",
                     c.case, q.quantity
@@ -159,8 +160,7 @@ mod emulator {
         use harness::libarith::Lib653;
         let r = report(Engine::Emulator);
         for run in &r.runs {
-            let m =
-                harness::mirror::run::<Lib653>(&run.inputs.card(reference::Model::Reconstructed));
+            let m = reference::run::<Lib653>(&run.inputs.params(), reference::Model::Reconstructed);
             let cards = |t: &reference::Trajectory| -> Vec<[f64; 9]> {
                 t.rows
                     .iter()
@@ -171,12 +171,14 @@ mod emulator {
                     .collect()
             };
             assert_eq!(
-                cards(&m.trajectory),
+                cards(&m),
                 cards(&run.computed.trajectory),
                 "case {:?}",
                 run.inputs.case
             );
-            assert_eq!(Some(m.gamma_burnout), run.computed.gamma_burnout);
+            assert_eq!(m.gamma_burnout, run.computed.trajectory.gamma_burnout);
+            assert_eq!(m.n_l_max, run.computed.trajectory.n_l_max);
+            assert_eq!(m.outcome, run.computed.trajectory.outcome);
         }
     }
 

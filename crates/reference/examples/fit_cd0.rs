@@ -4,7 +4,7 @@
 //! `cargo run --release -p reference --example fit_cd0 [-- --holdout C] [-- --from-model-md]`
 //!
 //! Cost: the sum of squared relative errors of the unflagged V, Y, γ, E and V_D values of the
-//! fitted cases, burnout rows excluded (the burnout row is a separate, unexplained computation).
+//! fitted cases, burnout rows included (the near-burnout rule explains them).
 //! The first knot is fixed at (0.75, 0.26); the other three (M, C_D0) pairs are free.
 
 use reference::compare::summary_table;
@@ -25,7 +25,7 @@ fn cost(x: &[f64], golden: &[GoldenValue], cases: &[Case]) -> f64 {
         let p = params(case, x);
         let c = compare_case(case, golden, &run::<F64>(&p, Model::Reconstructed));
         for q in &c.quantities {
-            for pt in q.points.iter().filter(|pt| (pt.t - p.tb()).abs() > 1e-6) {
+            for pt in &q.points {
                 s += pt.rel_err * pt.rel_err;
             }
         }
@@ -112,7 +112,7 @@ fn main() {
     let x = nelder_mead(f, &x0, &steps, 3000);
     println!("final cost {:.4e}", f(&x));
     println!(
-        "knots: (0.75, 0.26), ({:.5}, {:.5}), ({:.5}, {:.5}), ({:.4}, {:.5})",
+        "knots: (0.75, 0.26), ({:.7}, {:.7}), ({:.7}, {:.7}), ({:.6}, {:.7})",
         x[0], x[1], x[2], x[3], x[4], x[5]
     );
     let cmps: Vec<_> = Case::ALL

@@ -10,8 +10,18 @@ use crate::arith::Arith;
 
 /// Knots (M, C_D0) of the zero-lift drag curve that reproduces Table V: 0.26 below the first
 /// knot, linear between knots, constant beyond the last. Refitted (docs/reproduction.md,
-/// `examples/fit_cd0.rs`) under the 4-digit radian tilt angles; the first knot is M = 0.75.
+/// `examples/fit_cd0.rs`) under the 4-digit radian tilt angles and the near-burnout rule, burnout
+/// rows included; the first knot is M = 0.75. (Before the near-burnout rule: (1.56083, 1.24922),
+/// (2.68824, 0.92005), (8.9992, 0.82977), [`CD0_KNOTS_BEFORE_NEAR_BURNOUT`].)
 pub const CD0_KNOTS: [(f64, f64); 4] = [
+    (0.75, 0.26),
+    (1.5608441, 1.2492284),
+    (2.688167, 0.9200593),
+    (8.986375, 0.8299953),
+];
+
+/// The knots fitted before the near-burnout rule (burnout rows excluded from the fit).
+pub const CD0_KNOTS_BEFORE_NEAR_BURNOUT: [(f64, f64); 4] = [
     (0.75, 0.26),
     (1.56083, 1.24922),
     (2.68824, 0.92005),
@@ -52,14 +62,18 @@ pub fn cd0_piecewise<A: Arith>(m: A, knots: &[(f64, f64)]) -> A {
 }
 
 /// One straight line `a + b·M` valid from `from` (inclusive) up to the next segment.
-struct Line {
-    from: f64,
-    a: f64,
-    b: f64,
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// Start of the segment (Mach number).
+    pub from: f64,
+    /// Constant term.
+    pub a: f64,
+    /// Slope.
+    pub b: f64,
 }
 
 /// Table I as printed: C_D0 = a + b·M per Mach range.
-const TABLE_I: [Line; 6] = [
+pub const TABLE_I: [Line; 6] = [
     Line {
         from: 0.0,
         a: 0.130,
@@ -93,7 +107,7 @@ const TABLE_I: [Line; 6] = [
 ];
 
 /// Table II: C_Dc = a + b·Mc per cross-flow Mach range (the last line is used beyond .75).
-const TABLE_II: [Line; 3] = [
+pub const TABLE_II: [Line; 3] = [
     Line {
         from: 0.0,
         a: 0.80,
@@ -166,9 +180,9 @@ mod tests {
         for (m, c) in CD0_KNOTS {
             assert!((rec(m) - c).abs() < 1e-12, "knot {m}");
         }
-        assert_eq!(rec(20.0), 0.82977);
-        let mid = rec((1.56083 + 2.68824) / 2.0);
-        assert!((mid - (1.24922 + 0.92005) / 2.0).abs() < 1e-12);
+        assert_eq!(rec(20.0), 0.8299953);
+        let mid = rec((1.5608441 + 2.688167) / 2.0);
+        assert!((mid - (1.2492284 + 0.9200593) / 2.0).abs() < 1e-12);
         let old = |m: f64| cd0_piecewise(F64(m), &CD0_KNOTS_MODEL_MD).0;
         assert_eq!(old(0.75), 0.26);
         assert!((old(1.56054) - 1.24952).abs() < 1e-12);

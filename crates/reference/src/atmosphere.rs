@@ -23,17 +23,33 @@ pub fn density_ratio<A: Arith>(y: A) -> A {
     }
 }
 
+/// Table VI, density ratio: (from altitude ft, coefficient, scale height ft); R = coef·e^(−Y/scale)
+/// from that altitude up to the next segment.
+pub const DENSITY_SEGMENTS: [(f64, f64, f64); 4] = [
+    (0.0, 1.0, 32_000.0),
+    (TROPOPAUSE_FT, 1.65, 20_800.0),
+    (120_000.0, 0.51, 25_200.0),
+    (263_000.0, 77.0, 17_000.0),
+];
+
+/// Table VI, speed of sound: (from altitude ft, a ft/s, b 1/s); a + b·Y up to the next segment.
+pub const SOUND_SEGMENTS: [(f64, f64, f64); 5] = [
+    (0.0, 1120.0, -0.00417),
+    (TROPOPAUSE_FT, 968.08, 0.0),
+    (82_500.0, 813.78, 0.00187),
+    (168_000.0, 1625.0, -0.00298),
+    (263_000.0, 846.5, 0.0),
+];
+
+/// The segment of `table` containing `y` (the last one whose start is ≤ y; the first below).
+fn segment(table: &[(f64, f64, f64)], y: f64) -> (f64, f64) {
+    let s = table.iter().rev().find(|s| y >= s.0).unwrap_or(&table[0]);
+    (s.1, s.2)
+}
+
 /// (coefficient, scale height) of the Table VI density segment containing `y`.
 fn density_segment(y: f64) -> (f64, f64) {
-    if y < TROPOPAUSE_FT {
-        (1.0, 32_000.0)
-    } else if y < 120_000.0 {
-        (1.65, 20_800.0)
-    } else if y < 263_000.0 {
-        (0.51, 25_200.0)
-    } else {
-        (77.0, 17_000.0)
-    }
+    segment(&DENSITY_SEGMENTS, y)
 }
 
 /// Speed of sound (ft/s) at altitude `y` (ft), Table VI: a + b·Y per segment.
@@ -48,17 +64,7 @@ pub fn speed_of_sound<A: Arith>(y: A) -> A {
 
 /// (a, b) of the Table VI sound-speed segment containing `y`.
 fn sound_segment(y: f64) -> (f64, f64) {
-    if y < TROPOPAUSE_FT {
-        (1120.0, -0.00417)
-    } else if y < 82_500.0 {
-        (968.08, 0.0)
-    } else if y < 168_000.0 {
-        (813.78, 0.00187)
-    } else if y < 263_000.0 {
-        (1625.0, -0.00298)
-    } else {
-        (846.5, 0.0)
-    }
+    segment(&SOUND_SEGMENTS, y)
 }
 
 #[cfg(test)]

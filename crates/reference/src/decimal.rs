@@ -8,13 +8,15 @@
 //!
 //! A value is a floating word: 8-digit mantissa 0.m (digits 10–3) and characteristic c
 //! (digits 2–1), value ±0.m × 10^(c−50). Conversions from `f64` (constants, inputs, and the
-//! results of the elementary functions) round to the nearest 8-digit mantissa. The elementary
+//! results of the elementary functions) are [`Float8::from_f64`], the workspace's one
+//! conversion: the nearest 8-digit mantissa, exact halves away from zero. The elementary
 //! functions (sin, cos, atan2, exp, sqrt) are computed in f64 and rounded to 8 digits: the MAC
 //! library's algorithms are not known, so this is the 8-digit *correctly rounded* version of
 //! each function, not a reconstruction of the 1961 subroutines.
 //!
-//! Overflow or underflow of the characteristic is not expected in this model; if it happens the
-//! word the 653 leaves is kept (as the machine would) and [`overflow_count`] counts it.
+//! Overflow of the characteristic is not expected in a valid trajectory; if it happens the word
+//! the 653 leaves is kept (as the machine would) and [`overflow_count`] counts it, so that the
+//! engine can report it.
 
 use std::cell::Cell;
 use std::cmp::Ordering;
@@ -22,7 +24,7 @@ use std::fmt;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use biquinary::float::{self, AddKind, FloatOutcome};
-use biquinary::{Accumulator, Word};
+use biquinary::{Accumulator, Float8, FloatError, Word};
 
 use crate::arith::Arith;
 
@@ -41,6 +43,13 @@ fn note(outcome_overflow: bool) {
     }
 }
 
+/// `x` rounded to 8 significant digits by the one conversion ([`Float8::from_f64`]), as a data
+/// card or a constant of the program holds it; values outside the 653's range are returned
+/// unchanged (they cannot be punched, and the engines refuse them).
+pub fn round8(x: f64) -> f64 {
+    Float8::from_f64(x).map_or(x, Float8::to_f64)
+}
+
 /// An 8-digit decimal floating-point value, held as a 650 floating word.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub struct Decimal653(Word);
@@ -56,46 +65,23 @@ impl Decimal653 {
         self.0
     }
 
-    /// The nearest 8-digit floating word to `x` (0 for non-finite or tiny values; the largest
-    /// characteristic for huge ones).
+    /// The nearest 8-digit floating word to `x` ([`Float8::from_f64`], the workspace's one
+    /// conversion): 0 for values below the 653's range; an overflow (the largest word, counted
+    /// by [`overflow_count`]) for values beyond it and for NaN or infinities.
     pub fn encode(x: f64) -> Word {
-        if x == 0.0 || !x.is_finite() {
-            return Word::ZERO;
+        match Float8::from_f64(x) {
+            Ok(f) => f.word(),
+            Err(FloatError::Underflow) => Word::ZERO,
+            Err(_) => {
+                note(true);
+                Word::from_magnitude(x < 0.0, 9_999_999_999).unwrap_or(Word::ZERO)
+            }
         }
-        // "d.ddddddde±x": correctly rounded 8 significant digits
-        let s = format!("{:.7e}", x.abs());
-        let (mant, exp) = s.split_once('e').unwrap_or((&s, "0"));
-        let digits: String = mant.chars().filter(char::is_ascii_digit).collect();
-        let m: u64 = digits.parse().unwrap_or(0);
-        let e: i64 = exp.parse().unwrap_or(0);
-        // x = d.ddddddd × 10^e = 0.dddddddd × 10^(e+1)
-        let c = e + 1 + 50;
-        let (m, c) = match c {
-            c if c < 0 => return Word::ZERO,
-            c if c > 99 => (99_999_999, 99),
-            c => (m, c as u64),
-        };
-        Word::from_magnitude(x < 0.0, m * 100 + c).unwrap_or(Word::ZERO)
     }
 
-    /// The value of a floating word as f64 (exactly rounded).
+    /// The value of a floating word as f64 (correctly rounded; NaN for an invalid word).
     pub fn decode(w: Word) -> f64 {
-        let Ok(mag) = w.magnitude() else {
-            return f64::NAN;
-        };
-        let m = (mag / 100) as f64;
-        let c = (mag % 100) as i32;
-        let e = c - 58; // 0.m × 10^(c−50) = m × 10^(c−58)
-        let v = if e < 0 {
-            m / 10f64.powi(-e)
-        } else {
-            m * 10f64.powi(e)
-        };
-        if w.is_negative() {
-            -v
-        } else {
-            v
-        }
+        Float8::from_word(w).map_or(f64::NAN, Float8::to_f64)
     }
 
     fn acc(self) -> Accumulator {

@@ -1,20 +1,23 @@
 //! Gill's variant of the fourth-order Runge-Kutta method (S. Gill, 1951), the integrator of the
 //! MIT Instrumentation Laboratory's MAC system, with Gill's roundoff accumulator q per variable.
 //!
-//! One step of size h from t, for every variable i and stages j = 1..4:
+//! One step of size h from t0, in the order of operations of MAC's INTEGRATE
+//! (`crates/mac/src/gill.rs`), for stages j = 1..4 at times t0, fl(fl(h×0.5)+t0) (twice) and
+//! fl(h+t0), and for every variable i (last first):
 //!
 //! ```text
-//! k_j = h·f_i(t + c_j·h, y)
-//! r   = a_j·(k_j − b_j·q_i)
-//! y_i = y_i + r
-//! q_i = q_i + 3·r − c'_j·k_j
+//! k   = fl(h × f_i(t_j, y))
+//! r   = fl(a_j × fl(k − fl(b_j × q_i)))
+//! y'  = fl(y_i + r)
+//! r'  = fl(y' − y_i)                 the increment actually made (Gill's trick)
+//! y_i = y'
+//! q_i = fl(fl(fl(3 × r') − fl(c'_j × k)) + q_i)
 //! ```
 //!
-//! with (a, b, c') = (1/2, 2, 1/2), (1 − √½, 1, 1 − √½), (1 + √½, 1, 1 + √½), (1/6, 2, 1/2) and
-//! stage times t, t + h/2, t + h/2, t + h. In exact arithmetic q returns to 0 after each step;
-//! in rounded arithmetic it carries (three times) the step's roundoff into the next step, which
-//! is what makes the method attractive on an 8-digit machine. [`rk4_step`] is the classical
-//! method, kept for comparison and tests.
+//! with (a, b, c') = (1/2, 2, 1/2), (1 − √½, 1, 1 − √½), (1 + √½, 1, 1 + √½), (1/6, 2, 1/2).
+//! In exact arithmetic q returns to 0 after each step; in rounded arithmetic it carries (three
+//! times) the step's roundoff into the next step, which is what makes the method attractive on
+//! an 8-digit machine. [`rk4_step`] is the classical method, kept for comparison and tests.
 
 use crate::arith::Arith;
 
@@ -49,27 +52,31 @@ impl<A: Arith> Default for GillCoefficients<A> {
     }
 }
 
-/// One Gill step of size `h` from time `t`: updates `y` and the accumulators `q` in place.
+/// One Gill step of size `h` from time `t0`: updates `y` and the accumulators `q` in place and
+/// returns the time at the end of the step, fl(h + t0) (the last stage time, as MAC leaves T).
 /// `f(τ, y)` returns the derivatives at stage time τ.
 pub fn gill_step<A: Arith, const N: usize>(
     g: &GillCoefficients<A>,
-    t: A,
+    t0: A,
     h: A,
     y: &mut [A; N],
     q: &mut [A; N],
     f: impl Fn(A, &[A; N]) -> [A; N],
-) {
-    let t_half = t + g.half * h;
-    let times = [t, t_half, t_half, t + h];
+) -> A {
+    let t_half = h * g.half + t0;
+    let times = [t0, t_half, t_half, h + t0];
     for (j, &tau) in times.iter().enumerate() {
         let d = f(tau, y);
-        for i in 0..N {
+        for i in (0..N).rev() {
             let k = h * d[i];
             let r = g.a[j] * (k - g.b[j] * q[i]);
-            y[i] = y[i] + r;
-            q[i] = q[i] + g.three * r - g.c[j] * k;
+            let yn = y[i] + r;
+            let made = yn - y[i];
+            y[i] = yn;
+            q[i] = g.three * made - g.c[j] * k + q[i];
         }
     }
+    times[3]
 }
 
 /// One classical fourth-order Runge-Kutta step (weights 1/6, 1/3, 1/3, 1/6), for comparison.

@@ -86,8 +86,6 @@ pub enum Flag {
     Suspect,
     /// Not printed; inferred (a T from the step schedule, a blank read as 0).
     Inferred,
-    /// Burnout-row value the model is known not to reproduce.
-    FinalRow,
 }
 
 impl Flag {
@@ -98,7 +96,6 @@ impl Flag {
             Flag::Corrected => "corrected",
             Flag::Suspect => "suspect",
             Flag::Inferred => "inferred",
-            Flag::FinalRow => "final-row",
         }
     }
 }
@@ -117,14 +114,11 @@ impl FromStr for Flag {
             Flag::Corrected,
             Flag::Suspect,
             Flag::Inferred,
-            Flag::FinalRow,
         ]
         .into_iter()
         .find(|f| f.name() == s)
         .ok_or_else(|| {
-            format!(
-                "unknown flag {s:?} (expected reconstructed, corrected, suspect, inferred or final-row)"
-            )
+            format!("unknown flag {s:?} (expected reconstructed, corrected, suspect or inferred)")
         })
     }
 }

@@ -22,6 +22,9 @@ pub enum Model {
 }
 
 impl Model {
+    /// Both models, in the order `--help` lists them.
+    pub const ALL: [Model; 2] = [Model::Reconstructed, Model::AsPrinted];
+
     /// The name used on the command line and in reports.
     pub fn name(self) -> &'static str {
         match self {
@@ -152,6 +155,13 @@ pub struct Params {
     pub h_tilt: f64,
     /// Gravity-turn step, s (Chapter 5: 4).
     pub h_gravity: f64,
+    /// The near-burnout rule: from the first interval start with T ≥ this fraction of Tu,
+    /// every interval is at most [`Params::h_fine`] long. `None`: the model's default
+    /// (reconstructed: 0.85, MODEL.md "Near burnout"; as-printed: the burnout fraction, i.e.
+    /// no such rule, 4-s steps to the end as the text says).
+    pub fine_from_fraction: Option<f64>,
+    /// The step of the near-burnout rule, s (MODEL.md: 1, pinned by Table V).
+    pub h_fine: f64,
     /// Degrees per radian as the program printed γ (57.29578, 180/π to 8 digits: with π/2 in 8
     /// digits this makes vertical flight print as 89.999999 on the 653; MODEL.md's 57.295779
     /// would print 89.999998).
@@ -187,6 +197,8 @@ impl Params {
             vertical_long_from: 4.0,
             h_tilt: 1.0,
             h_gravity: 4.0,
+            fine_from_fraction: None,
+            h_fine: 1.0,
             deg_per_rad: 57.29578,
             radian_digits: None,
             cd0_knots: crate::aerodynamics::CD0_KNOTS.to_vec(),
@@ -222,24 +234,14 @@ impl Params {
         }
     }
 
-    /// Check that the parameters describe a computable trajectory (positive, finite times and
-    /// steps, a burnout fraction in (0, 1), at most a million intervals).
+    /// Check that the parameters describe a computable trajectory of the study, before
+    /// anything runs: n_i in (1, [`N_I_MAX`]] (thrust above the weight at lift-off; above the
+    /// bound the 8-digit program overflows), 0 ≤ Tv < 0.9·Tu (the tilt starts before burnout),
+    /// 0 ≤ Um ≤ 90° (tilt from the vertical), positive, finite constants and steps, a burnout
+    /// fraction in (0, 1), at most [`MAX_INTERVALS`] intervals.
     pub fn validate(&self) -> Result<(), ParamsError> {
-        let positive = [
-            ("n_i", self.n_i),
-            ("is", self.is),
-            ("wi_over_a", self.wi_over_a),
-            ("h_vertical_long", self.h_vertical_long),
-            ("h_vertical_short", self.h_vertical_short),
-            ("h_tilt", self.h_tilt),
-            ("h_gravity", self.h_gravity),
-        ];
-        for (name, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ParamsError::new(name, v, "must be finite and > 0"));
-            }
-        }
         let finite = [
+            ("n_i", self.n_i),
             ("tv", self.tv),
             ("um_deg", self.um_deg),
             ("rho0", self.rho0),
@@ -250,23 +252,56 @@ impl Params {
             ("vertical_long_from", self.vertical_long_from),
             ("deg_per_rad", self.deg_per_rad),
             ("k", self.k.unwrap_or(0.0)),
+            ("fine_from_fraction", self.fine_from_fraction.unwrap_or(0.0)),
         ];
         for (name, v) in finite {
             if !v.is_finite() {
-                return Err(ParamsError::new(name, v, "must be finite"));
+                return Err(ParamsError::new(name, v, "must be a finite number"));
             }
         }
-        if self.tv < 0.0 {
-            return Err(ParamsError::new("tv", self.tv, "must be >= 0"));
+        if self.n_i <= 1.0 {
+            return Err(ParamsError::new(
+                "n_i",
+                self.n_i,
+                "must be > 1: the thrust must exceed the weight at lift-off",
+            ));
         }
-        if !(0.0..90.0).contains(&self.um_deg) {
-            // U is the tilt of the axis from the vertical: at 90° or beyond the rocket would
-            // thrust level or downward, outside the study; the 650 program's γ also assumes
-            // that the horizontal velocity never turns back (VX >= 0).
+        if self.n_i > N_I_MAX {
+            return Err(ParamsError::new("n_i", self.n_i, N_I_MAX_REASON));
+        }
+        let positive = [
+            ("is", self.is),
+            ("wi_over_a", self.wi_over_a),
+            ("h_vertical_long", self.h_vertical_long),
+            ("h_vertical_short", self.h_vertical_short),
+            ("h_tilt", self.h_tilt),
+            ("h_gravity", self.h_gravity),
+            ("h_fine", self.h_fine),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ParamsError::new(name, v, "must be finite and > 0"));
+            }
+        }
+        let f = self.burnout_fraction;
+        if !(f > 0.0 && f < 1.0) {
+            return Err(ParamsError::new("burnout_fraction", f, "must be in (0, 1)"));
+        }
+        if self.tv < 0.0 {
+            return Err(ParamsError::new("tv", self.tv, "must be >= 0 s"));
+        }
+        if self.tv >= self.tb() {
+            return Err(ParamsError::new(
+                "tv",
+                self.tv,
+                "must be below the burnout time 0.9*Tu = 0.9*300/n_i s: the vertical flight would last to burnout",
+            ));
+        }
+        if !(0.0..=90.0).contains(&self.um_deg) {
             return Err(ParamsError::new(
                 "um_deg",
                 self.um_deg,
-                "must be in [0, 90) degrees (tilt from the vertical)",
+                "must be in [0, 90] degrees (the tilt of the axis from the vertical)",
             ));
         }
         let knots_ok = self
@@ -281,26 +316,31 @@ impl Params {
                 "must be non-empty, finite, with increasing M",
             ));
         }
-        let f = self.burnout_fraction;
-        if !(f > 0.0 && f < 1.0) {
-            return Err(ParamsError::new("burnout_fraction", f, "must be in (0, 1)"));
-        }
         let h_min = [
             self.h_vertical_long,
             self.h_vertical_short,
             self.h_tilt,
             self.h_gravity,
+            self.h_fine,
         ]
         .into_iter()
         .fold(f64::INFINITY, f64::min);
-        if self.tb() / h_min > 1e6 {
+        if self.tb() / h_min > MAX_INTERVALS as f64 - 8.0 {
             return Err(ParamsError::new(
                 "h_*",
                 h_min,
-                "gives more than a million intervals before burnout",
+                "gives more intervals before burnout than the bound MAX_INTERVALS",
             ));
         }
         Ok(())
+    }
+
+    /// The near-burnout fraction under `model` (see [`Params::fine_from_fraction`]).
+    pub fn fine_from_fraction(&self, model: Model) -> f64 {
+        self.fine_from_fraction.unwrap_or(match model {
+            Model::Reconstructed => 0.85,
+            Model::AsPrinted => self.burnout_fraction,
+        })
     }
 
     /// These parameters with the rules of `../shared/spec/MODEL.md` as written: exact-degree
@@ -364,6 +404,73 @@ impl ParamsError {
     }
 }
 
+/// At most this many integration intervals per trajectory, on every engine (the native model
+/// stops there, and [`Params::validate`] refuses parameters that would need more). A valid
+/// trajectory of the study has at most about 280 (n_i just above 1: Tb = 270 s).
+pub const MAX_INTERVALS: usize = 10_000;
+
+/// The largest n_i the study accepts. Above it the 8-digit program overflows: the sweep test
+/// `n_i_bound_of_the_8_digit_program` (`crates/harness/tests/ranges.rs`: n_i from 1.01 up,
+/// Um 0–90°, Tv 0 to 0.99·Tb) finds the first overflow at n_i ≈ 270 (Tv = 0, Um = 0: Vx stays
+/// at roundoff level while Vy grows, and Vy/Vx in GAMMA passes 10^49); the bound keeps a
+/// margin below it. (Physically such a vehicle burns out within about a second.)
+pub const N_I_MAX: f64 = 250.0;
+
+const N_I_MAX_REASON: &str =
+    "must be <= 250: above that the 8-digit program overflows (docs/reproduction.md, \"The whole parameter range\")";
+
+/// The words of one data card of `programs/trajectory.mac` (the model is data: the 1961
+/// program read its parameters from cards), as the card holds them (8 digits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DataCard {
+    /// Initial thrust-to-weight ratio.
+    pub n_i: f64,
+    /// Vertical flight time, s.
+    pub tv: f64,
+    /// Maximum tilt angle in radians (reconstructed: 4 digits, e.g. 0.3491 for 20°).
+    pub um: f64,
+    /// Drag constant K of D/m = K·V²·R·C_D·Tu/(Tu − T) (reconstructed 1.27E-5; as printed
+    /// ½ρ0·g0/(W_i/A) = 1.2703405E-5).
+    pub k: f64,
+    /// U increment per tilt step, radians (reconstructed .03491; as printed .034906585).
+    pub tilt_step: f64,
+    /// C_D0 from Table I as printed (word 6 = 1) instead of the fitted curve (0).
+    pub table_i: bool,
+    /// The near-burnout fraction: 1-s intervals from T >= this × Tu (reconstructed .85; as
+    /// printed .9, the burnout fraction: no such rule).
+    pub fine_from: f64,
+}
+
+impl DataCard {
+    /// The card of `p` under `model`.
+    pub fn new(p: &Params, model: Model) -> DataCard {
+        let (rate, um) = p.tilt_radians(model);
+        let r = |x: f64| crate::decimal::round8(x);
+        DataCard {
+            n_i: r(p.n_i),
+            tv: r(p.tv),
+            um: r(um),
+            k: r(p.drag_constant(model)),
+            tilt_step: r(rate * p.h_tilt),
+            table_i: model == Model::AsPrinted,
+            fine_from: r(p.fine_from_fraction(model)),
+        }
+    }
+
+    /// The seven words in card order.
+    pub fn words(&self) -> [f64; 7] {
+        [
+            self.n_i,
+            self.tv,
+            self.um,
+            self.k,
+            self.tilt_step,
+            f64::from(u8::from(self.table_i)),
+            self.fine_from,
+        ]
+    }
+}
+
 /// `x` rounded to `digits` significant decimal digits.
 pub fn round_significant(x: f64, digits: i32) -> f64 {
     if x == 0.0 {
@@ -421,11 +528,20 @@ mod tests {
             assert_eq!(c.params().validate(), Ok(()));
         }
         let mut p = Case::A.params();
-        p.n_i = 0.0;
+        p.n_i = 1.0;
         assert_eq!(
             p.validate().unwrap_err().to_string(),
-            "parameter n_i = 0: must be finite and > 0"
+            "parameter n_i = 1: must be > 1: the thrust must exceed the weight at lift-off"
         );
+        p.n_i = N_I_MAX + 0.001;
+        assert!(p.validate().unwrap_err().to_string().contains("overflows"));
+        p.n_i = 3.0;
+        p.tv = -1.0;
+        assert_eq!(p.validate().unwrap_err().name, "tv");
+        p.tv = 90.0; // 0.9*Tu
+        assert!(p.validate().unwrap_err().to_string().contains("burnout"));
+        p.tv = 89.9;
+        assert_eq!(p.validate(), Ok(()));
         let mut p = Case::A.params();
         p.burnout_fraction = 1.0;
         assert!(p.validate().is_err());
@@ -440,10 +556,14 @@ mod tests {
         assert!(p.validate().is_err());
         let mut p = Case::A.params();
         p.um_deg = 90.0;
-        assert_eq!(
-            p.validate().unwrap_err().to_string(),
-            "parameter um_deg = 90: must be in [0, 90) degrees (tilt from the vertical)"
-        );
+        assert_eq!(p.validate(), Ok(()));
+        for um in [-0.001, 90.001] {
+            p.um_deg = um;
+            assert_eq!(
+                p.validate().unwrap_err().to_string(),
+                format!("parameter um_deg = {um}: must be in [0, 90] degrees (the tilt of the axis from the vertical)")
+            );
+        }
         assert_eq!(Case::A.params().model_md_as_written().validate(), Ok(()));
     }
 

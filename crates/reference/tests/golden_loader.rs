@@ -56,12 +56,11 @@ fn case_inputs_match_the_model_cases() {
 fn flags_are_recognised_and_counted() {
     let g = load_table_v().unwrap();
     let count = |f: Option<Flag>| g.iter().filter(|v| v.flag == f).count();
-    assert_eq!(count(None), 333);
+    assert_eq!(count(None), 338);
     assert_eq!(count(Some(Flag::Reconstructed)), 20);
     assert_eq!(count(Some(Flag::Corrected)), 7);
-    assert_eq!(count(Some(Flag::Suspect)), 3);
+    assert_eq!(count(Some(Flag::Suspect)), 2);
     assert_eq!(count(Some(Flag::Inferred)), 1);
-    assert_eq!(count(Some(Flag::FinalRow)), 4);
     // every corrected value records what the OCR showed
     for v in g.iter().filter(|v| v.flag == Some(Flag::Corrected)) {
         assert!(!v.ocr.is_empty(), "line {}", v.line);
@@ -71,10 +70,13 @@ fn flags_are_recognised_and_counted() {
         let inferred = v.t_flag == Some(Flag::Inferred);
         assert_eq!(inferred, v.case == Case::B, "line {}", v.line);
     }
-    // the final-row flags sit on the burnout rows' gamma
-    for v in g.iter().filter(|v| v.flag == Some(Flag::FinalRow)) {
-        assert_eq!(v.quantity, Quantity::Gamma);
-        assert_eq!(v.t, v.case.params().tb());
+    // the burnout rows (former final-row flags, explained by the near-burnout rule) are
+    // ordinary values now
+    for v in g.iter().filter(|v| v.t == v.case.params().tb()) {
+        assert!(v.flag != Some(Flag::Suspect), "line {}", v.line);
+        if v.quantity == Quantity::Gamma {
+            assert_eq!(v.flag, None, "line {}", v.line);
+        }
     }
 }
 

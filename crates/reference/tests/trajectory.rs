@@ -13,21 +13,33 @@ fn times(case: Case) -> Vec<f64> {
 
 #[test]
 fn step_schedule_of_chapter_5() {
-    // A: 1-s vertical step to Tv = 1, 1-s tilt steps to 17, 4-s steps to 89, then 1 s to 90.
+    // A: 1-s vertical step to Tv = 1, 1-s tilt steps to 17, 4-s steps to 85 = 0.85·Tu, then
+    // 1-s steps to 90 (the near-burnout rule).
     let a = times(Case::A);
     let mut expected: Vec<f64> = (1..=17).map(f64::from).collect();
-    expected.extend((21..=89).step_by(4).map(f64::from));
-    expected.push(90.0);
+    expected.extend((21..=85).step_by(4).map(f64::from));
+    expected.extend((86..=90).map(f64::from));
     assert_eq!(a, expected);
-    // C: 4-s vertical steps to Tv = 16, 1-s tilt steps to 31, 4-s steps, last one to 180.
+    // C: 4-s vertical steps to Tv = 16, 1-s tilt steps to 31, 4-s steps to 171 (the first
+    // start >= 170), then 1-s steps to 180.
     let c = times(Case::C);
     assert_eq!(&c[..4], &[4.0, 8.0, 12.0, 16.0]);
     assert_eq!(&c[4..19], &(17..=31).map(f64::from).collect::<Vec<_>>()[..]);
     assert_eq!(c[19], 35.0);
-    assert_eq!(&c[c.len() - 2..], &[179.0, 180.0]);
-    // D ends with a 3-s step 132 -> 135; B with a 2-s step 106 -> 108.
-    assert_eq!(&times(Case::D)[times(Case::D).len() - 2..], &[132.0, 135.0]);
-    assert_eq!(&times(Case::B)[times(Case::B).len() - 2..], &[106.0, 108.0]);
+    let tail: Vec<f64> = (171..=180).map(f64::from).collect();
+    assert_eq!(&c[c.len() - 10..], &tail[..]);
+    assert_eq!(c[c.len() - 11], 167.0);
+    // MODEL.md's switch points: D 124 -> 128, then 1 s to 135; B 98 -> 102, then 1 s to 108.
+    let d = times(Case::D);
+    assert_eq!(
+        &d[d.len() - 9..],
+        &[124.0, 128.0, 129.0, 130.0, 131.0, 132.0, 133.0, 134.0, 135.0]
+    );
+    let b = times(Case::B);
+    assert_eq!(
+        &b[b.len() - 8..],
+        &[98.0, 102.0, 103.0, 104.0, 105.0, 106.0, 107.0, 108.0]
+    );
 }
 
 #[test]
@@ -120,7 +132,11 @@ fn bad_parameters_are_errors_not_hangs() {
     let e = reference::try_run::<F64>(&p, Model::Reconstructed).unwrap_err();
     assert_eq!(e.name, "n_i");
     let mut p = Case::A.params();
-    p.n_i = 0.5; // thrust below weight: the vehicle sinks, but the program still runs
-    let t = reference::try_run::<F64>(&p, Model::Reconstructed).unwrap();
-    assert!(t.burnout().is_some());
+    p.n_i = 1.0; // thrust equal to the weight: refused before anything runs
+    let e = reference::try_run::<F64>(&p, Model::Reconstructed).unwrap_err();
+    assert_eq!(e.name, "n_i");
+    assert!(
+        e.to_string().contains("thrust must exceed the weight"),
+        "{e}"
+    );
 }
