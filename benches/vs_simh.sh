@@ -6,7 +6,7 @@
 #
 #   SIMH=/path/to/i650 benches/vs_simh.sh        # the table, both sides
 #   benches/vs_simh.sh                           # without SIMH: our figures alone
-#   RUNS=5 CARDS=100000 KIT=../shared/kit ...    # defaults
+#   RUNS=5 CARDS=100000 KIT=../shared/kit ...    # defaults (CARGO_TARGET_DIR is honoured)
 #
 # Our loops are timed in-process (the run only: thread CPU, `examples/workload.rs`); SIMH's as
 # the whole process minus the CPU of a script that only starts and exits. The jobs (cards,
@@ -18,22 +18,33 @@ CARDS=${CARDS:-100000}
 KIT=${KIT:-../shared/kit}
 SIMH=${SIMH:-}
 work=$(mktemp -d)
+# the jobs' kit: decks (kit:…) from the kit's decks folder beside it
+if [ -z "${IBM650_KIT:-}" ] && [ -d "$KIT/../decks" ]; then
+  IBM650_KIT=$(realpath "$KIT/../decks")
+  export IBM650_KIT
+fi
 trap 'rm -rf "$work"' EXIT
 
 cargo build -q --release --example workload --bin ibm650
-bin=target/release
+bin=${CARGO_TARGET_DIR:-target}/release
 workload=$bin/examples/workload
 
-# min over RUNS of user+sys seconds of a command (its output to $work/out)
+# min over RUNS of user+sys seconds of a command (its output to $work/out), from the kernel's
+# per-process accounting (python3's getrusage: /usr/bin/time's 10 ms steps are too coarse)
 cpu_min() {
-  local best=""
-  for _ in $(seq "$RUNS"); do
-    /usr/bin/time -f "%U %S" -o "$work/time" "$@" >"$work/out" 2>&1 </dev/null || true
-    local t
-    t=$(awk '{printf "%.4f", $1 + $2}' "$work/time" | tail -1)
-    if [ -z "$best" ] || awk "BEGIN{exit !($t < $best)}"; then best=$t; fi
-  done
-  echo "$best"
+  python3 - "$RUNS" "$work/out" "$@" <<'PY'
+import resource, subprocess, sys
+runs, out, cmd = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
+best = None
+for _ in range(runs):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    with open(out, "wb") as f:
+        subprocess.run(cmd, stdin=subprocess.DEVNULL, stdout=f, stderr=subprocess.STDOUT)
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    best = t if best is None else min(best, t)
+print(f"{best:.4f}")
+PY
 }
 
 simh_time() { grep -a '^Time:' "$1" | tail -1 | awk '{print $2}'; }
@@ -67,7 +78,8 @@ done
 
 # the card job: whole processes, decks compared
 $workload card-job "$work/cards" "$CARDS"
-(cd "$work/cards" && cpu_min "$OLDPWD/$bin/ibm650" run job.toml --out out >"$work/cards.ours")
+ibm650=$(realpath "$bin/ibm650")
+(cd "$work/cards" && cpu_min "$ibm650" run job.toml --out out >"$work/cards.ours")
 ours=$(cat "$work/cards.ours")
 n=$(grep -ao 'total: [0-9]* instructions' "$work/out" | tr -dc 0-9)
 simh_s=""
@@ -83,7 +95,7 @@ row "cards" "$n" "$ours" "$simh_s"
 if [ -d "$KIT/sw" ]; then
   job=$PWD/tests/jobs/soap2_build_from_source.toml
   ours=$(cpu_min "$bin/ibm650" run "$job" --out "$work/soap")
-  n=$(grep -ao '[0-9]* instructions' "$work/out" | head -1 | tr -dc 0-9)
+  n=$(grep -ao '[0-9]* instructions' "$work/out" | head -1 | tr -dc 0-9 || true)
   simh_s=""
   if [ -n "$SIMH" ]; then
     cp -r "$KIT/sw" "$work/sw" && chmod -R u+w "$work/sw"

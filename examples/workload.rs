@@ -7,6 +7,7 @@
 //! cargo run --release --example workload -- run countdown [RUNS]   # min CPU of RUNS (5)
 //! cargo run --release --example workload -- simh countdown [--realtime] > countdown.ini
 //! cargo run --release --example workload -- card-job DIR CARDS      # job + SIMH script + decks
+//! cargo run --release --example workload -- trajectory [RUNS]         # CPU per case A–D
 //! ```
 
 #[path = "../benches/workloads/mod.rs"]
@@ -81,6 +82,28 @@ fn main() -> ExitCode {
             print!("{}", w.simh_ini(arg(2) != Some("--realtime")));
             ExitCode::SUCCESS
         }
+        (Some("trajectory"), _) => {
+            // one Table V trajectory per case on the emulator: thread CPU of RUNS runs / RUNS
+            // (the scheduler's run-time counter moves in ticks, so one short run is not timed
+            // alone)
+            let runs: u32 = arg(1).and_then(|s| s.parse().ok()).unwrap_or(200);
+            for case in reference::Case::ALL {
+                let inputs = [harness::Inputs::of_case(case)];
+                let model = reference::Model::Reconstructed;
+                if let Err(e) = harness::emulator::run(&inputs, model) {
+                    eprintln!("workload: trajectory {case:?}: {e}");
+                    return ExitCode::FAILURE;
+                }
+                let runs = runs.max(1);
+                let c0 = cpu_ns().unwrap_or(0);
+                for _ in 0..runs {
+                    std::hint::black_box(harness::emulator::run(&inputs, model).ok());
+                }
+                let mean = (cpu_ns().unwrap_or(0) - c0) as f64 / runs as f64;
+                println!("trajectory-{case:?}\t{:.3} ms", mean / 1e6);
+            }
+            ExitCode::SUCCESS
+        }
         (Some("card-job"), Some(dir)) => {
             let n: u64 = arg(2).and_then(|s| s.parse().ok()).unwrap_or(100_000);
             match card_job(std::path::Path::new(dir), n) {
@@ -92,7 +115,10 @@ fn main() -> ExitCode {
             }
         }
         _ => {
-            eprintln!("usage: workload list | run NAME [RUNS] | simh NAME [--realtime] | card-job DIR [CARDS]");
+            eprintln!(
+                "usage: workload list | run NAME [RUNS] | simh NAME [--realtime] | \
+                 card-job DIR [CARDS] | trajectory [RUNS]"
+            );
             ExitCode::from(2)
         }
     }

@@ -1,7 +1,7 @@
 //! The back end's data layout and deck framing: the header cards (reservations, regions,
 //! library EQUs), the constant and Gill-accumulator words, and the SOAP symbol budget.
 //!
-//! The data block ends at 1399, just below the library: region `x` (padding, arrays,
+//! The data block ends at 0999, just below the library (1000–1999): region `x` (padding, arrays,
 //! INTEGRATE vectors) first, then `t` (scratch and permanent words), then `k` (constants). One
 //! `reg x` card spans and reserves the whole block.
 

@@ -37,7 +37,7 @@ pub struct Compiled {
     pub listing: String,
     /// Where to start the loaded program ([`runtime::PROGRAM_ENTRY`]).
     pub entry: u16,
-    /// First drum word of the program's data block (data ends at 1399).
+    /// First drum word of the program's data block (data ends at 0999, below the library).
     pub data_first: u16,
     /// Number of distinct SOAP symbols used (SOAP II holds 400).
     pub symbols: usize,

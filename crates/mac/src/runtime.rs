@@ -2,7 +2,7 @@
 //!
 //! The library is a separate SOAP assembly loaded before the program. It owns drum
 //! 1000–1999 ([`LIB_FIRST`]..=[`LIB_LAST`]), including the card bands (read 1951–1960, punch
-//! 1977–1986). Compiled programs own 0000–1399 and reserve the library area with
+//! 1977–1986). Compiled programs own 0000–0999 and reserve the library area with
 //! `BLR 1000 1999`, so the two decks never overlap. The program's first instruction is at
 //! [`PROGRAM_ENTRY`].
 //!

@@ -8,7 +8,7 @@
 //! programmed stops with the routine's error code, and the READ/PUNCH/PRINT card formats.
 //! `docs/runtime.md` describes every routine's algorithm, constants and measured accuracy.
 //!
-//! All routines at full accuracy do not fit the 600-word library area together, so a program
+//! All routines at full accuracy do not fit the library area (1000–1999) together, so a program
 //! gets only the routines it uses ([`routines_used`] reads them from the compiler's `EQU`
 //! cards), with temporaries and exit words in the 653's immediate-access storage, and — when a
 //! selection with ARCTAN/ATAN2 still does not fit — the compact fixed-point ARCTAN/ATAN2 (as
@@ -379,7 +379,7 @@ pub fn assemble_program(source: &str, what: &str) -> Result<(Vec<Card>, soap::As
 }
 
 /// The whole library as a load deck (assembled with the host SOAP II). All routines together
-/// need more than the 600-word library area: this fails with SOAP's drum-full halt; use
+/// need more than the library area (1000–1999): this fails with SOAP's drum-full halt; use
 /// [`library_deck_for`] with the routines a program uses (docs/runtime.md, "Space").
 pub fn library_deck() -> Result<Vec<Card>, Error> {
     library_deck_for(&Routine::ALL)
