@@ -38,7 +38,7 @@ fn malformed_deck_line_names_deck_file_line_and_column() {
     );
     assert_eq!(o.status.code(), Some(2));
     let e = error_line(&o);
-    assert!(e.contains("bad.dck:2:13: malformed deck"), "{e}");
+    assert!(e.contains("bad.dck:2:13: error: malformed deck"), "{e}");
     assert!(e.contains("not an octal digit"), "{e}");
     assert!(s.files_in("out").is_empty(), "{:?}", s.files_in("out"));
 }
@@ -53,7 +53,10 @@ fn unknown_wiring_in_a_job_names_the_line() {
     );
     assert_eq!(o.status.code(), Some(2));
     let e = error_line(&o);
-    assert!(e.contains("job.toml:4:21: unknown wiring \"9word\""), "{e}");
+    assert!(
+        e.contains("job.toml:4:21: error: unknown wiring \"9word\""),
+        "{e}"
+    );
     assert!(s.files_in("out").is_empty());
 }
 
@@ -68,6 +71,21 @@ fn unknown_wiring_on_the_command_line() {
         "{}",
         stderr(&o)
     );
+    // clap's own errors have the same form as every other error
+    assert!(
+        stderr(&o).starts_with("ibm650: error: invalid value '9word'"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ibm650(&[&"run", &"--bogus", &"x.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("ibm650: error: unexpected argument '--bogus'"),
+        "{}",
+        stderr(&o)
+    );
+    let o = ibm650(&[&"--version"]);
+    assert!(o.status.success());
 }
 
 #[test]
@@ -80,7 +98,10 @@ fn bad_toml_names_line_and_column() {
     let o = run_job(&s, "[[step]]\nstrat = 8000\n", &[]);
     assert_eq!(o.status.code(), Some(2));
     let e = error_line(&o);
-    assert!(e.contains("job.toml:2:1: unknown field `strat`"), "{e}");
+    assert!(
+        e.contains("job.toml:2:1: error: unknown field `strat`"),
+        "{e}"
+    );
     let o = run_job(&s, "[machine]\ndrum = 3000\n", &[]);
     let e = error_line(&o);
     assert!(
@@ -100,7 +121,7 @@ fn missing_deck_names_the_job_line_and_writes_nothing() {
     );
     assert_eq!(o.status.code(), Some(2));
     let e = error_line(&o);
-    assert!(e.contains("job.toml:5:21: cannot read"), "{e}");
+    assert!(e.contains("job.toml:5:21: error: cannot read"), "{e}");
     assert!(e.contains("nope.dck"), "{e}");
     assert!(s.files_in("out").is_empty(), "{:?}", s.files_in("out"));
 }
@@ -122,7 +143,7 @@ fn failed_expect_exits_1_and_says_what_differs() {
     );
     assert_eq!(o.status.code(), Some(1));
     let e = error_line(&o);
-    assert!(e.contains("job.toml:6:10: step 1 (stop): expected stop hopper-empty, got programmed; AR 0001, got 0000"), "{e}");
+    assert!(e.contains("job.toml:6:10: error: step 1 (stop): expected stop hopper-empty, got programmed; AR 0001, got 0000"), "{e}");
     // The step ran: its report is printed and its (whole) printer file written.
     assert!(
         stdout(&o).contains("step 1 stop: programmed stop at 8000"),
@@ -139,7 +160,7 @@ fn runaway_program_is_stopped_by_the_limit() {
     assert_eq!(o.status.code(), Some(1));
     let e = error_line(&o);
     assert!(
-        e.contains("job.toml:1:1: step 1 (loop): stopped after 5000 instructions")
+        e.contains("job.toml:1:1: error: step 1 (loop): stopped after 5000 instructions")
             && e.contains("--max-instructions")
             && e.contains("looping"),
         "{e}"
@@ -158,7 +179,9 @@ fn kit_paths_are_read_only() {
     let s = Scratch::new("kit-ro");
     let o = run_job(&s, "[[step]]\nprinter = \"kit:print.txt\"\n", &[]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(error_line(&o).contains("job.toml:2:11: \"kit:print.txt\": kit files are read-only"));
+    assert!(
+        error_line(&o).contains("job.toml:2:11: error: \"kit:print.txt\": kit files are read-only")
+    );
 }
 
 #[test]
@@ -170,18 +193,18 @@ fn step_shape_errors_name_the_step() {
         &[],
     );
     assert_eq!(o.status.code(), Some(2));
-    assert!(error_line(&o).contains("job.toml:4:1: a step has both `start` and `go`"));
+    assert!(error_line(&o).contains("job.toml:4:1: error: a step has both `start` and `go`"));
     let o = run_job(
         &s,
         "[[step]]\ndeck = { join = [\"a\"], into = \"b\" }\nstart = 1000\n",
         &[],
     );
     assert_eq!(o.status.code(), Some(2));
-    assert!(
-        error_line(&o).contains("job.toml:2:8: a step with `deck` does only the deck operation")
-    );
+    assert!(error_line(&o)
+        .contains("job.toml:2:8: error: a step with `deck` does only the deck operation"));
     let o = run_job(&s, "[[step]]\nexpect = { stop = \"halt\" }\n", &[]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(error_line(&o).contains("job.toml:2:10: `expect` needs a step that runs the machine"));
+    assert!(error_line(&o)
+        .contains("job.toml:2:10: error: `expect` needs a step that runs the machine"));
     assert!(s.files_in("out").is_empty());
 }

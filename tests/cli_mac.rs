@@ -107,7 +107,7 @@ fn mac_compile_errors_name_card_and_column() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("bad.mac: card 1, column 14"), "{err}");
+    assert!(err.contains("bad.mac:1:14: error: "), "{err}");
     assert!(!deck.exists());
 }
 

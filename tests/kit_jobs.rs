@@ -98,9 +98,9 @@ fn text_report_names_each_stop_and_the_total() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 5, "{text}");
     assert!(lines[0].starts_with("step 1 Load SOAP deck into drum: programmed stop at 1951"));
-    assert!(lines[0].contains("3906 instructions, 4372201 word times, 419.7 s"));
+    assert!(lines[0].contains("3906 instructions, 4372201 word times, 419.7 s simulated"));
     assert!(lines[3].contains("address-error stop at 9999"));
-    assert!(lines[3].contains("1201 instructions (+1 failed fetches)"));
+    assert!(lines[3].contains("1201 instructions (+1 failed fetch)"));
     assert_eq!(
         lines[4],
         "total: 15894 instructions (15895 with failed fetches), 5373166 word times, 515.8 s simulated"
@@ -137,32 +137,4 @@ fn no_timing_gives_the_same_cards_and_instruction_counts() {
             std::fs::read(kit::file(&format!("soap2_example1/output/{f}")).unwrap()).unwrap();
         assert!(std::fs::read(out.join(f)).unwrap() == reference, "{f}");
     }
-}
-
-/// The SOAP II self-assembly job's wall time (the whole `ibm650` process: start-up, reading the
-/// kit decks, 403 419 instructions, writing three files), best of up to five runs, printed for
-/// docs/performance.md. No test asserts a wall-clock time (GUIDE.md): on a loaded machine it
-/// would fail for reasons that are not the program's; the benchmarks measure speed.
-#[test]
-fn self_assembly_job_wall_time_is_reported() {
-    kit::require!("soap2_build_from_source/expected_steps.json");
-    let out = Scratch::new("wall");
-    let mut best = std::time::Duration::MAX;
-    for _ in 0..5 {
-        let t = std::time::Instant::now();
-        let o = ibm650(&[
-            &"run",
-            &job("soap2_build_from_source.toml"),
-            &"--out",
-            &out.path,
-        ]);
-        let wall = t.elapsed();
-        assert!(o.status.success(), "{}", stderr(&o));
-        best = best.min(wall);
-        if best.as_secs_f64() < 0.1 {
-            break;
-        }
-    }
-    eprintln!("SOAP II self-assembly job: best {best:?} wall");
-    assert!(best > std::time::Duration::ZERO);
 }

@@ -17,10 +17,11 @@
 //! state to restore after a crash; a full-screen TUI (ratatui) would redraw more smoothly but
 //! could not be scripted or logged as plainly.
 
+use super::error::Error;
 use biquinary::Word;
 use clap::Args;
 use inspect::{Inspector, Settings, Symbols};
-use jobs::{files, JobError, Location};
+use jobs::{files, Location};
 use machine::{Config, DrumSize, Machine, Stop};
 use std::path::PathBuf;
 
@@ -79,22 +80,19 @@ set csw WORD | set ps stop|run | set os stop|sense   the console switches
 panel               draw the front panel
 quit                leave the console";
 
-fn usage(e: impl std::fmt::Display) -> JobError {
-    JobError::Usage(e.to_string())
+fn usage(e: impl std::fmt::Display) -> Error {
+    Error::Usage(e.to_string())
 }
 
 /// Run the console; returns the exit code.
 pub fn run(args: &ConsoleArgs) -> i32 {
     match console(args) {
         Ok(()) => 0,
-        Err(e) => {
-            super::report_error(&e);
-            e.exit_code()
-        }
+        Err(e) => super::fail(&e),
     }
 }
 
-fn console(args: &ConsoleArgs) -> Result<(), JobError> {
+fn console(args: &ConsoleArgs) -> Result<(), Error> {
     let drum = match args.drum {
         1000 => DrumSize::K1,
         2000 => DrumSize::K2,

@@ -10,10 +10,14 @@
 //! * `deck disasm FILE` — a 1-word SOAP load deck as SOAP-style symbolic lines (crates/soap);
 //!   cards that are not SOAP II cards are listed as annotated comments.
 //! * `deck show FILE [--cards N..M] [--svg F | --png F]` — card pictures (`deck_show.rs`).
+//!
+//! The reader warns (`FILE:LINE:COL: warning: ...`) about characters it reads as blank columns
+//! and columns past 80; `--strict` makes them errors.
 
+use super::error::Error;
 use cards::{Deck, Wiring};
 use clap::{Args, Subcommand, ValueEnum};
-use jobs::{files, JobError, Location};
+use jobs::{files, Location};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `ibm650 deck`.
@@ -22,6 +26,10 @@ pub struct DeckArgs {
     /// The deck tool.
     #[command(subcommand)]
     pub command: DeckCommand,
+    /// A character that the reader reads as a blank column, or columns past 80, is an error
+    /// instead of a warning.
+    #[arg(long, global = true)]
+    pub strict: bool,
 }
 
 /// The deck tools.
@@ -110,12 +118,13 @@ fn parse_wiring(s: &str) -> Result<Wiring, String> {
 
 /// Run a deck tool; returns the exit code.
 pub fn run(args: &DeckArgs) -> i32 {
+    let strict = args.strict;
     let result = match &args.command {
         DeckCommand::List {
             file,
             wiring,
             float,
-        } => list(file, *wiring, *float),
+        } => list(file, *wiring, *float, strict),
         DeckCommand::Show {
             file,
             cards,
@@ -129,31 +138,33 @@ pub fn run(args: &DeckArgs) -> i32 {
             png: png.as_ref(),
             scale: *scale,
         }),
-        DeckCommand::Join { files, into } => join(files, into),
+        DeckCommand::Join { files, into } => join(files, into, strict),
         DeckCommand::Split {
             file,
             count,
             last,
             by,
             into,
-        } => split(file, *count, *last, *by, into),
+        } => split(file, *count, *last, *by, into, strict),
         DeckCommand::Disasm { file } => super::soap::disasm(file),
     };
     match result {
         Ok(()) => 0,
-        Err(e) => {
-            super::report_error(&e);
-            e.exit_code()
-        }
+        Err(e) => super::fail(&e),
     }
 }
 
-fn read(path: &Path) -> Result<Deck, JobError> {
-    files::read_deck(path, &Location::file(path))
+/// Read a deck; the reader's warnings go to standard error (errors with `strict`).
+fn read(path: &Path, strict: bool) -> Result<Deck, Error> {
+    let (deck, warnings) = files::read_deck_checked(path, &Location::file(path), strict)?;
+    for w in warnings {
+        eprintln!("{w}");
+    }
+    Ok(deck)
 }
 
-fn list(path: &Path, wiring: Wiring, float: bool) -> Result<(), JobError> {
-    let deck = read(path)?;
+fn list(path: &Path, wiring: Wiring, float: bool, strict: bool) -> Result<(), Error> {
+    let deck = read(path, strict)?;
     let mut out = String::new();
     for (i, card) in deck.cards.iter().enumerate() {
         out.push_str(&cards::describe_card_with(i + 1, card, wiring, float));
@@ -165,12 +176,20 @@ fn list(path: &Path, wiring: Wiring, float: bool) -> Result<(), JobError> {
     Ok(())
 }
 
-fn join(inputs: &[PathBuf], into: &Path) -> Result<(), JobError> {
+fn join(inputs: &[PathBuf], into: &Path, strict: bool) -> Result<(), Error> {
+    let mut plan = outputs::Plan::new();
+    for p in inputs {
+        plan.input(p, "an input deck");
+    }
+    plan.output(into, "--into").check()?;
     let decks = inputs
         .iter()
-        .map(|p| read(p))
+        .map(|p| read(p, strict))
         .collect::<Result<Vec<_>, _>>()?;
-    files::write_atomic(into, cards::join(&decks).to_text().as_bytes())
+    Ok(outputs::write(
+        into,
+        cards::join(&decks).to_text().as_bytes(),
+    )?)
 }
 
 fn split(
@@ -179,23 +198,31 @@ fn split(
     last: Option<u64>,
     by: Option<SplitKind>,
     into: &[PathBuf],
-) -> Result<(), JobError> {
-    let deck = read(path)?;
+    strict: bool,
+) -> Result<(), Error> {
+    outputs::Plan::new()
+        .input(path, "the deck to split")
+        .output(&into[0], "FIRST")
+        .output(&into[1], "SECOND")
+        .check()?;
+    let deck = read(path, strict)?;
     let (first, second) = match (count, last, by) {
         (Some(n), None, None) => cards::split_count(&deck, n),
         (None, Some(n), None) => cards::split_count(&deck, -(n.min(i64::MAX as u64) as i64)),
         (None, None, Some(SplitKind::FiveCd)) => cards::split_5cd(&deck),
         (None, None, Some(SplitKind::Pat)) => cards::split_pat(&deck),
         _ => {
-            return Err(JobError::Usage(
+            return Err(Error::Usage(
                 "deck split needs one of --count N, --last N or --by 5cd|pat".into(),
             ))
         }
     };
-    files::write_atomic(&into[0], first.to_text().as_bytes())?;
-    if second.cards.is_empty() {
-        files::remove_output(&into[1])
-    } else {
-        files::write_atomic(&into[1], second.to_text().as_bytes())
+    let done = jobs::deckops::write_halves(&into[0], &first, &into[1], &second)?;
+    for p in &done.removed {
+        eprintln!(
+            "ibm650: note: removed {} (the second part is empty)",
+            p.display()
+        );
     }
+    Ok(())
 }

@@ -4,8 +4,9 @@
 //! `--svg`/`--png` the cards are drawn in the terminal with `█` for the holes. Several cards
 //! make a strip, one card under the other.
 
+use super::error::Error;
 use cards::{picture, Card};
-use jobs::{files, JobError, Location};
+use jobs::{files, Location};
 use std::path::{Path, PathBuf};
 
 /// A 1-based inclusive range of cards: `N`, `N..M`, `N..` or `..M`.
@@ -69,7 +70,7 @@ pub struct ShowArgs<'a> {
 }
 
 /// The selected cards with their captions (`soapII.dck card 1400`).
-fn select(path: &Path, range: Option<CardRange>) -> Result<Vec<(String, Card)>, JobError> {
+fn select(path: &Path, range: Option<CardRange>) -> Result<Vec<(String, Card)>, Error> {
     let deck = files::read_deck(path, &Location::file(path))?;
     let n = deck.cards.len();
     let r = range.unwrap_or(CardRange {
@@ -78,7 +79,7 @@ fn select(path: &Path, range: Option<CardRange>) -> Result<Vec<(String, Card)>, 
     });
     let last = r.last.unwrap_or(n).min(n);
     if n == 0 || r.first > n {
-        return Err(JobError::Usage(format!(
+        return Err(Error::Usage(format!(
             "{}: the deck has {n} card(s); --cards asks for card {}",
             path.display(),
             r.first
@@ -107,22 +108,33 @@ fn png_bytes(r: &picture::Raster) -> Result<Vec<u8>, String> {
 }
 
 /// Run `deck show`.
-pub fn show(a: &ShowArgs<'_>) -> Result<(), JobError> {
+pub fn show(a: &ShowArgs<'_>) -> Result<(), Error> {
+    let mut plan = outputs::Plan::new();
+    plan.input(a.file, "the deck");
+    if let Some(p) = a.svg {
+        plan.output(p, "--svg");
+    }
+    if let Some(p) = a.png {
+        plan.output(p, "--png");
+    }
+    plan.check()?;
     let cards = select(a.file, a.cards)?;
     if !(0.25..=10.0).contains(&a.scale) {
-        return Err(JobError::Usage(format!(
+        return Err(Error::Usage(format!(
             "--scale {} is outside 0.25..10 (pixels per 1/100 inch)",
             a.scale
         )));
     }
+    let mut commit = outputs::Commit::new();
     if let Some(p) = a.svg {
-        files::write_atomic(p, picture::svg(&cards).as_bytes())?;
+        commit.replace(outputs::stage(p, picture::svg(&cards).as_bytes())?);
     }
     if let Some(p) = a.png {
         let bytes = png_bytes(&picture::raster(&cards, a.scale))
-            .map_err(|e| JobError::Usage(format!("{}: PNG encoding failed: {e}", p.display())))?;
-        files::write_atomic(p, &bytes)?;
+            .map_err(|e| Error::Usage(format!("{}: PNG encoding failed: {e}", p.display())))?;
+        commit.replace(outputs::stage(p, &bytes)?);
     }
+    commit.apply()?;
     if a.svg.is_none() && a.png.is_none() {
         let text: Vec<String> = cards
             .iter()

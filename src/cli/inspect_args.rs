@@ -3,8 +3,9 @@
 //! `--trace-format text|jsonl`, `--symbols LISTING`, `--break ADDR` (several), `--break-op OP`
 //! (several), `--watch ADDR` (several). See docs/inspect.md.
 
+use super::error::Error;
 use clap::Args;
-use jobs::{files, JobError, Location};
+use jobs::{files, Location};
 use std::path::{Path, PathBuf};
 
 /// Trace and breakpoint options.
@@ -68,21 +69,21 @@ impl InspectArgs {
 
     /// The symbols of `--symbols`, merged into `known` (the program's own, when we assembled or
     /// compiled it).
-    pub fn symbols(&self, mut known: inspect::Symbols) -> Result<inspect::Symbols, JobError> {
+    pub fn symbols(&self, mut known: inspect::Symbols) -> Result<inspect::Symbols, Error> {
         if let Some(p) = &self.symbols {
             let bytes = files::read_bytes(p, &Location::file(Path::new("command line")))?;
             let text = String::from_utf8_lossy(&bytes);
             let s = inspect::Symbols::from_listing(&text, &p.display().to_string())
-                .map_err(|e| JobError::Usage(e.to_string()))?;
+                .map_err(|e| Error::Usage(e.to_string()))?;
             known.merge(&s);
         }
         Ok(known)
     }
 
     /// The settings, addresses resolved with `symbols`.
-    pub fn settings(&self, symbols: &inspect::Symbols) -> Result<inspect::Settings, JobError> {
-        let usage = |opt: &str, e: String| JobError::Usage(format!("--{opt}: {e}"));
-        let addrs = |opt: &str, v: &[String]| -> Result<Vec<u16>, JobError> {
+    pub fn settings(&self, symbols: &inspect::Symbols) -> Result<inspect::Settings, Error> {
+        let usage = |opt: &str, e: String| Error::Usage(format!("--{opt}: {e}"));
+        let addrs = |opt: &str, v: &[String]| -> Result<Vec<u16>, Error> {
             v.iter()
                 .map(|a| inspect::parse_address(a, symbols).map_err(|e| usage(opt, e)))
                 .collect()

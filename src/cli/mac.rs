@@ -10,13 +10,16 @@
 //! library domain error, the statement that called the routine). The listing gives each SOAP
 //! card's drum location and each statement's drum addresses. `--trace`, `--break`, `--watch`
 //! observe the run (docs/inspect.md), with the program's symbols and source cards.
-//! Exit codes: 0 success (a run that ended with the program's STOP), 1 the run ended another
-//! way (a library domain error, a limit, a breakpoint), 2 bad input (compile errors, unreadable
-//! files).
+//! No output may be the source, the data deck or another output (refused before compiling);
+//! the outputs are replaced together after the compilation. Exit codes: 0 success (a run that
+//! ended with the program's STOP), 1 the run ended another way (a library domain error, the
+//! instruction limit, `--timeout`, a breakpoint; the reason is on standard error too), 2 bad
+//! input (compile errors, unreadable files, refused outputs).
 
+use super::error::Error;
 use cards::{Card, Deck};
 use clap::Args;
-use jobs::{files, JobError, Location};
+use jobs::{files, Location};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `ibm650 mac`.
@@ -51,6 +54,9 @@ pub struct MacArgs {
     /// With --run: stop a runaway program after this many instructions.
     #[arg(long, value_name = "N", default_value_t = 200_000_000)]
     pub max_instructions: u64,
+    /// With --run: stop the program after this many seconds of wall-clock time.
+    #[arg(long, value_name = "SECONDS", requires = "run", value_parser = super::parse_seconds)]
+    pub timeout: Option<std::time::Duration>,
     /// With --run: trace and breakpoints.
     #[command(flatten)]
     pub inspect: super::inspect_args::InspectArgs,
@@ -60,18 +66,15 @@ pub struct MacArgs {
 pub fn run(args: &MacArgs) -> i32 {
     match compile_and_run(args) {
         Ok(code) => code,
-        Err(e) => {
-            super::report_error(&e);
-            e.exit_code()
-        }
+        Err(e) => super::fail(&e),
     }
 }
 
-fn usage(e: impl std::fmt::Display) -> JobError {
-    JobError::Usage(e.to_string())
+fn usage(e: impl std::fmt::Display) -> Error {
+    Error::Usage(e.to_string())
 }
 
-fn compile_and_run(args: &MacArgs) -> Result<i32, JobError> {
+fn compile_and_run(args: &MacArgs) -> Result<i32, Error> {
     let nothing = [&args.output, &args.listing, &args.soap]
         .iter()
         .all(|o| o.is_none());
@@ -80,6 +83,31 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, JobError> {
             "nothing to do: give -o DECK.dck, --listing FILE, --soap FILE or --run",
         ));
     }
+    let mut plan = outputs::Plan::new();
+    plan.input(&args.source, "the source");
+    if let Some(d) = &args.data {
+        plan.input(d, "the data deck (--data)");
+    }
+    let outs = [
+        (&args.output, "-o"),
+        (&args.listing, "--listing"),
+        (&args.soap, "--soap"),
+        (&args.punch, "--punch"),
+    ];
+    for (path, role) in outs {
+        if let Some(p) = path {
+            plan.output(p, role);
+        }
+    }
+    if let Some(t) = args
+        .inspect
+        .trace
+        .as_deref()
+        .filter(|t| *t != Path::new("-"))
+    {
+        plan.output(t, "--trace");
+    }
+    plan.check()?;
     let at = Location::file(Path::new("command line"));
     let bytes = files::read_bytes(&args.source, &at)?;
     let name = args.source.display().to_string();
@@ -89,16 +117,17 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, JobError> {
             for d in &diags {
                 eprintln!("{d}");
             }
-            return Err(usage(format!(
-                "{name}: {} error(s); nothing written",
-                diags.len()
-            )));
+            return Err(Error::Compile {
+                file: args.source.clone(),
+                count: diags.len(),
+            });
         }
     };
-    let (program, asm) = runtime::assemble_program(&compiled.soap, &name).map_err(usage)?;
+    let (program, asm) = runtime::assemble_program(&compiled.soap, &name)?;
     let source = String::from_utf8_lossy(&bytes).to_string();
+    let mut commit = outputs::Commit::new();
     if let Some(p) = &args.soap {
-        files::write_atomic(p, compiled.soap.as_bytes())?;
+        commit.replace(outputs::stage(p, compiled.soap.as_bytes())?);
     }
     if let Some(p) = &args.listing {
         let mut locations = vec![None; compiled.soap.lines().count()];
@@ -110,17 +139,18 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, JobError> {
             }
         }
         let text = mac::listing_with_addresses(&source, &compiled, &locations);
-        files::write_atomic(p, text.as_bytes())?;
+        commit.replace(outputs::stage(p, text.as_bytes())?);
     }
     if let Some(p) = &args.output {
         let mut cards = Vec::new();
         if !args.no_library {
             let used = runtime::routines_used(&program);
-            cards.extend(runtime::library_deck_for(&used).map_err(usage)?);
+            cards.extend(runtime::library_deck_for(&used)?);
         }
         cards.extend(program.iter().copied());
-        files::write_atomic(p, Deck { cards }.to_text().as_bytes())?;
+        commit.replace(outputs::stage(p, Deck { cards }.to_text().as_bytes())?);
     }
+    commit.apply()?;
     if args.run {
         let symbols = inspect::Symbols::from_mac(&asm, &compiled.soap_cards, &name, &source);
         return run_on_emulator(args, &program, symbols, &at);
@@ -136,7 +166,7 @@ fn run_on_emulator(
     program: &[Card],
     symbols: inspect::Symbols,
     at: &Location,
-) -> Result<i32, JobError> {
+) -> Result<i32, Error> {
     let data = match &args.data {
         Some(p) => files::read_deck(p, at)?.cards,
         None => Vec::new(),
@@ -144,8 +174,9 @@ fn run_on_emulator(
     let limits = runtime::Limits {
         instructions: args.max_instructions,
         timing: !args.no_timing,
+        timeout: args.timeout,
     };
-    let prepared = runtime::prepare_program(program, &data, &limits).map_err(usage)?;
+    let prepared = runtime::prepare_program(program, &data, &limits)?;
     let symbols = args.inspect.symbols(symbols)?;
     let mut all = symbols.clone();
     all.merge(&inspect::Symbols::from_assembly(&prepared.library).names_only());
@@ -165,10 +196,42 @@ fn run_on_emulator(
         let deck = Deck {
             cards: out.punched.clone(),
         };
-        files::write_atomic(p, deck.to_text().as_bytes())?;
+        outputs::write(p, deck.to_text().as_bytes())?;
     }
     super::print_stdout(&run_text(&out, &symbols, hit.as_deref()));
+    explain_stop(args, &out, hit.as_deref());
     Ok(if out.stopped_normally() { 0 } else { 1 })
+}
+
+/// Why the run did not end with the program's STOP, on standard error (the report on standard
+/// output says it too): a script that checks only the exit code and stderr learns why.
+fn explain_stop(args: &MacArgs, out: &runtime::RunOutput, hit: Option<&str>) {
+    let file = args.source.display();
+    if let Some(r) = out.domain_error() {
+        eprintln!(
+            "ibm650: error: {file}: the runtime routine {r:?} stopped with a domain error (code {:04})",
+            r.error_stop().unwrap_or(0)
+        );
+    } else if out.timed_out {
+        eprintln!(
+            "ibm650: error: {file}: stopped after {} s of wall-clock time (--timeout) and {} instructions",
+            args.timeout.unwrap_or_default().as_secs_f64(),
+            out.instructions
+        );
+    } else if let Some(h) = hit {
+        eprintln!("ibm650: error: {file}: stopped by {h}");
+    } else if out.stop.kind == machine::StopKind::Limit {
+        eprintln!(
+            "ibm650: error: {file}: stopped after {}: the limit (--max-instructions {}) was reached; the program may be looping",
+            diag::count(out.instructions, "instruction", "instructions"),
+            args.max_instructions
+        );
+    } else if !out.stopped_normally() {
+        eprintln!(
+            "ibm650: error: {file}: the program stopped without reaching its STOP: {}",
+            out.stop
+        );
+    }
 }
 
 /// The words of a punched card that its statement filled, as plain decimal numbers.
@@ -202,12 +265,16 @@ fn run_text(out: &runtime::RunOutput, symbols: &inspect::Symbols, hit: Option<&s
             card_values(card, out.words.get(k).copied())
         ));
     }
+    let kind = if out.timed_out {
+        "timeout"
+    } else {
+        out.stop.name()
+    };
     text.push_str(&format!(
-        "stop: {} ({}); {} instructions, {} word times = {:.1} s of 650 time\n",
-        out.stop.name(),
+        "stop: {kind} ({}); {}, {} = {:.1} s of simulated 650 time\n",
         out.stop,
-        out.instructions,
-        out.word_times,
+        diag::count(out.instructions, "instruction", "instructions"),
+        diag::count(out.word_times, "word time", "word times"),
         out.word_times as f64 * 0.096e-3
     ));
     if let Some(h) = hit {

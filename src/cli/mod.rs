@@ -11,6 +11,7 @@ use clap::{Parser, Subcommand};
 pub mod console;
 pub mod deck;
 pub mod deck_show;
+pub mod error;
 pub mod inspect_args;
 pub mod mac;
 pub mod run;
@@ -45,7 +46,14 @@ pub enum Command {
 
 /// Parse the command line and run; returns the exit code.
 pub fn main() -> i32 {
-    let cli = Cli::parse();
+    outputs::remove_temporaries_on_interrupt();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(&e),
+    };
+    if let Some(w) = jobs::paths::kit_env_warning() {
+        eprintln!("ibm650: warning: {w}");
+    }
     match cli.command {
         Command::Run(args) => run::run(&args),
         Command::Deck(args) => deck::run(&args),
@@ -56,9 +64,50 @@ pub fn main() -> i32 {
     }
 }
 
-/// Print an error the way every subcommand does.
+/// A command line clap rejects, in the form of every other error (`ibm650: error: ...`, exit
+/// code 2); `--help` and `--version` print as clap prints them (exit code 0).
+fn usage_error(e: &clap::Error) -> i32 {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        let _ = e.print();
+        return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+            2
+        } else {
+            0
+        };
+    }
+    let text = e.render().to_string();
+    let text = text.trim_end();
+    let text = text.strip_prefix("error: ").unwrap_or(text);
+    eprintln!("ibm650: error: {text}");
+    2
+}
+
+/// Print an error the way every subcommand does: `FILE:LINE:COL: error: text` when it is about
+/// a place in a file, else `ibm650: error: text` (control characters escaped, cut at 2000
+/// characters).
 pub fn report_error(e: &dyn std::fmt::Display) {
-    eprintln!("ibm650: error: {e}");
+    eprintln!("ibm650: error: {}", diag::clean(&e.to_string(), 2000));
+}
+
+/// [`report_error`] for a located error.
+pub fn report_located(at: Option<&jobs::Location>, text: &str) {
+    let text = diag::clean(text, 2000);
+    match at {
+        Some(at) => eprintln!("{at}: error: {text}"),
+        None => eprintln!("ibm650: error: {text}"),
+    }
+}
+
+/// Print a subcommand's error; returns its exit code.
+pub fn fail(e: &error::Error) -> i32 {
+    report_located(e.location(), &e.text());
+    e.exit_code()
 }
 
 /// Write to standard output; a closed pipe (e.g. `| head`) is not an error.
@@ -66,4 +115,18 @@ pub fn print_stdout(text: &str) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();
     let _ = out.write_all(text.as_bytes()).and_then(|()| out.flush());
+}
+
+/// A `--timeout SECONDS` value: a positive number of seconds (fractions allowed).
+pub fn parse_seconds(s: &str) -> Result<std::time::Duration, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a number of seconds"))?;
+    if !(v > 0.0 && v <= 1e9) {
+        return Err(format!(
+            "{s:?}: a timeout is a number of seconds above 0 (at most 1e9)"
+        ));
+    }
+    Ok(std::time::Duration::from_secs_f64(v))
 }

@@ -1,7 +1,8 @@
-//! `ibm650 run JOB.toml [--out DIR] [--json] [--max-instructions N] [--no-timing]
-//! [--dump-drum FILE.dck] [--trace FILE ...] [--break ADDR ...] [--watch ADDR ...]`: run a job
-//! file with the `jobs` crate and print the report. A breakpoint or watchpoint ends the job
-//! where it stops (exit code 1), its stop and registers in the report.
+//! `ibm650 run JOB.toml [--out DIR] [--json] [--max-instructions N] [--max-cards N]
+//! [--timeout SECONDS] [--strict] [--no-timing] [--dump-drum FILE.dck] [--trace FILE ...]
+//! [--break ADDR ...] [--watch ADDR ...]`: run a job file with the `jobs` crate and print the
+//! report. A breakpoint or watchpoint ends the job where it stops (exit code 1), its stop and
+//! registers in the report.
 
 use clap::Args;
 use std::path::PathBuf;
@@ -20,6 +21,17 @@ pub struct RunArgs {
     /// Stop the job after this many instructions in all (a runaway program).
     #[arg(long, value_name = "N", default_value_t = jobs::DEFAULT_MAX_INSTRUCTIONS)]
     pub max_instructions: u64,
+    /// Stop the job when this many cards have been punched in all (a program punching in a
+    /// loop); the punch file keeps the first N cards.
+    #[arg(long, value_name = "N", default_value_t = jobs::DEFAULT_MAX_CARDS)]
+    pub max_cards: u64,
+    /// Stop the job after this many seconds of wall-clock time (e.g. 2.5).
+    #[arg(long, value_name = "SECONDS", value_parser = super::parse_seconds)]
+    pub timeout: Option<std::time::Duration>,
+    /// A deck character that the reader reads as a blank column, or columns past 80, is an
+    /// error instead of a warning.
+    #[arg(long)]
+    pub strict: bool,
     /// Run without the drum timing model (SIMH FAST: one word time per instruction).
     #[arg(long)]
     pub no_timing: bool,
@@ -55,20 +67,31 @@ pub fn run(args: &RunArgs) -> i32 {
         trace: args.inspect.trace.clone(),
         inspect: settings,
         symbols,
+        max_cards: args.max_cards,
+        timeout: args.timeout,
+        strict: args.strict,
     };
     match jobs::run_job(&args.job, &options) {
         Ok(report) => {
+            warn(&report);
             print_report(&report, None, args.json);
             0
         }
         Err(failure) => {
+            warn(&failure.report);
             let message = failure.error.to_string();
             if !failure.report.steps.is_empty() || args.json {
                 print_report(&failure.report, Some(&message), args.json);
             }
-            super::report_error(&message);
+            super::report_located(failure.error.location(), &failure.error.text());
             failure.error.exit_code()
         }
+    }
+}
+
+fn warn(report: &jobs::JobReport) {
+    for w in &report.warnings {
+        eprintln!("{w}");
     }
 }
 

@@ -5,10 +5,12 @@
 //! 407 listing (`print.txt`, CR LF lines), the host listing with drum locations, latencies and the
 //! symbol table, or the whole assembly as JSON on standard output. Diagnostics go to standard error
 //! as `file:line:col: severity: card NNNN: message`. Exit code 1 when SOAP II would have halted or
-//! flagged a card (BLANK L/OP/D/I, BYPASS), 2 for unreadable input or unwritable output.
+//! flagged a card (BLANK L/OP/D/I, BYPASS) or when a non-empty source assembled to nothing, 2 for
+//! unreadable input or a refused or unwritable output.
 
+use super::error::Error;
 use clap::{Args, ValueEnum};
-use jobs::{files, JobError, Location};
+use jobs::{files, Location};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `ibm650 soap`.
@@ -52,19 +54,29 @@ type Render = fn(&soap::Assembly) -> String;
 pub fn run(args: &SoapArgs) -> i32 {
     match assemble(args) {
         Ok(code) => code,
-        Err(e) => {
-            super::report_error(&e);
-            e.exit_code()
-        }
+        Err(e) => super::fail(&e),
     }
 }
 
-fn assemble(args: &SoapArgs) -> Result<i32, JobError> {
+fn assemble(args: &SoapArgs) -> Result<i32, Error> {
     if args.output.is_none() && args.print.is_none() && args.listing.is_none() && !args.json {
-        return Err(JobError::Usage(
+        return Err(Error::Usage(
             "nothing to write: give -o DECK.dck, --print FILE, --listing FILE or --json".into(),
         ));
     }
+    let outputs: [(&Option<PathBuf>, &str, Render); 3] = [
+        (&args.output, "-o", soap::Assembly::deck_text),
+        (&args.print, "--print", soap::Assembly::print_text),
+        (&args.listing, "--listing", soap::Assembly::listing_text),
+    ];
+    let mut plan = outputs::Plan::new();
+    plan.input(&args.source, "the source");
+    for (path, role, _) in &outputs {
+        if let Some(p) = path {
+            plan.output(p, *role);
+        }
+    }
+    plan.check()?;
     let bytes = files::read_bytes(&args.source, &Location::file(Path::new("command line")))?;
     let source = String::from_utf8_lossy(&bytes);
     let opts = soap::Options {
@@ -79,16 +91,13 @@ fn assemble(args: &SoapArgs) -> Result<i32, JobError> {
     for d in &asm.diagnostics {
         eprintln!("{d}");
     }
-    let outputs: [(&Option<PathBuf>, Render); 3] = [
-        (&args.output, soap::Assembly::deck_text),
-        (&args.print, soap::Assembly::print_text),
-        (&args.listing, soap::Assembly::listing_text),
-    ];
-    for (path, text) in outputs {
+    let mut commit = outputs::Commit::new();
+    for (path, _, text) in outputs {
         if let Some(p) = path {
-            files::write_atomic(p, text(&asm).as_bytes())?;
+            commit.replace(outputs::stage(p, text(&asm).as_bytes())?);
         }
     }
+    commit.apply()?;
     if args.json {
         super::print_stdout(&asm.to_json());
         super::print_stdout("\n");
@@ -102,7 +111,16 @@ fn assemble(args: &SoapArgs) -> Result<i32, JobError> {
             h.kind.message()
         );
     }
-    Ok(if asm.halt.is_some() || asm.has_errors() {
+    // SOAP II reads all-upper-case cards as load or availability cards: a non-empty source that
+    // assembles to no card at all is an error, not a success
+    let nothing = asm.deck_text().is_empty() && source.lines().any(|l| !l.trim().is_empty());
+    if nothing {
+        eprintln!(
+            "{}:1:1: error: nothing was assembled: no card of the source became an instruction or a constant (SOAP II reads upper-case cards as load or availability cards; write the source in lower case)",
+            args.source.display()
+        );
+    }
+    Ok(if asm.halt.is_some() || asm.has_errors() || nothing {
         1
     } else {
         0
@@ -111,7 +129,7 @@ fn assemble(args: &SoapArgs) -> Result<i32, JobError> {
 
 /// `ibm650 deck disasm FILE`: a 1-word SOAP load deck as SOAP-style symbolic lines; cards that
 /// are not SOAP II output cards are listed as annotated comments, with a note on standard error.
-pub fn disasm(path: &Path) -> Result<(), JobError> {
+pub fn disasm(path: &Path) -> Result<(), Error> {
     let bytes = files::read_bytes(path, &Location::file(Path::new("command line")))?;
     let d = soap::disassemble(&String::from_utf8_lossy(&bytes));
     for n in &d.notes {

@@ -1,6 +1,6 @@
 //! `ibm650 trajectory [--case A|B|C|D|all] [--ni N --tv S --um DEG] [--engine
 //! emulator|native|native-f64] [--model reconstructed|as-printed] [--format table|csv|json]
-//! [--punch FILE] [--check]` — the project's main job (crates/harness).
+//! [--punch FILE] [--check] [--timeout SECONDS]` — the project's main job (crates/harness).
 //!
 //! With no arguments: compile `programs/trajectory.mac`, assemble it, run Table V's cases A–D on
 //! the emulated 650 and print a Table V-like report (thesis value, emulator value, relative
@@ -11,7 +11,7 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use harness::{CaseSelection, Engine, Format, Options};
 use reference::Model;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `ibm650 trajectory`.
 #[derive(Debug, Args)]
@@ -47,6 +47,9 @@ pub struct TrajectoryArgs {
     /// Trace and breakpoints (the emulator engine; symbols and source cards of trajectory.mac).
     #[command(flatten)]
     pub inspect: super::inspect_args::InspectArgs,
+    /// Stop the emulator engine after this many seconds of wall-clock time.
+    #[arg(long, value_name = "SECONDS", value_parser = super::parse_seconds)]
+    pub timeout: Option<std::time::Duration>,
 }
 
 /// A value parser that lists `names` in `--help` and in its error, then parses with `FromStr`.
@@ -133,6 +136,7 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
         model: args.model,
         format: args.format,
         punch: args.punch.clone(),
+        timeout: args.timeout,
         ..Options::default()
     };
     let opts = match opts.with_custom(args.ni, args.tv, args.um) {
@@ -142,12 +146,26 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
             return 2;
         }
     };
+    // --punch and --trace: checked together before anything runs
+    let mut plan = outputs::Plan::new();
+    if let Some(p) = &args.punch {
+        plan.output(p, "--punch");
+    }
+    if let Some(t) = args
+        .inspect
+        .trace
+        .as_deref()
+        .filter(|t| *t != Path::new("-"))
+    {
+        plan.output(t, "--trace");
+    }
+    if let Err(e) = plan.check() {
+        super::report_error(&e);
+        return 2;
+    }
     let (opts, trace) = match with_inspector(opts, &args.inspect) {
         Ok(x) => x,
-        Err(e) => {
-            super::report_error(&e);
-            return e.exit_code();
-        }
+        Err(e) => return super::fail(&e),
     };
     let result = harness::run(&opts);
     if let (Some(i), Some(t)) = (&opts.inspect, trace) {
@@ -156,7 +174,7 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
                 eprintln!("ibm650: stopped by {}", h.describe(ins.symbols()));
             }
             if let Err(e) = t.finish(&mut ins) {
-                super::report_error(&e);
+                super::report_located(e.location(), &e.text());
                 return e.exit_code();
             }
         }
@@ -179,7 +197,12 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
         }
         Err(e) => {
             super::report_error(&params_message(&e));
-            2
+            // a run stopped by --timeout ran but did not finish; anything else is bad input
+            if matches!(e, harness::Error::Timeout { .. }) {
+                1
+            } else {
+                2
+            }
         }
     }
 }
@@ -189,11 +212,11 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
 fn with_inspector(
     mut opts: Options,
     a: &super::inspect_args::InspectArgs,
-) -> Result<(Options, Option<jobs::trace::TraceFile>), jobs::JobError> {
+) -> Result<(Options, Option<jobs::trace::TraceFile>), super::error::Error> {
     if !a.observed() {
         return Ok((opts, None));
     }
-    let usage = |e: String| jobs::JobError::Usage(e);
+    let usage = super::error::Error::Usage;
     let build = harness::emulator::cached_build().map_err(|e| usage(e.to_string()))?;
     let (_, asm) =
         runtime::assemble_program(&build.compiled.soap, harness::engine::TRAJECTORY_MAC_NAME)

@@ -16,23 +16,17 @@
 //! availability cards (that makes a load card), no I < D reservations (SOAP loops forever), no type 3–9 cards, type 2
 //! only after REL and with regions C, D, F, no RBR/REQ, no SYN of non-drum values.
 
-/// A small deterministic PRNG (xorshift64*), so a failing seed can be replayed.
-pub struct Rng(u64);
+/// A seeded generator (`rand`'s `StdRng`, so a failing seed can be replayed), with the few
+/// draws the generator needs.
+pub struct Rng(rand::rngs::StdRng);
 
 impl Rng {
     pub fn new(seed: u64) -> Rng {
-        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
-    }
-    pub fn next(&mut self) -> u64 {
-        let mut x = self.0;
-        x ^= x >> 12;
-        x ^= x << 25;
-        x ^= x >> 27;
-        self.0 = x;
-        x.wrapping_mul(0x2545_F491_4F6C_DD1D)
+        use rand::SeedableRng;
+        Rng(rand::rngs::StdRng::seed_from_u64(seed))
     }
     pub fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
+        rand::RngExt::random_range(&mut self.0, 0..n)
     }
     pub fn chance(&mut self, percent: u64) -> bool {
         self.below(100) < percent

@@ -17,6 +17,24 @@ impl Default for Card {
     }
 }
 
+/// Something [`Card::from_bytes`] read differently from the line: `byte` is the 0-based byte
+/// offset in the line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColumnIssue {
+    /// A byte with no 026 character, read as a blank card column (1-based).
+    Unknown {
+        /// Byte offset in the line.
+        byte: usize,
+        /// The card column it fell in.
+        column: usize,
+    },
+    /// The first non-blank byte past card column 80 (it and the rest are dropped).
+    PastColumn80 {
+        /// Byte offset in the line.
+        byte: usize,
+    },
+}
+
 impl Card {
     /// The unpunched card.
     pub const BLANK: Card = Card { columns: [0; 80] };
@@ -27,6 +45,34 @@ impl Card {
     /// become blank columns.
     pub fn from_text(line: &str) -> Card {
         Card::from_bytes(line.as_bytes())
+    }
+
+    /// [`Card::from_bytes`], and what it had to change: each byte that is no 026 character
+    /// (read as a blank column, as SIMH does) and, once, a non-blank column past 80 (dropped).
+    pub fn from_bytes_checked(line: &[u8]) -> (Card, Vec<ColumnIssue>) {
+        let mut issues = Vec::new();
+        let mut col = 0usize;
+        let mut past_80 = false;
+        for (i, &b) in line.iter().enumerate() {
+            match b {
+                b'\r' | b'\n' | 0 => continue,
+                b'\t' => col = (col | 7) + 1,
+                _ => {
+                    if col < 80 && code026::ascii_to_hol(b).is_none() {
+                        issues.push(ColumnIssue::Unknown {
+                            byte: i,
+                            column: col + 1,
+                        });
+                    }
+                    if col >= 80 && b != b' ' && !past_80 {
+                        past_80 = true;
+                        issues.push(ColumnIssue::PastColumn80 { byte: i });
+                    }
+                    col += 1;
+                }
+            }
+        }
+        (Card::from_bytes(line), issues)
     }
 
     /// [`Card::from_text`] on raw bytes (one byte = one column, as SIMH reads).

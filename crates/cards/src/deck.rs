@@ -24,7 +24,95 @@ pub struct DeckError {
     pub message: String,
 }
 
+/// A line the reader read differently from what it says: a character with no 026 code (read as
+/// a blank column) or columns past 80 (dropped). 1-based line and column (in characters) of the
+/// text file, for `file:line:col: warning: message`.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub struct DeckWarning {
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column (characters, so `é` is one column).
+    pub column: usize,
+    /// What the reader did.
+    pub message: String,
+}
+
+/// A character for a message: itself when printable (a multi-byte UTF-8 character as itself),
+/// else its byte value (`\x1b`).
+fn shown_at(line: &[u8], byte: usize) -> String {
+    let b = line[byte];
+    if b.is_ascii_graphic() {
+        return format!("'{}'", b as char);
+    }
+    if b >= 0x80 {
+        // the UTF-8 character starting at byte (or the byte, if it starts none)
+        let end = (byte + 4).min(line.len());
+        for e in (byte + 1..=end).rev() {
+            if let Ok(s) = std::str::from_utf8(&line[byte..e]) {
+                if let Some(c) = s.chars().next() {
+                    return format!("'{}' (U+{:04X})", diag::shown_char(c), c as u32);
+                }
+            }
+        }
+    }
+    format!("byte \\x{b:02x}")
+}
+
+/// The 1-based character column of byte `byte` of `line`.
+fn char_column(line: &[u8], byte: usize) -> usize {
+    String::from_utf8_lossy(&line[..byte]).chars().count() + 1
+}
+
 impl Deck {
+    /// [`Deck::parse`], and a warning for every character the reader reads as a blank column
+    /// and for every line with characters past column 80 (dropped). A multi-byte character is
+    /// several columns (SIMH reads one byte per column) and is warned about once.
+    pub fn parse_checked(bytes: &[u8]) -> Result<(Deck, Vec<DeckWarning>), DeckError> {
+        let deck = Deck::parse(bytes)?;
+        let mut warnings = Vec::new();
+        if is_column_binary(bytes) {
+            return Ok((deck, warnings));
+        }
+        for (i, line) in split_lines(bytes).enumerate().take(deck.cards.len()) {
+            if line.first() == Some(&b'~') {
+                continue;
+            }
+            let (_, issues) = Card::from_bytes_checked(line);
+            let mut skip_until = 0;
+            for issue in issues {
+                let message = match issue {
+                    crate::card::ColumnIssue::Unknown { byte, column } => {
+                        if byte < skip_until {
+                            continue;
+                        }
+                        // the rest of a multi-byte character: one warning
+                        skip_until = byte + 1;
+                        while skip_until < line.len() && line[skip_until] & 0xC0 == 0x80 {
+                            skip_until += 1;
+                        }
+                        (
+                            byte,
+                            format!(
+                                "{} is not a card character; read as a blank column {column}",
+                                shown_at(line, byte)
+                            ),
+                        )
+                    }
+                    crate::card::ColumnIssue::PastColumn80 { byte } => (
+                        byte,
+                        "characters past column 80 are not on the card (dropped)".to_string(),
+                    ),
+                };
+                warnings.push(DeckWarning {
+                    line: i + 1,
+                    column: char_column(line, message.0),
+                    message: message.1,
+                });
+            }
+        }
+        Ok((deck, warnings))
+    }
+
     /// Parse a deck file. A line starting with `~` followed only by blanks ends the deck (the
     /// rest of the file is not read, as SIMH's reader reports end of file there).
     pub fn parse(bytes: &[u8]) -> Result<Deck, DeckError> {
@@ -237,6 +325,39 @@ mod tests {
         assert_eq!(bin.len(), 320);
         assert_eq!(&bin[..2], &[0xC0, 0xAB]);
         assert_eq!(Deck::parse(&bin).unwrap(), deck);
+    }
+
+    #[test]
+    fn unknown_characters_and_long_lines_are_warned_about() {
+        let line80 = "1".repeat(80);
+        let text = format!("AB\x1bC\n{line80}X\nné\n{line80}   \n");
+        let (deck, w) = Deck::parse_checked(text.as_bytes()).unwrap();
+        assert_eq!(deck.len(), 4);
+        let got: Vec<(usize, usize, &str)> = w
+            .iter()
+            .map(|w| (w.line, w.column, w.message.as_str()))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                (
+                    1,
+                    3,
+                    "byte \\x1b is not a card character; read as a blank column 3"
+                ),
+                (
+                    2,
+                    81,
+                    "characters past column 80 are not on the card (dropped)"
+                ),
+                (
+                    3,
+                    2,
+                    "'é' (U+00E9) is not a card character; read as a blank column 2"
+                ),
+            ]
+        );
+        assert!(Deck::parse_checked(b"~raw0001\nOK\n").unwrap().1.is_empty());
     }
 
     #[test]

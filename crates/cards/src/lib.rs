@@ -26,9 +26,9 @@ pub mod ops;
 pub mod picture;
 pub mod wiring;
 
-pub use card::Card;
+pub use card::{Card, ColumnIssue};
 pub use code650::{char_to_code, code_to_char};
-pub use deck::{Deck, DeckError};
+pub use deck::{Deck, DeckError, DeckWarning};
 pub use describe::{describe_card, describe_card_with, float_text, words_carried};
 pub use ops::{join, load_card_for_word, print_card, split_5cd, split_count, split_pat};
 pub use wiring::{punch_card, read_card, ParseWiringError, PunchOut, ReadOut, Wiring};

@@ -26,21 +26,78 @@ use cards::{punch_card, read_card, Card, Deck, Wiring};
 
 use reference::Outcome;
 
-use crate::Error;
+/// A value that cannot be punched, or a punched deck that is not the program's.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DeckError {
+    /// Not a number the 653's floating word can hold.
+    #[error("{value} cannot be punched as a 653 floating word: {reason}")]
+    NotFloat {
+        /// The value.
+        value: f64,
+        /// Why not.
+        reason: biquinary::FloatError,
+    },
+    /// A punched word holds an invalid digit.
+    #[error("invalid digit in a punched word: {0}")]
+    InvalidDigit(biquinary::InvalidDigit),
+    /// The 8WORD punch gave no card (cannot happen with 8 words; kept as an error, not a panic).
+    #[error("the 8WORD punch produced no card")]
+    NoCard,
+    /// A problem with one punched card (1-based).
+    #[error("punched card {card}: {problem}")]
+    Card {
+        /// 1-based card number.
+        card: usize,
+        /// What is wrong.
+        problem: CardProblem,
+    },
+    /// The deck ends in the middle of a trajectory.
+    #[error("the punched deck ends without a burnout card")]
+    NoBurnout,
+    /// Not as many trajectories punched as asked for.
+    #[error("{asked} trajectories asked, {punched} punched")]
+    Count {
+        /// Trajectories asked for.
+        asked: usize,
+        /// Trajectories punched.
+        punched: usize,
+    },
+}
+
+/// What is wrong with one punched card.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CardProblem {
+    /// A tilt-end card came first.
+    #[error("tilt-end card before any interval card")]
+    TiltEndFirst,
+    /// The burnout or ground card's count disagrees.
+    #[error("the final card counts {counted} intervals, {punched} were punched")]
+    BurnoutCount {
+        /// What the card says.
+        counted: f64,
+        /// Interval cards seen.
+        punched: usize,
+    },
+    /// The first word is no card code.
+    #[error("unknown card code {0}")]
+    UnknownCode(f64),
+}
+
+type Error = DeckError;
 
 /// A 653 floating word for `x` (the one conversion, `biquinary::Float8::from_f64`: 8-digit
 /// mantissa, exact halves away from zero; zero is +0000000000).
 pub fn float_word(x: f64) -> Result<Word, Error> {
     Float8::from_f64(x)
         .map(Float8::word)
-        .map_err(|e| Error::Deck(format!("{x} cannot be punched as a 653 floating word: {e}")))
+        .map_err(|reason| DeckError::NotFloat { value: x, reason })
 }
 
 /// The value of a 653 floating word (unnormalised mantissas allowed; zero mantissa is 0).
 pub fn word_value(w: &Word) -> Result<f64, Error> {
     Float8::from_word(*w)
         .map(Float8::to_f64)
-        .map_err(|e| Error::Deck(format!("invalid digit in a punched word: {e}")))
+        .map_err(DeckError::InvalidDigit)
 }
 
 /// One card punched from up to 8 values (missing words +0).
@@ -51,7 +108,7 @@ pub fn card_of(values: &[f64]) -> Result<Card, Error> {
     }
     punch_card(Wiring::EightWord, &words)
         .card
-        .ok_or_else(|| Error::Deck("the 8WORD punch produced no card".into()))
+        .ok_or(DeckError::NoCard)
 }
 
 /// The 8 values of a card read with the 8WORD rule.
@@ -116,15 +173,18 @@ pub fn parse_punched(deck: &Deck) -> Result<Vec<PunchedTrajectory>, Error> {
     let mut cur = PunchedTrajectory::default();
     for (k, card) in deck.cards.iter().enumerate() {
         let v = values_of(card)?;
-        let at = |msg: &str| Error::Deck(format!("punched card {}: {msg}", k + 1));
+        let at = |problem: CardProblem| DeckError::Card {
+            card: k + 1,
+            problem,
+        };
         let count = |n: f64, cur: &PunchedTrajectory| {
             if n as usize == cur.intervals.len() {
                 Ok(())
             } else {
-                Err(at(&format!(
-                    "the final card counts {n} intervals, {} were punched",
-                    cur.intervals.len()
-                )))
+                Err(at(CardProblem::BurnoutCount {
+                    counted: n,
+                    punched: cur.intervals.len(),
+                }))
             }
         };
         if v[0] > 0.0 {
@@ -136,7 +196,7 @@ pub fn parse_punched(deck: &Deck) -> Result<Vec<PunchedTrajectory>, Error> {
             let last = cur
                 .intervals
                 .last_mut()
-                .ok_or_else(|| at("tilt-end card before any interval card"))?;
+                .ok_or_else(|| at(CardProblem::TiltEndFirst))?;
             last.tilt_end = true;
             cur.tilt_end = Some([v[1], v[2], v[3]]);
         } else if v[0] == -3.0 {
@@ -151,13 +211,11 @@ pub fn parse_punched(deck: &Deck) -> Result<Vec<PunchedTrajectory>, Error> {
             cur.outcome = Outcome::Ground;
             out.push(std::mem::take(&mut cur));
         } else {
-            return Err(at(&format!("unknown card code {}", v[0])));
+            return Err(at(CardProblem::UnknownCode(v[0])));
         }
     }
     if !cur.intervals.is_empty() {
-        return Err(Error::Deck(
-            "the punched deck ends without a burnout card".into(),
-        ));
+        return Err(DeckError::NoBurnout);
     }
     Ok(out)
 }

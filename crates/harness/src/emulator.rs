@@ -19,40 +19,34 @@ pub struct Build {
 }
 
 /// The program compiled and assembled once per process (see [`build`]).
+/// A failed build is not kept: it fails again the same way, with its own diagnostics.
 pub fn cached_build() -> Result<&'static Build, Error> {
-    static BUILD: std::sync::OnceLock<Result<Build, String>> = std::sync::OnceLock::new();
-    match BUILD.get_or_init(|| build().map_err(|e| e.to_string())) {
-        Ok(b) => Ok(b),
-        Err(e) => Err(Error::Emulator(e.clone())),
+    static BUILD: std::sync::OnceLock<Build> = std::sync::OnceLock::new();
+    if let Some(b) = BUILD.get() {
+        return Ok(b);
     }
+    let b = build()?;
+    Ok(BUILD.get_or_init(|| b))
 }
 
 /// Compile and assemble `programs/trajectory.mac`.
 pub fn build() -> Result<Build, Error> {
-    let compiled = mac::compile(TRAJECTORY_MAC, TRAJECTORY_MAC_NAME).map_err(|d| {
-        Error::Compile(
-            d.iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join("\n"),
-        )
-    })?;
+    let compiled = mac::compile(TRAJECTORY_MAC, TRAJECTORY_MAC_NAME).map_err(Error::Compile)?;
     let opts = soap::Options {
         file_name: format!("{TRAJECTORY_MAC_NAME} (SOAP)"),
         ..Default::default()
     };
     let asm = soap::assemble(&compiled.soap, &opts);
     if asm.has_errors() {
-        let mut msg: Vec<String> = asm
-            .diagnostics
-            .iter()
-            .filter(|d| d.severity == soap::Severity::Error)
-            .map(|d| d.to_string())
-            .collect();
-        if let Some(h) = &asm.halt {
-            msg.push(format!("SOAP II halted: {h:?}"));
-        }
-        return Err(Error::Assemble(msg.join("\n")));
+        return Err(Error::Assemble {
+            diagnostics: asm
+                .diagnostics
+                .iter()
+                .filter(|d| d.severity == soap::Severity::Error)
+                .cloned()
+                .collect(),
+            halt: asm.halt.clone(),
+        });
     }
     Ok(Build {
         load_deck: asm.deck_text(),
@@ -63,30 +57,32 @@ pub fn build() -> Result<Build, Error> {
 /// The data deck for `inputs` under `model`.
 pub fn data_deck(inputs: &[Inputs], model: Model) -> Result<Deck, Error> {
     let cards: Vec<[f64; 7]> = inputs.iter().map(|i| i.card(model).words()).collect();
-    deck::data_deck(&cards)
+    Ok(deck::data_deck(&cards)?)
 }
 
 /// Run `inputs` on the emulator; returns the trajectories and the punched deck.
 pub fn run(inputs: &[Inputs], model: Model) -> Result<(Vec<Computed>, Deck), Error> {
-    run_inspected(inputs, model, None)
+    run_inspected(inputs, model, None, None)
 }
 
-/// [`run`], every instruction of the trajectory runs shown to `inspect` (trace, breakpoints).
+/// [`run`], every instruction of the trajectory runs shown to `inspect` (trace, breakpoints),
+/// stopped with [`Error::Timeout`] after `timeout` of wall-clock time.
 pub fn run_inspected(
     inputs: &[Inputs],
     model: Model,
     inspect: Option<&crate::Inspected>,
+    timeout: Option<std::time::Duration>,
 ) -> Result<(Vec<Computed>, Deck), Error> {
     let build = cached_build()?;
     let data = data_deck(inputs, model)?;
-    let (punched, sims) = execute(build, &data, inputs.len(), inspect)?;
+    let deadline = timeout.map(|t| (std::time::Instant::now() + t, t));
+    let (punched, sims) = execute(build, &data, inputs.len(), inspect, deadline)?;
     let trajs = deck::parse_punched(&punched)?;
     if trajs.len() != inputs.len() {
-        return Err(Error::Deck(format!(
-            "{} trajectories asked, {} punched",
-            inputs.len(),
-            trajs.len()
-        )));
+        return Err(Error::Deck(deck::DeckError::Count {
+            asked: inputs.len(),
+            punched: trajs.len(),
+        }));
     }
     let out = trajs
         .iter()
@@ -109,6 +105,7 @@ fn execute(
     data: &Deck,
     n: usize,
     inspect: Option<&crate::Inspected>,
+    deadline: Option<(std::time::Instant, std::time::Duration)>,
 ) -> Result<(Deck, Vec<SimTime>), Error> {
     let loaded = loaded_machine(build)?;
     let mut punched = Vec::new();
@@ -119,16 +116,21 @@ fn execute(
         m.set_punch(cards::Wiring::EightWord);
         m.set_ar(mac::runtime::PROGRAM_ENTRY);
         let limit = runtime::Limits::default().instructions;
-        let r = match inspect {
+        let left = deadline.map(|(d, _)| d.saturating_duration_since(std::time::Instant::now()));
+        let (r, timed_out) = match inspect {
             Some(i) => {
-                let mut ins =
-                    i.0.lock()
-                        .map_err(|_| Error::Emulator("trace poisoned".into()))?;
+                let mut ins = i.0.lock().map_err(|_| Error::TracePoisoned)?;
                 ins.start_run(&m);
-                m.go_observed(limit, u64::MAX, &mut *ins)
+                runtime::go_with_timeout_observed(&mut m, limit, left, &mut *ins)
             }
-            None => m.go(limit),
+            None => runtime::go_with_timeout(&mut m, limit, left),
         };
+        if let (true, Some((_, t))) = (timed_out, deadline) {
+            return Err(Error::Timeout {
+                seconds: t.as_secs_f64(),
+                instructions: r.instructions,
+            });
+        }
         let out = m.take_punched();
         let normal =
             r.stop.kind == machine::StopKind::Programmed && r.stop.ar == mac::runtime::STOP_CODE;
@@ -142,16 +144,14 @@ fn execute(
                         .into_iter()
                         .find(|x| x.error_stop() == Some(r.stop.ar))
                 })
-                .flatten()
-                .map(|x| format!(" — a domain error of the library routine {x:?}"))
-                .unwrap_or_default();
-            return Err(Error::Emulator(format!(
-                "the program stopped ({}{routine}) after {} instructions with {} cards punched{}",
-                r.stop,
-                r.instructions,
-                out.len(),
-                if burnout { "" } else { ", no burnout card" }
-            )));
+                .flatten();
+            return Err(Error::Stopped {
+                stop: r.stop,
+                routine,
+                instructions: r.instructions,
+                cards: out.len(),
+                burnout,
+            });
         }
         punched.extend(out);
         sims.push(SimTime {
@@ -166,22 +166,20 @@ fn execute(
 /// built once per process and cloned for every trajectory.
 #[cfg(feature = "emulator")]
 fn loaded_machine(build: &Build) -> Result<&'static machine::Machine, Error> {
-    static LOADED: std::sync::OnceLock<Result<machine::Machine, String>> =
-        std::sync::OnceLock::new();
-    let r = LOADED.get_or_init(|| {
-        let program: Vec<cards::Card> = build
-            .load_deck
-            .lines()
-            .map(cards::Card::from_text)
-            .collect();
-        let lib = runtime::library_deck_for(&runtime::routines_used(&program))
-            .map_err(|e| e.to_string())?;
-        let mut m = runtime::new_machine(runtime::Limits::default().timing);
-        runtime::load_deck(&mut m, &lib, "the library deck").map_err(|e| e.to_string())?;
-        runtime::load_deck(&mut m, &program, "the program deck").map_err(|e| e.to_string())?;
-        Ok(m)
-    });
-    r.as_ref().map_err(|e| Error::Emulator(e.clone()))
+    static LOADED: std::sync::OnceLock<machine::Machine> = std::sync::OnceLock::new();
+    if let Some(m) = LOADED.get() {
+        return Ok(m);
+    }
+    let program: Vec<cards::Card> = build
+        .load_deck
+        .lines()
+        .map(cards::Card::from_text)
+        .collect();
+    let lib = runtime::library_deck_for(&runtime::routines_used(&program))?;
+    let mut m = runtime::new_machine(runtime::Limits::default().timing);
+    runtime::load_deck(&mut m, &lib, "the library deck")?;
+    runtime::load_deck(&mut m, &program, "the program deck")?;
+    Ok(LOADED.get_or_init(|| m))
 }
 
 #[cfg(not(feature = "emulator"))]
@@ -190,10 +188,9 @@ fn execute(
     _: &Deck,
     _: usize,
     _: Option<&crate::Inspected>,
+    _: Option<(std::time::Instant, std::time::Duration)>,
 ) -> Result<(Deck, Vec<SimTime>), Error> {
-    Err(Error::Unsupported(
-        "this build has no emulator engine (feature `emulator` off); use --engine native or native-f64".into(),
-    ))
+    Err(Error::NoEmulator)
 }
 
 /// The data deck of Table V's four cases under the reconstructed model, as committed in

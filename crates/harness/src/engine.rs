@@ -100,11 +100,7 @@ pub fn native(inputs: &Inputs, model: Model, decimal: bool) -> Result<Computed, 
     let faults = overflow_count();
     let trajectory = reference::try_run::<Decimal653>(&p, model)?;
     if overflow_count() != faults {
-        return Err(Error::Unsupported(format!(
-            "the trajectory leaves the 653's floating-point range ({} operations overflowed, \
-             underflowed or divided by zero)",
-            overflow_count() - faults
-        )));
+        return Err(Error::OutOfRange(overflow_count() - faults));
     }
     Ok(Computed {
         trajectory,

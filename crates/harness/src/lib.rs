@@ -44,14 +44,13 @@ pub mod limits;
 pub mod options;
 pub mod report;
 
-use std::path::PathBuf;
-
 pub use agree::{agreement, Agreement, QuantityAgreement};
 pub use engine::{Computed, Inputs, SimTime};
 pub use options::{CaseSelection, Engine, Format, Inspected, Options};
 pub use report::{Report, RunReport};
 
-/// Why a run failed.
+/// Why a run failed. Every variant holds the typed cause (diagnostics, the machine's stop, the
+/// card problem), not a message.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// Parameters that do not describe a computable trajectory.
@@ -61,31 +60,71 @@ pub enum Error {
     #[error("golden Table V: {0}")]
     Golden(#[from] reference::GoldenError),
     /// `programs/trajectory.mac` did not compile.
-    #[error("programs/trajectory.mac does not compile:\n{0}")]
-    Compile(String),
+    #[error("programs/trajectory.mac does not compile:\n{}", lines(.0))]
+    Compile(Vec<mac::Diagnostic>),
     /// The compiled program did not assemble.
-    #[error("the compiled trajectory program does not assemble:\n{0}")]
-    Assemble(String),
-    /// The emulated run failed (a stop other than the program's STOP, a runtime error).
+    #[error("the compiled trajectory program does not assemble:\n{}{}", lines(diagnostics), halt.as_ref().map(|h| format!("\nSOAP II halted: {h:?}")).unwrap_or_default())]
+    Assemble {
+        /// SOAP's error diagnostics.
+        diagnostics: Vec<soap::Diagnostic>,
+        /// SOAP II's halt, if it halted.
+        halt: Option<soap::Halt>,
+    },
+    /// The runtime library or the program could not be assembled or loaded.
+    #[cfg(feature = "emulator")]
     #[error("emulator: {0}")]
-    Emulator(String),
+    Runtime(#[from] runtime::Error),
+    /// The program stopped another way than at its STOP after a burnout card.
+    #[error("emulator: the program stopped ({stop}{}) after {instructions} instructions with {cards} cards punched{}", routine.map(|r| format!(" — a domain error of the library routine {r:?}")).unwrap_or_default(), if *burnout { "" } else { ", no burnout card" })]
+    Stopped {
+        /// The machine's stop.
+        stop: machine::Stop,
+        /// The library routine whose error stop it is, if it is one.
+        routine: Option<mac::runtime::Routine>,
+        /// Instructions executed.
+        instructions: u64,
+        /// Cards punched.
+        cards: usize,
+        /// Whether the last card is a burnout card.
+        burnout: bool,
+    },
     /// A card could not be made or read.
     #[error("cards: {0}")]
-    Deck(String),
+    Deck(#[from] deck::DeckError),
     /// The trajectory ended before burnout (back below the ground, or the interval bound).
     #[error("no burnout: {0}")]
     NoBurnout(String),
     /// The combination of options is not supported.
     #[error("{0}")]
     Unsupported(String),
-    /// Writing the --punch file failed.
-    #[error("{path}: {source}")]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The error.
-        source: std::io::Error,
+    /// The emulator engine ran past `--timeout`.
+    #[error("emulator: stopped after {seconds} s of wall-clock time (--timeout), {instructions} instructions into the trajectory")]
+    Timeout {
+        /// The timeout.
+        seconds: f64,
+        /// Instructions of the trajectory that was running.
+        instructions: u64,
     },
+    /// The shared inspector's lock was poisoned (a panic while tracing).
+    #[error("emulator: the trace's lock was poisoned by an earlier failure")]
+    TracePoisoned,
+    /// This build has no emulator engine.
+    #[error("this build has no emulator engine (feature `emulator` off); use --engine native or native-f64")]
+    NoEmulator,
+    /// The native decimal engine left the 653's floating-point range.
+    #[error("the trajectory leaves the 653's floating-point range ({0} operations overflowed, underflowed or divided by zero)")]
+    OutOfRange(u64),
+    /// The --punch file is refused or cannot be written.
+    #[error(transparent)]
+    Output(#[from] outputs::Error),
+}
+
+/// Diagnostics one per line.
+fn lines<T: std::fmt::Display>(v: &[T]) -> String {
+    v.iter()
+        .map(|d| d.to_string())
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The trajectories `opts` asks for.
@@ -129,10 +168,14 @@ pub fn run(opts: &Options) -> Result<Report, Error> {
     for i in &inputs {
         i.params().validate()?;
     }
+    if let Some(path) = &opts.punch {
+        outputs::Plan::new().output(path, "--punch").check()?;
+    }
     let started = std::time::Instant::now();
     let (computed, punched) = match opts.engine {
         Engine::Emulator => {
-            let (c, d) = emulator::run_inspected(&inputs, opts.model, opts.inspect.as_ref())?;
+            let (c, d) =
+                emulator::run_inspected(&inputs, opts.model, opts.inspect.as_ref(), opts.timeout)?;
             (c, Some(d))
         }
         e => (engine::compute(e, &inputs, opts.model)?, None),
@@ -152,11 +195,8 @@ pub fn run(opts: &Options) -> Result<Report, Error> {
                     .concat(),
             },
         };
-        // Whole or not at all: a temporary file in the same folder, then a rename.
-        jobs::files::write_atomic(path, deck.to_text().as_bytes()).map_err(|e| Error::Io {
-            path: path.clone(),
-            source: std::io::Error::other(e.to_string()),
-        })?;
+        // Whole or not at all (checked before the run: the folder exists and is writable).
+        outputs::write(path, deck.to_text().as_bytes())?;
     }
     report::build(opts, inputs, computed, wall)
 }

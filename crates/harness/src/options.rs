@@ -167,6 +167,8 @@ pub struct Options {
     pub punch: Option<PathBuf>,
     /// Trace / breakpoints / watchpoints for the emulator's runs (`--trace`, `--break`, …).
     pub inspect: Option<Inspected>,
+    /// Stop the emulator engine after this much wall-clock time (`--timeout`).
+    pub timeout: Option<std::time::Duration>,
 }
 
 /// An inspector (crates/inspect) shared with the caller, who flushes its trace and reads what

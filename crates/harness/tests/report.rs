@@ -159,13 +159,25 @@ fn the_main_command_reports_the_simulated_time() {
 }
 
 #[test]
-fn punch_to_a_bad_path_is_an_io_error() {
+fn punch_to_a_bad_path_is_refused_before_the_run() {
     let mut o = native(CaseSelection::One(Case::A));
-    // A folder cannot be made below a regular file, even by root.
+    // below a regular file, and in a folder that does not exist (never created)
     let file = std::env::temp_dir().join(format!("harness-report-{}", std::process::id()));
     std::fs::write(&file, "not a folder").unwrap();
     o.punch = Some(file.join("y.dck"));
-    assert!(matches!(harness::run(&o), Err(Error::Io { .. })));
+    let e = harness::run(&o).unwrap_err();
+    assert!(
+        matches!(e, Error::Output(outputs::Error::NotAFile { .. })),
+        "{e}"
+    );
+    let missing = std::env::temp_dir().join(format!("harness-nodir-{}", std::process::id()));
+    o.punch = Some(missing.join("sub").join("y.dck"));
+    let e = harness::run(&o).unwrap_err();
+    assert!(
+        matches!(&e, Error::Output(outputs::Error::MissingFolder { folder, .. }) if *folder == missing),
+        "{e}"
+    );
+    assert!(!missing.exists());
     let _ = std::fs::remove_file(&file);
 }
 

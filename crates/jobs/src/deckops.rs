@@ -6,22 +6,22 @@
 //! * `deck = { split = "src.dck", by = "5cd" | "pat", into = ["f1", "f2"] }` moves the 5-words-
 //!   per-card load cards (5cd) or the availability cards (pat) to f2.
 //!
-//! As in SIMH, an empty second file is not written (and an old one at that place is removed).
+//! As in SIMH, an empty second file is not written (and an old one at that place is removed;
+//! the step report says so). The outputs of a step are replaced together at its end.
 
 use crate::error::JobError;
 use crate::files;
 use crate::paths::{Paths, Source};
 use crate::schema::{DeckOp, IntoFiles, PathText, SplitBy};
 use cards::Deck;
-use std::path::PathBuf;
 use toml::Spanned;
 
-/// Perform a deck step; returns the files written.
+/// Perform a deck step; returns the files written and the existing files removed.
 pub fn run(
     src: &Source,
     paths: &mut Paths,
     op: &Spanned<DeckOp>,
-) -> Result<Vec<PathBuf>, JobError> {
+) -> Result<outputs::Applied, JobError> {
     let span = op.span();
     let op = op.get_ref();
     match (&op.join, &op.split) {
@@ -58,7 +58,7 @@ fn join(
     paths: &mut Paths,
     inputs: &[PathText],
     into: &Spanned<IntoFiles>,
-) -> Result<Vec<PathBuf>, JobError> {
+) -> Result<outputs::Applied, JobError> {
     let out = match into.get_ref() {
         IntoFiles::One(name) => Spanned::new(into.span(), name.clone()),
         IntoFiles::Many(v) if v.len() == 1 => v[0].clone(),
@@ -72,8 +72,9 @@ fn join(
         .collect::<Result<Vec<_>, _>>()?;
     let joined = cards::join(&decks);
     let path = paths.output(src, &out)?;
-    files::write_atomic(&path, joined.to_text().as_bytes())?;
-    Ok(vec![path])
+    let mut commit = outputs::Commit::new();
+    commit.replace(outputs::stage(&path, joined.to_text().as_bytes())?);
+    Ok(commit.apply()?)
 }
 
 fn split(
@@ -81,7 +82,7 @@ fn split(
     paths: &mut Paths,
     op: &DeckOp,
     input: &PathText,
-) -> Result<Vec<PathBuf>, JobError> {
+) -> Result<outputs::Applied, JobError> {
     let outs = match op.into.get_ref() {
         IntoFiles::Many(v) if v.len() == 2 => v.clone(),
         _ => {
@@ -105,12 +106,24 @@ fn split(
         };
     let p1 = paths.output(src, &outs[0])?;
     let p2 = paths.output(src, &outs[1])?;
-    files::write_atomic(&p1, first.to_text().as_bytes())?;
+    Ok(write_halves(&p1, &first, &p2, &second)?)
+}
+
+/// Replace the two halves of a split together; an empty second half is not written and an
+/// existing file at its place is removed (as SIMH does), which [`outputs::Applied::removed`]
+/// reports. The CLI's `deck split` uses this too.
+pub fn write_halves(
+    p1: &std::path::Path,
+    first: &Deck,
+    p2: &std::path::Path,
+    second: &Deck,
+) -> Result<outputs::Applied, outputs::Error> {
+    let mut commit = outputs::Commit::new();
+    commit.replace(outputs::stage(p1, first.to_text().as_bytes())?);
     if second.cards.is_empty() {
-        files::remove_output(&p2)?;
-        Ok(vec![p1])
+        commit.remove(p2);
     } else {
-        files::write_atomic(&p2, second.to_text().as_bytes())?;
-        Ok(vec![p1, p2])
+        commit.replace(outputs::stage(p2, second.to_text().as_bytes())?);
     }
+    commit.apply()
 }

@@ -10,7 +10,6 @@
 //! hold the last card read.
 
 use crate::error::JobError;
-use crate::files;
 use cards::Deck;
 use machine::Machine;
 use std::path::{Path, PathBuf};
@@ -32,6 +31,6 @@ pub fn drum_deck(m: &Machine) -> Deck {
 
 /// Write the drum deck to `path` (atomically); returns the path.
 pub fn dump_drum(m: &Machine, path: &Path) -> Result<PathBuf, JobError> {
-    files::write_atomic(path, drum_deck(m).to_text().as_bytes())?;
+    outputs::write(path, drum_deck(m).to_text().as_bytes())?;
     Ok(path.to_path_buf())
 }

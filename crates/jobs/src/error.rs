@@ -4,7 +4,7 @@
 //! and says in plain words what is wrong. [`JobError::exit_code`] gives the process exit code the
 //! CLI uses: 2 for bad input (usage, job file, decks, missing files, I/O), 1 when the job ran but
 //! did not do what it should (an `expect` that does not hold, a runaway program stopped by the
-//! instruction limit).
+//! instruction, card or time limit).
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -95,16 +95,35 @@ pub enum JobError {
         message: String,
     },
     /// An output file could not be written.
-    #[error("{}: cannot write: {source}", path.display())]
-    Write {
-        /// The output file.
+    #[error(transparent)]
+    Output(#[from] outputs::Error),
+    /// An output named in the job is refused before the job runs (it is an input, it is
+    /// another output of the step, its folder does not exist, ...).
+    #[error("{at}: {error}")]
+    Files {
+        /// Where the job names the output.
+        at: Location,
+        /// What is wrong.
+        error: Box<outputs::Error>,
+    },
+    /// `--step N` names a step the job does not have.
+    #[error("{}: the job has {} {}; there is no step {asked}", file.display(), steps, if *steps == 1 { "step" } else { "steps" })]
+    NoSuchStep {
+        /// The job file.
+        file: PathBuf,
+        /// How many steps it has.
+        steps: usize,
+        /// The step asked for.
+        asked: usize,
+    },
+    /// `--out DIR` cannot be created.
+    #[error("{}: cannot create the --out folder: {source}", path.display())]
+    OutDir {
+        /// The folder.
         path: PathBuf,
         /// The operating-system error.
         source: std::io::Error,
     },
-    /// A command-line argument is wrong.
-    #[error("{0}")]
-    Usage(String),
     /// A step's `expect` does not hold.
     #[error("{at}: step {step} ({name}): expected {what}")]
     Expect {
@@ -145,15 +164,77 @@ pub enum JobError {
         /// The breakpoint or watchpoint and what it saw.
         what: String,
     },
+    /// The job punched `--max-cards` cards (a runaway program, or a job that needs a larger
+    /// limit); the punch file holds the first `limit` cards.
+    #[error("{at}: step {step} ({name}): stopped after punching {limit} cards: the job's limit (--max-cards) was reached; the program may be punching in a loop")]
+    CardLimit {
+        /// The step in the job file.
+        at: Location,
+        /// 1-based step number.
+        step: usize,
+        /// Step name.
+        name: String,
+        /// The limit.
+        limit: u64,
+    },
+    /// The job ran for `--timeout` seconds of wall-clock time.
+    #[error("{at}: step {step} ({name}): stopped after {seconds} s of wall-clock time (--timeout) and {executed} instructions")]
+    Timeout {
+        /// The step in the job file.
+        at: Location,
+        /// 1-based step number.
+        step: usize,
+        /// Step name.
+        name: String,
+        /// The timeout.
+        seconds: f64,
+        /// Instructions executed in the whole job.
+        executed: u64,
+    },
 }
 
 impl JobError {
-    /// The process exit code for this error: 1 for a job that ran but failed (expect, limit), 2
+    /// The process exit code for this error: 1 for a job that ran but failed (expect, limits), 2
     /// for everything else.
     pub fn exit_code(&self) -> i32 {
         match self {
-            JobError::Expect { .. } | JobError::Limit { .. } | JobError::Break { .. } => 1,
+            JobError::Expect { .. }
+            | JobError::Limit { .. }
+            | JobError::Break { .. }
+            | JobError::CardLimit { .. }
+            | JobError::Timeout { .. } => 1,
             _ => 2,
+        }
+    }
+
+    /// The place in a file the error is about (file, line and column), when it has one.
+    pub fn location(&self) -> Option<&Location> {
+        let at = match self {
+            JobError::Job { at, .. }
+            | JobError::Read { at, .. }
+            | JobError::Deck { at, .. }
+            | JobError::Files { at, .. }
+            | JobError::Expect { at, .. }
+            | JobError::Limit { at, .. }
+            | JobError::CardLimit { at, .. }
+            | JobError::Timeout { at, .. }
+            | JobError::Break { at, .. } => at,
+            JobError::Output(_) | JobError::OutDir { .. } | JobError::NoSuchStep { .. } => {
+                return None
+            }
+        };
+        (at.line > 0).then_some(at)
+    }
+
+    /// The message without its place (see [`JobError::location`]).
+    pub fn text(&self) -> String {
+        let all = self.to_string();
+        match self.location() {
+            Some(at) => all
+                .strip_prefix(&format!("{at}: "))
+                .map(str::to_string)
+                .unwrap_or(all),
+            None => all,
         }
     }
 
@@ -182,7 +263,10 @@ mod tests {
 
     #[test]
     fn exit_codes() {
-        let e = JobError::Usage("x".into());
+        let e = JobError::Deck {
+            at: Location::file(Path::new("d")),
+            message: "x".into(),
+        };
         assert_eq!(e.exit_code(), 2);
         let e = JobError::Expect {
             at: Location::file(Path::new("j")),

@@ -1,13 +1,8 @@
-//! Reading decks and writing output files.
-//!
-//! Outputs are written whole or not at all: the bytes go to a temporary file in the same folder,
-//! which is then renamed over the target, so a reader (or a later step) sees the old file or the
-//! new one, never a part. (No fsync: this guards against our own errors and interruptions, not
-//! against power loss.) Inputs are only ever read.
+//! Reading decks and other input files (outputs are the `outputs` crate's). Inputs are only
+//! ever read.
 
 use crate::error::{JobError, Location};
 use cards::Deck;
-use std::io::Write;
 use std::path::Path;
 
 /// Read and parse a deck file. `at` is where the file was named (for a missing file).
@@ -23,6 +18,60 @@ pub fn read_deck(path: &Path, at: &Location) -> Result<Deck, JobError> {
     })
 }
 
+/// A deck line the reader reads differently from what it says (see [`cards::DeckWarning`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Warning {
+    /// File, line and column.
+    pub at: Location,
+    /// What the reader did.
+    pub message: String,
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: warning: {}", self.at, self.message)
+    }
+}
+
+/// [`read_deck`], with a warning for every character read as a blank column and every line
+/// with characters past column 80; with `strict`, the first of them is an error instead.
+pub fn read_deck_checked(
+    path: &Path,
+    at: &Location,
+    strict: bool,
+) -> Result<(Deck, Vec<Warning>), JobError> {
+    let bytes = read_bytes(path, at)?;
+    let deck_error = |line, column, message| JobError::Deck {
+        at: Location {
+            file: path.to_path_buf(),
+            line,
+            column,
+        },
+        message,
+    };
+    let (deck, warnings) =
+        Deck::parse_checked(&bytes).map_err(|e| deck_error(e.line, e.column, e.message.clone()))?;
+    if let (true, Some(w)) = (strict, warnings.first()) {
+        return Err(deck_error(
+            w.line,
+            w.column,
+            format!("{} (an error under --strict)", w.message),
+        ));
+    }
+    let warnings = warnings
+        .into_iter()
+        .map(|w| Warning {
+            at: Location {
+                file: path.to_path_buf(),
+                line: w.line,
+                column: w.column,
+            },
+            message: w.message,
+        })
+        .collect();
+    Ok((deck, warnings))
+}
+
 /// Read a file's bytes. `at` is where the file was named.
 pub fn read_bytes(path: &Path, at: &Location) -> Result<Vec<u8>, JobError> {
     std::fs::read(path).map_err(|source| JobError::Read {
@@ -32,63 +81,9 @@ pub fn read_bytes(path: &Path, at: &Location) -> Result<Vec<u8>, JobError> {
     })
 }
 
-/// Write `bytes` to `path` atomically (temporary file in the same folder, then rename). Creates
-/// the folder if needed.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), JobError> {
-    let err = |source| JobError::Write {
-        path: path.to_path_buf(),
-        source,
-    };
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(err)?;
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(err)
-}
-
-/// Remove an output file if it exists (an empty second half of a split, as SIMH does).
-pub fn remove_output(path: &Path) -> Result<(), JobError> {
-    match std::fs::remove_file(path) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
-        Err(source) => Err(JobError::Write {
-            path: path.to_path_buf(),
-            source,
-        }),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn atomic_write_replaces_whole_file_and_leaves_no_temp() {
-        let dir = std::env::temp_dir().join(format!("jobs-files-{}", std::process::id()));
-        let p = dir.join("sub").join("a.txt");
-        write_atomic(&p, b"one").unwrap();
-        write_atomic(&p, b"two").unwrap();
-        assert_eq!(std::fs::read(&p).unwrap(), b"two");
-        let names: Vec<_> = std::fs::read_dir(dir.join("sub")).unwrap().collect();
-        assert_eq!(names.len(), 1);
-        remove_output(&p).unwrap();
-        remove_output(&p).unwrap();
-        std::fs::remove_dir_all(&dir).unwrap();
-    }
 
     #[test]
     fn a_missing_file_names_where_it_was_asked_for() {

@@ -7,16 +7,20 @@
 //! a [`machine::Machine`] and returns a [`JobReport`] (per step the stop, instructions, word
 //! times; totals).
 //!
-//! This is the layer that does file I/O: decks are read from files (paths relative to the job
-//! file, `kit:` for the historical kit, see [`paths`]), and punch, printer and deck outputs are
-//! written whole or not at all (temporary file + rename, see [`files`]). Errors are one enum,
-//! [`JobError`], each naming the file, line and column and what is wrong.
+//! Decks are read from files (paths relative to the job file, `kit:` for the historical kit, see
+//! [`paths`]); before the first step, [`plan::preflight`] checks every file of the whole job (no
+//! output is an input, no two outputs of a step are the same file, every output's folder exists
+//! and is writable). Punch, printer and deck outputs are written by the `outputs` crate: whole or
+//! not at all, punched cards and print lines streamed to temporaries as the machine produces
+//! them. Errors are one enum, [`JobError`], each naming the file, line and column and what is
+//! wrong.
 
 pub mod deckops;
 pub mod dump;
 pub mod error;
 pub mod files;
 pub mod paths;
+pub mod plan;
 pub mod report;
 pub mod schema;
 pub mod session;
@@ -32,6 +36,11 @@ use std::path::{Path, PathBuf};
 
 /// The default `--max-instructions`: the kit driver's `runlimit 2000M instructions`.
 pub const DEFAULT_MAX_INSTRUCTIONS: u64 = 2_000_000_000;
+
+/// The default `--max-cards`: a million punched cards in a job (about 80 MB of deck file; a
+/// 533 punching 100 cards a minute would take a week). The largest kit job punches a few
+/// thousand.
+pub const DEFAULT_MAX_CARDS: u64 = 1_000_000;
 
 /// How to run a job (the command-line options).
 #[derive(Debug, Clone)]
@@ -50,6 +59,12 @@ pub struct RunOptions {
     pub inspect: inspect::Settings,
     /// Names and source cards for the trace and the stops (`--symbols LISTING`).
     pub symbols: inspect::Symbols,
+    /// Stop the job when this many cards have been punched in all.
+    pub max_cards: u64,
+    /// Stop the job after this much wall-clock time.
+    pub timeout: Option<std::time::Duration>,
+    /// A deck character read as a blank column, or columns past 80, is an error, not a warning.
+    pub strict: bool,
 }
 
 impl RunOptions {
@@ -69,16 +84,31 @@ impl Default for RunOptions {
             trace: None,
             inspect: inspect::Settings::default(),
             symbols: inspect::Symbols::default(),
+            max_cards: DEFAULT_MAX_CARDS,
+            timeout: None,
+            strict: false,
         }
     }
 }
 
 /// Read a job file and check it against the schema.
 pub fn load_job(path: &Path) -> Result<(Source, JobFile), JobError> {
-    let bytes = files::read_bytes(path, &Location::file(path))?;
-    let text = String::from_utf8(bytes).map_err(|e| JobError::Job {
-        at: Location::at_offset(path, "", 0),
-        message: format!("not UTF-8 text (byte {})", e.utf8_error().valid_up_to()),
+    parse_job(path, files::read_bytes(path, &Location::file(path))?)
+}
+
+/// Check the bytes of a job file (named `path` in messages) against the schema.
+pub fn parse_job(path: &Path, bytes: Vec<u8>) -> Result<(Source, JobFile), JobError> {
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let good = e.utf8_error().valid_up_to();
+        let bytes = e.as_bytes();
+        let prefix = std::str::from_utf8(&bytes[..good]).unwrap_or("");
+        JobError::Job {
+            at: Location::at_offset(path, prefix, good),
+            message: format!(
+                "byte \\x{:02x} is not UTF-8 text (a job file is UTF-8 TOML)",
+                bytes[good]
+            ),
+        }
     })?;
     let src = Source {
         file: path.to_path_buf(),
@@ -92,9 +122,45 @@ pub fn load_job(path: &Path) -> Result<(Source, JobFile), JobError> {
             .map(str::trim)
             .filter(|l| !l.is_empty())
             .collect();
-        JobError::job_at(path, &src.text, offset, message.join(": "))
+        let message = explain(&src.text, offset, &message.join(": "));
+        JobError::job_at(path, &src.text, offset, diag::clean(&message, 300))
     })?;
     Ok((src, job))
+}
+
+/// A TOML error message that always says what was expected, and what was found when it is a
+/// character a reader could not see (a control character, a non-ASCII one). `toml` gives an
+/// empty message at the end of the file and at a lone carriage return.
+fn explain(text: &str, offset: usize, message: &str) -> String {
+    let rest = text.get(offset..).unwrap_or("");
+    let found = rest.chars().next();
+    let before = text
+        .get(..offset.min(text.len()))
+        .unwrap_or("")
+        .trim_end_matches([' ', '\t']);
+    let mut m = if !message.is_empty() {
+        message.to_string()
+    } else if found == Some('\r') {
+        "a carriage return (\\r) that does not end a line: lines end in LF or CR LF".to_string()
+    } else if before.ends_with('=') {
+        "expected a value after `=` (a \"string\", a number, true or false, [an array] or { a table })"
+            .to_string()
+    } else if rest.trim().is_empty() {
+        "the file ends here: expected `key = value`, `[table]` or `[[step]]`".to_string()
+    } else {
+        "expected `key = value`, `[table]` or `[[step]]`".to_string()
+    };
+    if let Some(c) = found.filter(|c| c.is_control() || !c.is_ascii()) {
+        if c != '\r' || !message.is_empty() {
+            let shown = if c.is_control() {
+                format!("\\x{:02x}", c as u32)
+            } else {
+                c.to_string()
+            };
+            m.push_str(&format!(" (found '{shown}')"));
+        }
+    }
+    m
 }
 
 /// A job that did not complete: the report of the steps done so far and the error.
@@ -113,6 +179,7 @@ pub fn run_job(path: &Path, options: &RunOptions) -> Result<JobReport, Box<JobFa
         steps: Vec::new(),
         total: Default::default(),
         outputs: Vec::new(),
+        warnings: Vec::new(),
     };
     match run_steps(path, options, &mut report) {
         Ok(()) => Ok(report),
@@ -123,8 +190,14 @@ pub fn run_job(path: &Path, options: &RunOptions) -> Result<JobReport, Box<JobFa
 fn run_steps(path: &Path, options: &RunOptions, report: &mut JobReport) -> Result<(), JobError> {
     let (src, job) = load_job(path)?;
     let kit_key = job.paths.kit.as_ref().map(|k| k.get_ref().as_str());
+    if let Some(dir) = &options.out_dir {
+        make_out_dir(dir)?;
+    }
     let mut paths = Paths::new(path, options.out_dir.as_deref(), kit_key);
-    session::preflight(&src, &paths, &job)?;
+    report.warnings = plan::preflight(&src, &paths, &job, &cli_outputs(options), options.strict)?
+        .iter()
+        .map(|w| w.to_string())
+        .collect();
     let mut session = session::Session::new(&job, options);
     let mut trace = match options.observed() {
         true => Some(trace::TraceFile::open(options.trace.as_deref())?),
@@ -186,17 +259,20 @@ pub fn job_up_to(
 ) -> Result<(machine::Machine, usize, String), JobError> {
     let (src, job) = load_job(path)?;
     let kit_key = job.paths.kit.as_ref().map(|k| k.get_ref().as_str());
+    if let Some(dir) = &options.out_dir {
+        make_out_dir(dir)?;
+    }
     let mut paths = Paths::new(path, options.out_dir.as_deref(), kit_key);
-    session::preflight(&src, &paths, &job)?;
+    plan::preflight(&src, &paths, &job, &cli_outputs(options), options.strict)?;
     let runs = |s: &schema::Step| s.start.is_some() || s.go;
     let n = match at {
         Some(n) if n >= 1 && n <= job.steps.len() => n,
         Some(n) => {
-            return Err(JobError::Usage(format!(
-                "{}: the job has {} step(s); there is no step {n}",
-                path.display(),
-                job.steps.len()
-            )))
+            return Err(JobError::NoSuchStep {
+                file: path.to_path_buf(),
+                steps: job.steps.len(),
+                asked: n,
+            })
         }
         None => job
             .steps
@@ -221,6 +297,39 @@ pub fn job_up_to(
         None => "no steps".into(),
     };
     Ok((session.into_machine(), n, name))
+}
+
+/// The outputs named on the command line: `--dump-drum`, `--trace` (not `-`).
+fn cli_outputs(options: &RunOptions) -> Vec<(&Path, &'static str)> {
+    let mut v: Vec<(&Path, &'static str)> = Vec::new();
+    if let Some(d) = &options.dump_drum {
+        v.push((d, "--dump-drum"));
+    }
+    if let Some(t) = options.trace.as_deref().filter(|t| *t != Path::new("-")) {
+        v.push((t, "--trace"));
+    }
+    v
+}
+
+/// `--out DIR`: created if missing (its parent must exist: a typo is an error naming it).
+fn make_out_dir(dir: &Path) -> Result<(), JobError> {
+    if dir.is_dir() {
+        return Ok(());
+    }
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !parent.is_dir() {
+        return Err(JobError::Output(outputs::Error::MissingFolder {
+            path: dir.to_path_buf(),
+            folder: parent.to_path_buf(),
+        }));
+    }
+    std::fs::create_dir(dir).map_err(|source| JobError::OutDir {
+        path: dir.to_path_buf(),
+        source,
+    })
 }
 
 fn note_outputs(all: &mut Vec<String>, new: &[String]) {

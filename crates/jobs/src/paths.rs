@@ -7,7 +7,8 @@
 //!   `shared/decks` folder found in the job file's folder or one of its ancestors (the layout of
 //!   this workspace: `../shared/decks` beside the repository). Kit files are only read, never
 //!   written.
-//! * Outputs go to `--out DIR` when given (created if needed), else beside the job file.
+//! * Outputs go to `--out DIR` when given (created if needed; its parent must exist), else
+//!   beside the job file. Folders inside are never created: they must exist.
 //! * A file that an earlier step of the same job wrote is read from where it was written.
 
 use crate::error::{JobError, Location};
@@ -17,6 +18,19 @@ use std::path::{Path, PathBuf};
 
 /// The prefix that names a file of the historical kit.
 pub const KIT_PREFIX: &str = "kit:";
+
+/// A warning when `$IBM650_KIT` is set but is not a folder (it is then ignored): the CLI prints
+/// it, so a misspelt kit path is never silently replaced by another kit.
+pub fn kit_env_warning() -> Option<String> {
+    let dir = std::env::var_os("IBM650_KIT")?;
+    let p = PathBuf::from(dir);
+    (!p.is_dir()).then(|| {
+        format!(
+            "IBM650_KIT={} is not a folder; ignored (kit: paths are looked for in the job's [paths] kit, then in shared/decks beside the job)",
+            diag::shown(&p.display().to_string())
+        )
+    })
+}
 
 /// The job file's text, for turning spans into file:line:column.
 #[derive(Debug, Clone)]
@@ -43,7 +57,7 @@ impl Source {
 }
 
 /// Resolves the job's paths and remembers which outputs have been written.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Paths {
     job_dir: PathBuf,
     out_dir: Option<PathBuf>,
@@ -93,7 +107,7 @@ impl Paths {
             let kit = self.kit_dir().ok_or_else(|| {
                 src.error(
                     text.span(),
-                    format!("{rel:?}: the kit was not found (set $IBM650_KIT to the kit's decks folder, or [paths] kit in the job)"),
+                    format!("\"{}\": the kit was not found (set $IBM650_KIT to the kit's decks folder, or [paths] kit in the job){}", diag::shown(rel), kit_env_warning().map(|w| format!("; {w}")).unwrap_or_default()),
                 )
             })?;
             return Ok(kit.join(kit_rel));
@@ -110,7 +124,10 @@ impl Paths {
         if rel.starts_with(KIT_PREFIX) {
             return Err(src.error(
                 text.span(),
-                format!("{rel:?}: kit files are read-only; write outputs to a plain path"),
+                format!(
+                    "\"{}\": kit files are read-only; write outputs to a plain path",
+                    diag::shown(rel)
+                ),
             ));
         }
         if rel.trim().is_empty() {

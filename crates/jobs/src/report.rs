@@ -47,6 +47,9 @@ pub struct StepReport {
     pub simulated_seconds: f64,
     /// Files written by the step.
     pub outputs: Vec<String>,
+    /// Existing files the step removed (an empty second half of a split).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub removed: Vec<String>,
 }
 
 /// Registers after a run step.
@@ -88,6 +91,9 @@ pub struct JobReport {
     pub total: Totals,
     /// Every file the job wrote, in order of first writing.
     pub outputs: Vec<String>,
+    /// The deck reader's warnings (`FILE:LINE:COL: warning: ...`), also printed on stderr.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 /// Simulated seconds for a number of word times, rounded to 0.1 s as SIMH's SHOW TIME.
@@ -123,8 +129,12 @@ impl JobReport {
         let t = &self.total;
         let _ = writeln!(
             s,
-            "total: {} instructions ({} with failed fetches), {} word times, {:.1} s simulated",
-            t.instructions, t.fast_steps, t.word_times, t.simulated_seconds
+            "total: {} ({} with failed fetches), {} {}, {:.1} s simulated",
+            count(t.instructions, "instruction", "instructions"),
+            t.fast_steps,
+            t.word_times,
+            plural(t.word_times, "word time", "word times"),
+            t.simulated_seconds
         );
         s
     }
@@ -133,8 +143,19 @@ impl JobReport {
 fn step_line(step: &StepReport) -> String {
     let head = format!("step {} {}:", step.step, step.name);
     match &step.stop {
-        None if step.outputs.is_empty() => format!("{head} {}", step.action),
-        None => format!("{head} {}, wrote {}", step.action, step.outputs.join(", ")),
+        None => {
+            let mut line = format!("{head} {}", step.action);
+            if !step.outputs.is_empty() {
+                line.push_str(&format!(", wrote {}", step.outputs.join(", ")));
+            }
+            if !step.removed.is_empty() {
+                line.push_str(&format!(
+                    ", removed {} (the second part is empty)",
+                    step.removed.join(", ")
+                ));
+            }
+            line
+        }
         Some(stop) => {
             let instr = stop
                 .instruction
@@ -142,26 +163,47 @@ fn step_line(step: &StepReport) -> String {
                 .map(|i| format!(" ( {i} )"))
                 .unwrap_or_default();
             format!(
-                "{head} {} stop at {}{instr}, AR {}; {} instructions{}, {} word times, {:.1} s",
+                "{head} {} stop at {}{instr}, AR {}; {}{}, {}, {:.1} s simulated",
                 stop.kind,
                 stop.address,
                 stop.ar,
-                step.instructions,
+                count(step.instructions, "instruction", "instructions"),
                 if step.failed_fetches > 0 {
-                    format!(" (+{} failed fetches)", step.failed_fetches)
+                    format!(
+                        " (+{})",
+                        count(step.failed_fetches, "failed fetch", "failed fetches")
+                    )
                 } else {
                     String::new()
                 },
-                step.word_times,
+                count(step.word_times, "word time", "word times"),
                 step.simulated_seconds
             )
         }
     }
 }
 
+/// `one` for 1, else `many`.
+pub fn plural(n: u64, one: &'static str, many: &'static str) -> &'static str {
+    if n == 1 {
+        one
+    } else {
+        many
+    }
+}
+
+use diag::count;
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn counts_are_grammatical() {
+        assert_eq!(count(1, "instruction", "instructions"), "1 instruction");
+        assert_eq!(count(0, "instruction", "instructions"), "0 instructions");
+        assert_eq!(count(1, "failed fetch", "failed fetches"), "1 failed fetch");
+    }
 
     #[test]
     fn seconds_as_simh_shows_them() {

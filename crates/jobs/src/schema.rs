@@ -261,7 +261,8 @@ impl<'de> Deserialize<'de> for MachineOption {
                 "option \"652\" (tape and RAMAC control unit) is not emulated",
             )),
             _ => Err(de::Error::custom(format!(
-                "unknown option {s:?} (known: \"653\", \"tle\")"
+                "unknown option \"{}\" (known: \"653\", \"tle\")",
+                diag::shown(&s)
             ))),
         }
     }
@@ -276,7 +277,7 @@ impl<'de> Deserialize<'de> for WiringName {
         let s = String::deserialize(d)?;
         s.parse::<Wiring>().map(WiringName).map_err(|_| {
             de::Error::custom(format!(
-                "unknown wiring {s:?} (known: 8word, soap, soapa, supersoap, is, it, fortransit, ra, fds)"
+                "unknown wiring \"{}\" (known: 8word, soap, soapa, supersoap, is, it, fortransit, ra, fds)", diag::shown(&s)
             ))
         })
     }
@@ -290,6 +291,8 @@ pub const STOP_NAMES: &[&str] = &[
     "overflow",
     "validity",
     "limit",
+    "card-limit",
+    "timeout",
     "halt",
     "unknown-opcode",
     "execution-error",
@@ -307,7 +310,8 @@ impl<'de> Deserialize<'de> for StopName {
             Ok(StopName(s))
         } else {
             Err(de::Error::custom(format!(
-                "unknown stop kind {s:?} (known: {})",
+                "unknown stop kind \"{}\" (known: {})",
+                diag::shown(&s),
                 STOP_NAMES.join(", ")
             )))
         }
@@ -349,7 +353,8 @@ impl Visitor<'_> for AddressVisitor {
         let t = v.trim();
         if t.is_empty() || t.len() > 4 || !t.bytes().all(|b| b.is_ascii_digit()) {
             return Err(E::custom(format!(
-                "address {v:?} is not 1 to 4 digits (0000..9999)"
+                "address \"{}\" is not 1 to 4 digits (0000..9999)",
+                diag::shown(v)
             )));
         }
         Ok(Address(t.parse().map_err(E::custom)?))
@@ -401,7 +406,7 @@ pub fn parse_word(text: &str) -> Result<Word, String> {
         .filter(|c| !c.is_whitespace() && *c != '_')
         .collect();
     compact.parse::<Word>().map_err(|_| {
-        format!("{text:?} is not a word (up to 10 digits with an optional sign, e.g. \"7019519999\" or \"-0000000001\")")
+        format!("\"{}\" is not a word (up to 10 digits with an optional sign, e.g. \"7019519999\" or \"-0000000001\")", diag::shown(text))
     })
 }
 

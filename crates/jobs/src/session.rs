@@ -5,20 +5,22 @@
 //! replacing the hopper, as `att cdr1` does) and set its wiring; attach a new, empty punch file
 //! (`att cdp1 -n`) and set its wiring and print flag; attach a new, empty printer file (`att cdp0
 //! -n`); set the console switches and registers; set the address register (`d ar`) and press
-//! PROGRAM START (`go`); when the machine stops, take the punched cards and print lines, write
-//! the punch and printer files (whole, atomically: they hold everything since they were
-//! attached), and check `expect`.
+//! PROGRAM START (`go`). The machine runs in pieces of [`PIECE`] instructions (one uncut GO);
+//! after each piece its punched cards and print lines are appended to the temporaries of the
+//! attached files ([`outputs::Stream`]), so memory stays bounded whatever a program punches,
+//! and the job's `--max-cards` and `--timeout` are checked. When the machine stops, the punch and
+//! printer files are replaced together by everything written since they were attached
+//! ([`outputs::Commit`]), and `expect` is checked.
 
 use crate::deckops;
 use crate::error::JobError;
-use crate::files;
 use crate::paths::{Paths, Source};
 use crate::report::{self, Registers, StepReport, StopReport};
-use crate::schema::{Expect, JobFile, MachineOption, PathText, Step, Unit, WordValue};
+use crate::schema::{Expect, JobFile, MachineOption, Step, Unit, WordValue};
 use crate::RunOptions;
-use cards::{Card, Deck, Wiring};
+use cards::{Deck, Wiring};
 use machine::{Config, DrumSize, Machine, RunReport};
-use std::collections::HashSet;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use toml::Spanned;
 
@@ -40,18 +42,93 @@ impl From<JobError> for Box<StepFailure> {
     }
 }
 
-/// A file attached to the punch: everything punched since it was attached.
+/// A file attached to the punch or the printer: everything since it was attached, streamed to
+/// its temporary as the machine produces it (punch: one card per LF line; printer: CR LF lines).
 #[derive(Debug)]
-struct PunchFile {
-    path: PathBuf,
-    cards: Vec<Card>,
+struct Attached {
+    stream: outputs::Stream,
 }
 
-/// The printer file: every line since it was attached, each ending in CR LF.
+/// How many instructions the machine runs between two drains of its punch and print queues:
+/// the queues never hold more than this many cards (a card punch is an instruction).
+pub const PIECE: u64 = 10_000;
+
+/// What ended a run step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Ended {
+    /// The machine stopped (its own stop, or the instruction limit).
+    Machine,
+    /// `--max-cards` cards were punched in the job.
+    CardLimit,
+    /// `--timeout` passed.
+    Timeout,
+}
+
+/// The files attached to the punch and the printer, and the job's card count.
 #[derive(Debug)]
-struct PrinterFile {
-    path: PathBuf,
-    text: String,
+struct Files {
+    punch: Option<Attached>,
+    printer: Option<Attached>,
+    punch_print: bool,
+    max_cards: u64,
+    cards: u64,
+}
+
+impl Files {
+    /// Move punched cards and print lines from the machine to the attached files (at most
+    /// `--max-cards` cards in the whole job).
+    fn drain(&mut self, machine: &mut Machine) -> Result<(), JobError> {
+        let punched = machine.take_punched();
+        let room = self.max_cards.saturating_sub(self.cards);
+        let keep = (punched.len() as u64).min(room) as usize;
+        self.cards += keep as u64;
+        let lines = machine.take_print_lines();
+        // lines go with their cards: cut them where the cards were cut
+        let lines_kept = if keep < punched.len() {
+            keep.min(lines.len())
+        } else {
+            lines.len()
+        };
+        if let Some(p) = &mut self.punch {
+            let mut text = String::with_capacity(keep * 81);
+            for c in &punched[..keep] {
+                text.push_str(&c.to_text());
+                text.push('\n');
+            }
+            p.stream.write(text.as_bytes())?;
+        }
+        if let (true, Some(pr)) = (self.punch_print, &mut self.printer) {
+            let mut text = String::new();
+            for l in &lines[..lines_kept] {
+                text.push_str(l);
+                text.push_str("\r\n");
+            }
+            pr.stream.write(text.as_bytes())?;
+        }
+        Ok(())
+    }
+
+    /// Replace the attached punch and printer files by everything written to them since they
+    /// were attached, together (they stay attached: the streams go on).
+    fn commit(&mut self) -> Result<Vec<String>, JobError> {
+        let mut commit = outputs::Commit::new();
+        for a in self.punch.iter_mut().chain(self.printer.iter_mut()) {
+            commit.replace(a.stream.snapshot()?);
+        }
+        let done = commit.apply()?;
+        Ok(done
+            .written
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect())
+    }
+}
+
+/// A run step's GO: the machine's report (summed over the pieces) and what ended it.
+#[derive(Debug, Clone, Copy)]
+struct Run {
+    report: RunReport,
+    ended: Ended,
 }
 
 /// The machine and its attached files.
@@ -60,58 +137,21 @@ pub struct Session {
     machine: Machine,
     reader_wiring: Wiring,
     punch_wiring: Wiring,
-    punch_print: bool,
-    punch: Option<PunchFile>,
-    printer: Option<PrinterFile>,
+    files: Files,
     max_instructions: u64,
     executed: u64,
     /// The trace, breakpoints and watchpoints, when the runs are observed.
     inspector: Option<inspect::Inspector>,
-}
-
-/// Check the whole job before anything runs: step shapes, and every input deck that no earlier
-/// step writes must exist and parse. So a bad job stops before any output is written.
-pub fn preflight(src: &Source, paths: &Paths, job: &JobFile) -> Result<(), JobError> {
-    let mut produced: HashSet<String> = HashSet::new();
-    let check = |t: &PathText, produced: &HashSet<String>| -> Result<(), JobError> {
-        if produced.contains(&normal(t.get_ref())) {
-            return Ok(());
-        }
-        deckops::read_input(src, paths, t).map(|_| ())
-    };
-    for spanned in &job.steps {
-        let step = spanned.get_ref();
-        check_shape(src, step, spanned.span())?;
-        if let Some(op) = &step.deck {
-            let op = op.get_ref();
-            for t in op.join.iter().flatten().chain(op.split.iter()) {
-                check(t, &produced)?;
-            }
-            match op.into.get_ref() {
-                crate::schema::IntoFiles::One(s) => {
-                    produced.insert(normal(s));
-                }
-                crate::schema::IntoFiles::Many(v) => {
-                    produced.extend(v.iter().map(|t| normal(t.get_ref())));
-                }
-            }
-        }
-        for t in step.reader.iter().flat_map(|r| r.decks.iter().flatten()) {
-            check(t, &produced)?;
-        }
-        if let Some(f) = step.punch.as_ref().and_then(|p| p.file.as_ref()) {
-            produced.insert(normal(f.get_ref()));
-        }
-    }
-    Ok(())
-}
-
-fn normal(s: &str) -> String {
-    s.trim_start_matches("./").to_string()
+    timeout: Option<std::time::Duration>,
+    deadline: Option<std::time::Instant>,
 }
 
 /// A deck step does nothing else; `expect` needs a run.
-fn check_shape(src: &Source, step: &Step, span: std::ops::Range<usize>) -> Result<(), JobError> {
+pub(crate) fn check_shape(
+    src: &Source,
+    step: &Step,
+    span: std::ops::Range<usize>,
+) -> Result<(), JobError> {
     if let Some(op) = &step.deck {
         let busy = step.reader.is_some()
             || step.punch.is_some()
@@ -168,12 +208,18 @@ impl Session {
             machine: Machine::new(config),
             reader_wiring: Wiring::EightWord,
             punch_wiring: Wiring::EightWord,
-            punch_print: false,
-            punch: None,
-            printer: None,
+            files: Files {
+                punch: None,
+                printer: None,
+                punch_print: false,
+                max_cards: options.max_cards,
+                cards: 0,
+            },
             max_instructions: options.max_instructions,
             executed: 0,
             inspector: None,
+            timeout: options.timeout,
+            deadline: options.timeout.map(|t| std::time::Instant::now() + t),
         }
     }
 
@@ -206,7 +252,7 @@ impl Session {
     /// over there): detach, attach the decks and files, set the console switches and registers,
     /// and the address register for `start`.
     pub fn set_up(&mut self, src: &Source, paths: &mut Paths, step: &Step) -> Result<(), JobError> {
-        self.detach(&step.detach);
+        self.detach(&step.detach)?;
         self.attach(src, paths, step)?;
         self.set_console(step);
         if let Some(a) = step.start {
@@ -240,27 +286,28 @@ impl Session {
             word_times: 0,
             simulated_seconds: 0.0,
             outputs: Vec::new(),
+            removed: Vec::new(),
         };
         if let Some(op) = &step.deck {
             r.action = "deck";
-            r.outputs = deckops::run(src, paths, op)?
-                .iter()
-                .map(|p| p.display().to_string())
-                .collect();
+            let done = deckops::run(src, paths, op)?;
+            let shown = |v: &[PathBuf]| v.iter().map(|p| p.display().to_string()).collect();
+            r.outputs = shown(&done.written);
+            r.removed = shown(&done.removed);
             return Ok(r);
         }
-        self.detach(&step.detach);
+        self.detach(&step.detach)?;
         self.attach(src, paths, step)?;
         self.set_console(step);
         let run = if let Some(a) = step.start {
             self.machine.set_ar(a.0);
-            Some(self.go())
+            Some(self.go()?)
         } else if step.go {
-            Some(self.go())
+            Some(self.go()?)
         } else {
             None
         };
-        self.collect_output();
+        self.collect_output()?;
         r.outputs = self.write_files()?;
         let Some(run) = run else { return Ok(r) };
         self.fill_run(&mut r, &run);
@@ -273,18 +320,19 @@ impl Session {
         Ok(r)
     }
 
-    fn detach(&mut self, units: &[Unit]) {
+    fn detach(&mut self, units: &[Unit]) -> Result<(), JobError> {
         for u in units {
             match u {
                 Unit::Reader => self.machine.load_reader(Vec::new(), self.reader_wiring),
                 Unit::Punch => {
-                    self.collect_output();
+                    self.collect_output()?;
                     self.machine.detach_punch();
-                    self.punch = None;
+                    self.files.punch = None;
                 }
-                Unit::Printer => self.printer = None,
+                Unit::Printer => self.files.printer = None,
             }
         }
+        Ok(())
     }
 
     fn attach(&mut self, src: &Source, paths: &mut Paths, step: &Step) -> Result<(), JobError> {
@@ -307,25 +355,23 @@ impl Session {
                 self.punch_wiring = w.0;
             }
             if let Some(p) = punch.print {
-                self.punch_print = p;
+                self.files.punch_print = p;
             }
             if let Some(file) = &punch.file {
-                self.collect_output();
+                self.collect_output()?;
                 let path = paths.output(src, file)?;
-                self.punch = Some(PunchFile {
-                    path,
-                    cards: Vec::new(),
+                self.files.punch = Some(Attached {
+                    stream: outputs::Stream::create(&path)?,
                 });
             }
-            if self.punch.is_some() {
+            if self.files.punch.is_some() {
                 self.machine.set_punch(self.punch_wiring);
             }
         }
         if let Some(file) = &step.printer {
             let path = paths.output(src, file)?;
-            self.printer = Some(PrinterFile {
-                path,
-                text: String::new(),
+            self.files.printer = Some(Attached {
+                stream: outputs::Stream::create(&path)?,
             });
         }
         Ok(())
@@ -353,54 +399,57 @@ impl Session {
         }
     }
 
-    fn go(&mut self) -> RunReport {
+    /// PROGRAM START: the machine runs in pieces of [`PIECE`] instructions (one uncut GO, see
+    /// [`Machine::go_in_pieces`]); after each piece its punched cards and print lines go to the
+    /// attached files, and the card limit and the timeout are checked.
+    fn go(&mut self) -> Result<Run, JobError> {
         let left = self.max_instructions.saturating_sub(self.executed);
-        let run = match &mut self.inspector {
+        let (files, deadline) = (&mut self.files, self.deadline);
+        let mut failure = None;
+        let mut ended = Ended::Machine;
+        let between = |m: &mut Machine| {
+            if let Err(e) = files.drain(m) {
+                failure = Some(e);
+                return ControlFlow::Break(());
+            }
+            if files.cards >= files.max_cards {
+                ended = Ended::CardLimit;
+                return ControlFlow::Break(());
+            }
+            if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+                ended = Ended::Timeout;
+                return ControlFlow::Break(());
+            }
+            ControlFlow::Continue(())
+        };
+        let (report, _) = match &mut self.inspector {
             Some(ins) => {
                 ins.start_run(&self.machine);
-                self.machine.go_observed(left, u64::MAX, ins)
+                self.machine
+                    .go_in_pieces_observed(left, PIECE, ins, between)
             }
-            None => self.machine.go(left),
+            None => self.machine.go_in_pieces(left, PIECE, between),
         };
-        self.executed += run.instructions;
-        run
+        self.executed += report.instructions;
+        if let Some(e) = failure {
+            return Err(e);
+        }
+        self.collect_output()?;
+        Ok(Run { report, ended })
     }
 
-    /// Move punched cards and print lines from the machine to the attached files.
-    fn collect_output(&mut self) {
-        let punched = self.machine.take_punched();
-        if let Some(p) = &mut self.punch {
-            p.cards.extend(punched);
-        }
-        let lines = self.machine.take_print_lines();
-        if let (true, Some(pr)) = (self.punch_print, &mut self.printer) {
-            for l in lines {
-                pr.text.push_str(&l);
-                pr.text.push_str("\r\n");
-            }
-        }
+    fn collect_output(&mut self) -> Result<(), JobError> {
+        self.files.drain(&mut self.machine)
     }
 
-    /// Write the attached punch and printer files whole.
-    fn write_files(&self) -> Result<Vec<String>, JobError> {
-        let mut out = Vec::new();
-        if let Some(p) = &self.punch {
-            let deck = Deck {
-                cards: p.cards.clone(),
-            };
-            files::write_atomic(&p.path, deck.to_text().as_bytes())?;
-            out.push(p.path.display().to_string());
-        }
-        if let Some(pr) = &self.printer {
-            files::write_atomic(&pr.path, pr.text.as_bytes())?;
-            out.push(pr.path.display().to_string());
-        }
-        Ok(out)
+    fn write_files(&mut self) -> Result<Vec<String>, JobError> {
+        self.files.commit()
     }
 
-    fn fill_run(&self, r: &mut StepReport, run: &RunReport) {
+    fn fill_run(&self, r: &mut StepReport, run: &Run) {
         r.action = "run";
-        r.stop = Some(stop_report(run));
+        r.stop = Some(self.stop_report(run));
+        let run = &run.report;
         r.registers = Some(Registers {
             ar: format!("{:04}", run.stop.ar),
             dist: self.machine.distributor().to_string(),
@@ -420,15 +469,15 @@ impl Session {
         number: usize,
         spanned: &Spanned<Step>,
         r: &StepReport,
-        run: &RunReport,
+        run: &Run,
     ) -> Result<(), JobError> {
         let step = spanned.get_ref();
         let kind = stop_name(run);
-        let expects_limit = step
+        let expected = step
             .expect
             .as_ref()
             .and_then(|e| e.get_ref().stop.as_ref())
-            .is_some_and(|s| s.0 == "limit");
+            .is_some_and(|s| s.0 == kind);
         let at = match &step.expect {
             Some(e) => src.at(e.span()),
             None => src.at(spanned.span()),
@@ -443,17 +492,35 @@ impl Session {
                 at,
                 step: number,
                 name: r.name.clone(),
-                what: format!("{what} ({})", run.stop),
+                what: format!("{what} ({})", run.report.stop),
             });
         }
-        if kind == "limit" && !expects_limit {
-            return Err(JobError::Limit {
-                at,
-                step: number,
-                name: r.name.clone(),
+        let (step_number, name) = (number, r.name.clone());
+        let limit_error = match kind {
+            "limit" => Some(JobError::Limit {
+                at: at.clone(),
+                step: step_number,
+                name: name.clone(),
                 executed: self.executed,
                 limit: self.max_instructions,
-            });
+            }),
+            "card-limit" => Some(JobError::CardLimit {
+                at: at.clone(),
+                step: step_number,
+                name: name.clone(),
+                limit: self.files.max_cards,
+            }),
+            "timeout" => Some(JobError::Timeout {
+                at: at.clone(),
+                step: step_number,
+                name: name.clone(),
+                seconds: self.timeout.unwrap_or_default().as_secs_f64(),
+                executed: self.executed,
+            }),
+            _ => None,
+        };
+        if let (Some(e), false) = (limit_error, expected) {
+            return Err(e);
         }
         let Some(expect) = &step.expect else {
             return Ok(());
@@ -470,8 +537,10 @@ impl Session {
         })
     }
 
-    fn mismatches(&self, expect: &Spanned<Expect>, r: &StepReport, run: &RunReport) -> Vec<String> {
+    fn mismatches(&self, expect: &Spanned<Expect>, r: &StepReport, run: &Run) -> Vec<String> {
         let e = expect.get_ref();
+        let kind = stop_name(run);
+        let run = &run.report;
         let stop = r.stop.as_ref();
         let mut out = Vec::new();
         let mut want = |what: &str, expected: Option<String>, got: String| {
@@ -484,7 +553,7 @@ impl Session {
         want(
             "stop",
             e.stop.as_ref().map(|s| s.0.clone()),
-            stop_name(run).to_string(),
+            kind.to_string(),
         );
         want(
             "stop address",
@@ -518,21 +587,39 @@ impl Session {
     }
 }
 
-/// The job's name for a stop kind.
-fn stop_name(run: &RunReport) -> &'static str {
-    run.stop.name()
+/// The job's name for a stop kind: the machine's, or `card-limit` / `timeout`.
+fn stop_name(run: &Run) -> &'static str {
+    match run.ended {
+        Ended::Machine => run.report.stop.name(),
+        Ended::CardLimit => "card-limit",
+        Ended::Timeout => "timeout",
+    }
 }
 
-/// The report of a stop: kind, address (IC), AR, the instruction fetched there.
-fn stop_report(run: &RunReport) -> StopReport {
-    let s = &run.stop;
-    StopReport {
-        kind: s.name().to_string(),
-        address: format!("{:04}", s.ic),
-        ar: format!("{:04}", s.ar),
-        instruction: s
-            .instruction
-            .map(|w| format!("{w}   {}", isa::disassemble(&w))),
-        message: s.to_string(),
+impl Session {
+    /// The report of a stop: kind, address (IC), AR, the instruction fetched there.
+    fn stop_report(&self, run: &Run) -> StopReport {
+        let s = &run.report.stop;
+        let message = match run.ended {
+            Ended::Machine => s.to_string(),
+            Ended::CardLimit => format!(
+                "Card limit reached: {} cards punched (--max-cards), IC: {:05}",
+                self.files.max_cards, s.ic
+            ),
+            Ended::Timeout => format!(
+                "Timeout: {} s of wall-clock time (--timeout), IC: {:05}",
+                self.timeout.unwrap_or_default().as_secs_f64(),
+                s.ic
+            ),
+        };
+        StopReport {
+            kind: stop_name(run).to_string(),
+            address: format!("{:04}", s.ic),
+            ar: format!("{:04}", s.ar),
+            instruction: s
+                .instruction
+                .map(|w| format!("{w}   {}", isa::disassemble(&w))),
+            message,
+        }
     }
 }

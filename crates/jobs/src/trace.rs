@@ -5,7 +5,7 @@
 
 use crate::error::JobError;
 use std::io::{BufWriter, Write};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Where the trace goes.
 #[derive(Debug)]
@@ -14,19 +14,19 @@ pub enum TraceFile {
     None,
     /// Standard error.
     Stderr,
-    /// A file: the temporary one being written and the final name.
+    /// A file: its temporary ([`outputs::Stream`], removed on errors and Ctrl-C) and a handle on
+    /// it for the inspector's writer.
     File {
-        /// The temporary file.
-        temp: PathBuf,
-        /// The trace file's name.
-        path: PathBuf,
-        /// The open temporary file, until [`TraceFile::writer`] hands it out.
+        /// The temporary, renamed to the trace file's name when the job ends.
+        stream: outputs::Stream,
+        /// The open temporary, until [`TraceFile::writer`] hands it out.
         file: Option<std::fs::File>,
     },
 }
 
 impl TraceFile {
-    /// Open the trace target: `None` = no trace, `-` = standard error, else a file.
+    /// Open the trace target: `None` = no trace, `-` = standard error, else a file (checked with
+    /// the job's other outputs before the job starts).
     pub fn open(path: Option<&Path>) -> Result<TraceFile, JobError> {
         let Some(path) = path else {
             return Ok(TraceFile::None);
@@ -34,22 +34,13 @@ impl TraceFile {
         if path == Path::new("-") {
             return Ok(TraceFile::Stderr);
         }
-        let dir = path
-            .parent()
-            .filter(|d| !d.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().to_string())
-            .unwrap_or_else(|| "trace".into());
-        let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-        let file = std::fs::File::create(&temp).map_err(|source| JobError::Write {
+        let stream = outputs::Stream::create(path)?;
+        let file = stream.file().map_err(|source| outputs::Error::Write {
             path: path.to_path_buf(),
             source,
         })?;
         Ok(TraceFile::File {
-            temp,
-            path: path.to_path_buf(),
+            stream,
             file: Some(file),
         })
     }
@@ -69,15 +60,17 @@ impl TraceFile {
     pub fn finish(self, inspector: &mut inspect::Inspector) -> Result<(), JobError> {
         let flushed = inspector.finish();
         match self {
-            TraceFile::File { temp, path, .. } => {
+            TraceFile::File { stream, .. } => {
                 if let Err(source) = flushed {
-                    let _ = std::fs::remove_file(&temp);
-                    return Err(JobError::Write { path, source });
+                    return Err(JobError::Output(outputs::Error::Write {
+                        path: stream.path().to_path_buf(),
+                        source,
+                    }));
                 }
-                std::fs::rename(&temp, &path).map_err(|source| {
-                    let _ = std::fs::remove_file(&temp);
-                    JobError::Write { path, source }
-                })
+                let mut commit = outputs::Commit::new();
+                commit.replace(stream.finish()?);
+                commit.apply()?;
+                Ok(())
             }
             _ => Ok(()),
         }

@@ -21,13 +21,35 @@ pub fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
+/// `$IBM650_KIT` when it is set. Set but not a folder, it is ignored with a warning (once per
+/// test process), and fails the test under `IBM650_REQUIRE_KIT=1`: a misspelt kit path is not
+/// silently replaced by `../shared`.
+fn env_kit() -> Option<PathBuf> {
+    let dir = std::env::var_os("IBM650_KIT")?;
+    let p = PathBuf::from(&dir);
+    if p.is_dir() {
+        return Some(p);
+    }
+    if required() {
+        panic!(
+            "IBM650_KIT={} is not a folder (IBM650_REQUIRE_KIT=1)",
+            p.display()
+        );
+    }
+    static WARNED: std::sync::Once = std::sync::Once::new();
+    WARNED.call_once(|| {
+        eprintln!(
+            "WARNING: IBM650_KIT={} is not a folder; ignored (looking in ../shared instead)",
+            p.display()
+        )
+    });
+    None
+}
+
 /// The kit's `decks` folder if it is present.
 pub fn decks_dir() -> Option<PathBuf> {
-    if let Ok(dir) = std::env::var("IBM650_KIT") {
-        let p = PathBuf::from(dir);
-        if p.is_dir() {
-            return Some(p);
-        }
+    if let Some(p) = env_kit() {
+        return Some(p);
     }
     let p = workspace_root().join("../shared/decks");
     p.is_dir().then(|| p.canonicalize().unwrap_or(p))
@@ -62,8 +84,8 @@ pub fn folder(rel: &str) -> Option<PathBuf> {
 
 /// The software kit's folder (`shared/kit`: `sw/`, `jobs/`, `reference/`) if it is present.
 pub fn software_dir() -> Option<PathBuf> {
-    if let Ok(dir) = std::env::var("IBM650_KIT") {
-        let p = PathBuf::from(dir).join("../kit");
+    if let Some(dir) = env_kit() {
+        let p = dir.join("../kit");
         if p.is_dir() {
             return Some(p.canonicalize().unwrap_or(p));
         }

@@ -97,7 +97,10 @@ fn read_cards(source: &str, sink: &mut Sink) -> Vec<RawCard> {
             other => {
                 sink.error(
                     Pos::new(number, 1),
-                    format!("unknown card type '{other}' in column 1 (use blank, C, E, M or S)"),
+                    format!(
+                        "unknown card type '{}' in column 1 (use blank, C, E, M or S)",
+                        diag::shown_char(other)
+                    ),
                 );
                 continue;
             }
@@ -291,18 +294,25 @@ fn attach(
                 "nothing (the main card is blank there and no name ends just to the left)"
                     .to_string()
             } else {
-                format!("'{under}', not a name, number or ')'")
+                format!("'{}', not a name, number or ')'", diag::shown_char(under))
             };
             sink.error(
                 pos,
-                format!("misaligned {} '{text}': it stands over {what}", kind.noun()),
+                format!(
+                    "misaligned {} '{}': it stands over {what}",
+                    kind.noun(),
+                    diag::shown(&text)
+                ),
             );
             continue;
         };
         if kind == Kind::Subscript && !ops[k].is_name {
             sink.error(
                 pos,
-                format!("misaligned subscript '{text}': only a name can take a subscript"),
+                format!(
+                    "misaligned subscript '{}': only a name can take a subscript",
+                    diag::shown(&text)
+                ),
             );
             continue;
         }
@@ -310,8 +320,9 @@ fn attach(
             sink.error(
                 pos,
                 format!(
-                    "a second {} '{text}' for the same main-card token",
-                    kind.noun()
+                    "a second {} '{}' for the same main-card token",
+                    kind.noun(),
+                    diag::shown(&text)
                 ),
             );
             continue;

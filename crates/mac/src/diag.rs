@@ -1,5 +1,6 @@
 //! Diagnostics: every error names the file, the card (line of the source file, 1-based), the
-//! column (1-based, as punched) and what is wrong.
+//! column (1-based, as punched) and what is wrong, in the one form of every tool of the
+//! workspace: `FILE:LINE:COL: error: message`.
 
 use std::fmt;
 
@@ -34,8 +35,11 @@ impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{}: card {}, column {}: {}",
-            self.file, self.pos.card, self.pos.col, self.message
+            "{}:{}:{}: error: {}",
+            self.file,
+            self.pos.card,
+            self.pos.col.max(1),
+            self.message
         )
     }
 }

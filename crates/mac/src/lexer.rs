@@ -53,7 +53,7 @@ impl Tok {
     pub fn describe(&self) -> String {
         match self {
             Tok::Name(n) => format!("name {n}"),
-            Tok::Int(s) | Tok::Real(s) => format!("number {s}"),
+            Tok::Int(s) | Tok::Real(s) => format!("number {}", diag::shown(s)),
             Tok::End => "end of card".to_string(),
             other => format!("'{}'", other.symbol()),
         }
@@ -116,7 +116,10 @@ pub fn lex(line: &Line, sink: &mut Sink) -> Result<Vec<Token>, Reported> {
         } else if let Some(t) = punct(cs, i) {
             t
         } else {
-            sink.error(pos, format!("unexpected character '{c}'"));
+            sink.error(
+                pos,
+                format!("unexpected character '{}'", diag::shown_char(c)),
+            );
             return Err(Reported);
         };
         out.push(Token { tok, pos });

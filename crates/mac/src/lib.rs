@@ -65,7 +65,7 @@ pub fn parse(source: &str, file_name: &str) -> Result<Vec<ast::Node>, Vec<Diagno
 /// let c = mac::compile("      Y = X**2 + 1\n", "t.mac").unwrap();
 /// assert!(c.soap.lines().any(|l| l.ends_with("fmpx")));
 /// let e = mac::compile("      Y = X +\n", "t.mac").unwrap_err();
-/// assert_eq!(e[0].to_string(), "t.mac: card 1, column 14: expected an operand, found end of card");
+/// assert_eq!(e[0].to_string(), "t.mac:1:14: error: expected an operand, found end of card");
 /// ```
 pub fn compile(source: &str, file_name: &str) -> Result<Compiled, Vec<Diagnostic>> {
     let mut sink = diag::Sink::new(file_name);

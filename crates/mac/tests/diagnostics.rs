@@ -571,7 +571,7 @@ fn errors_on_several_cards_are_all_reported_in_order() {
     assert_eq!(d[1].pos.card, 3);
     assert_eq!(
         d[1].to_string(),
-        "t.mac: card 3, column 7: expected an operand, found '*'"
+        "t.mac:3:7: error: expected an operand, found '*'"
     );
 }
 

@@ -22,6 +22,7 @@ fn run(src: &str) -> Outcome {
     let limits = runtime::Limits {
         instructions: 5_000_000,
         timing: false,
+        ..Default::default()
     };
     let out = runtime::run_program(&program, &[], &limits).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(out.stop.kind, StopKind::Programmed, "{:?}", out.stop);

@@ -35,6 +35,7 @@ fn run(name: &str, data: Option<&str>) -> Vec<String> {
     let limits = runtime::Limits {
         instructions: 20_000_000,
         timing: false,
+        ..Default::default()
     };
     let out = runtime::run_program(&program, &data, &limits).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(

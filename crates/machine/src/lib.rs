@@ -452,6 +452,49 @@ impl Machine {
         self.run(instructions, word_times, Start::Continue, observer)
     }
 
+    /// [`Machine::go`] with `limit` instructions, run as pieces of at most `piece` instructions
+    /// (each after the first a [`Machine::resume`]: the same run as uncut). After every piece
+    /// that ended at its limit, `between` is called with the machine (to take the punched cards
+    /// and print lines, to check a wall-clock deadline); when it returns `Break`, the run ends
+    /// there. Returns the report summed over the pieces (its stop is the last piece's) and
+    /// whether `between` ended the run.
+    pub fn go_in_pieces(
+        &mut self,
+        limit: u64,
+        piece: u64,
+        between: impl FnMut(&mut Machine) -> std::ops::ControlFlow<()>,
+    ) -> (RunReport, bool) {
+        self.go_in_pieces_observed(limit, piece, &mut NoObserver, between)
+    }
+
+    /// [`Machine::go_in_pieces`] with an [`Observer`] told of every instruction.
+    pub fn go_in_pieces_observed<O: Observer>(
+        &mut self,
+        limit: u64,
+        piece: u64,
+        observer: &mut O,
+        mut between: impl FnMut(&mut Machine) -> std::ops::ControlFlow<()>,
+    ) -> (RunReport, bool) {
+        let piece = piece.max(1);
+        let mut total = self.go_observed(limit.min(piece), u64::MAX, observer);
+        loop {
+            if total.stop.kind != StopKind::Limit || total.instructions >= limit {
+                return (total, false);
+            }
+            if between(self).is_break() {
+                return (total, true);
+            }
+            let r =
+                self.resume_observed((limit - total.instructions).min(piece), u64::MAX, observer);
+            total = RunReport {
+                stop: r.stop,
+                instructions: total.instructions + r.instructions,
+                failed_fetches: total.failed_fetches + r.failed_fetches,
+                word_times: total.word_times + r.word_times,
+            };
+        }
+    }
+
     /// The machine's clock: word times (loop iterations) since it was made, i.e. the last
     /// iteration consumed. [`observer::Executed`]'s times are on this clock.
     pub fn clock(&self) -> u64 {

@@ -136,3 +136,39 @@ fn an_invalid_ias_operand_leaves_the_ring() {
     );
     assert_eq!(m.ias_ring(), 0);
 }
+
+#[test]
+fn a_go_in_pieces_is_the_go_uncut() {
+    // a loop that punches (PCH 0027), adds and branches, with the drum timing on: cut into pieces
+    // of 7 instructions, the machine ends in the same state, with the same counts and cards
+    let program = [
+        (0, "7100270001"), // 0000 PCH 0027 -> 0001
+        (1, "1000300004"), // 0001 AU 0030 -> 0004
+        (4, "4600090000"), // 0004 BMI 0009 else 0000 (never minus: loops)
+        (30, "0000000001"),
+    ];
+    let config = Config::default();
+    let mut whole = machine(config, &program, 0);
+    whole.set_punch(Wiring::EightWord);
+    let mut cut = whole.clone();
+    let r1 = whole.go(1000);
+    let mut calls = 0;
+    let mut cards = Vec::new();
+    let (r2, ended) = cut.go_in_pieces(1000, 7, |m| {
+        calls += 1;
+        cards.extend(m.take_punched());
+        std::ops::ControlFlow::Continue(())
+    });
+    cards.extend(cut.take_punched());
+    assert!(!ended);
+    assert!(calls > 100, "{calls}");
+    assert_eq!(r1, r2);
+    assert_eq!(cards, whole.take_punched());
+    assert_eq!(cut, whole);
+    // `between` can end the run
+    let mut m = machine(config, &program, 0);
+    m.set_punch(Wiring::EightWord);
+    let (r, ended) = m.go_in_pieces(1000, 10, |_| std::ops::ControlFlow::Break(()));
+    assert!(ended);
+    assert_eq!((r.stop.kind, r.instructions), (StopKind::Limit, 10));
+}

@@ -384,7 +384,7 @@ impl Params {
 
 /// A parameter that makes the trajectory uncomputable.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("parameter {name} = {value}: {reason}")]
+#[error("parameter {name} = {}: {reason}", short(*value))]
 pub struct ParamsError {
     /// Field name in [`Params`].
     pub name: &'static str,
@@ -392,6 +392,15 @@ pub struct ParamsError {
     pub value: f64,
     /// What is required.
     pub reason: &'static str,
+}
+
+/// A value for a message: `1e308`, not its 309 digits.
+fn short(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e15).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        v.to_string()
+    }
 }
 
 impl ParamsError {

@@ -465,6 +465,8 @@ pub struct Limits {
     pub instructions: u64,
     /// Drum timing on (word times as SIMH REALTIME) or off (one word time per instruction).
     pub timing: bool,
+    /// Stop the run after this much wall-clock time (checked every [`PIECE`] instructions).
+    pub timeout: Option<std::time::Duration>,
 }
 
 impl Default for Limits {
@@ -472,8 +474,37 @@ impl Default for Limits {
         Limits {
             instructions: 200_000_000,
             timing: true,
+            timeout: None,
         }
     }
+}
+
+/// A program runs in pieces of this many instructions (one uncut GO), between which the
+/// timeout is checked.
+pub const PIECE: u64 = 100_000;
+
+/// Run `m` from its AR for up to `instructions`, in pieces ([`Machine::go_in_pieces`]); true in
+/// the second place when the `timeout` ended the run.
+pub fn go_with_timeout(
+    m: &mut Machine,
+    instructions: u64,
+    timeout: Option<std::time::Duration>,
+) -> (machine::RunReport, bool) {
+    go_with_timeout_observed(m, instructions, timeout, &mut machine::NoObserver)
+}
+
+/// [`go_with_timeout`] with an observer told of every instruction.
+pub fn go_with_timeout_observed<O: machine::Observer>(
+    m: &mut Machine,
+    instructions: u64,
+    timeout: Option<std::time::Duration>,
+    observer: &mut O,
+) -> (machine::RunReport, bool) {
+    let deadline = timeout.map(|t| std::time::Instant::now() + t);
+    m.go_in_pieces_observed(instructions, PIECE, observer, |_| match deadline {
+        Some(d) if std::time::Instant::now() >= d => std::ops::ControlFlow::Break(()),
+        _ => std::ops::ControlFlow::Continue(()),
+    })
 }
 
 /// What a program run produced.
@@ -496,6 +527,8 @@ pub struct RunOutput {
     pub instructions: u64,
     /// Word times of the program run (loading excluded).
     pub word_times: u64,
+    /// The run was ended by [`Limits::timeout`] (the stop is then a `limit` stop).
+    pub timed_out: bool,
 }
 
 impl RunOutput {
@@ -637,7 +670,8 @@ impl Prepared {
             inner: observer,
         };
         let mut m = self.machine;
-        let r = m.go_observed(limits.instructions, u64::MAX, &mut counter);
+        let (r, timed_out) =
+            go_with_timeout_observed(&mut m, limits.instructions, limits.timeout, &mut counter);
         let punched = m.take_punched();
         let values = punched.iter().map(decode_card).collect();
         let mut out = RunOutput {
@@ -648,6 +682,7 @@ impl Prepared {
             instructions: r.instructions,
             word_times: r.word_times,
             called_from: None,
+            timed_out,
         };
         if out.domain_error().is_some() {
             out.called_from = counter.last_call;

@@ -9,7 +9,7 @@ use mac::runtime::Routine;
 use runtime::Session;
 
 fn points(n: usize, seed: u64, gen: impl Fn(&mut Lcg) -> f64) -> Vec<f64> {
-    let mut g = Lcg(seed);
+    let mut g = Lcg::new(seed);
     (0..n).map(|_| gen(&mut g)).collect()
 }
 
@@ -131,7 +131,7 @@ fn arctan_accuracy() {
 #[test]
 fn atan2_accuracy() {
     let mut s = Session::new(true, &[Routine::Atan2]).unwrap();
-    let mut g = Lcg(41);
+    let mut g = Lcg::new(41);
     let pairs: Vec<_> = (0..4000)
         .map(|_| {
             (
@@ -149,7 +149,7 @@ fn atan2_accuracy() {
 #[test]
 fn pow_accuracy() {
     let mut s = Session::new(true, &[Routine::Pow]).unwrap();
-    let mut g = Lcg(51);
+    let mut g = Lcg::new(51);
     let pairs: Vec<_> = (0..3000)
         .map(|_| (g.log_uniform(1e-3, 1e3, false), Some(g.uniform(-3.0, 3.0))))
         .collect();
@@ -223,7 +223,7 @@ fn compact_arctan_accuracy() {
             1.0 / (1.0 + x * x)
         }),
     );
-    let mut g = Lcg(62);
+    let mut g = Lcg::new(62);
     let pairs: Vec<_> = (0..4000)
         .map(|_| {
             (

@@ -36,6 +36,7 @@ fn read_punch_round_trip() {
         &Limits {
             instructions: 1_000_000,
             timing: true,
+            ..Default::default()
         },
     )
     .unwrap();

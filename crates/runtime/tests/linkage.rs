@@ -87,7 +87,7 @@ fn routines_not_loaded_stop_with_0199() {
 #[test]
 fn float_is_exact_and_rounds_half_up() {
     let mut s = Session::new(false, &[Routine::Float]).unwrap();
-    let mut g = Lcg(7);
+    let mut g = Lcg::new(7);
     let mut ns: Vec<i64> = vec![
         0,
         1,
@@ -131,7 +131,7 @@ fn float_is_exact_and_rounds_half_up() {
 #[test]
 fn fix_truncates_toward_zero() {
     let mut s = Session::new(false, &[Routine::Fix]).unwrap();
-    let mut g = Lcg(8);
+    let mut g = Lcg::new(8);
     for _ in 0..3000 {
         let x = g.log_uniform(1e-3, 9.9e9, true);
         let w = f(x);

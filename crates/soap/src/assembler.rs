@@ -376,7 +376,10 @@ impl<'o> Soap<'o> {
         let msg = if card.op == *b"   " {
             "blank operation code (BLANK OP)".to_string()
         } else {
-            format!("unknown operation code '{}' (BLANK OP)", op.trim())
+            format!(
+                "unknown operation code '{}' (BLANK OP)",
+                diag::shown(op.trim())
+            )
         };
         self.diag(Severity::Error, col::OP, msg);
     }

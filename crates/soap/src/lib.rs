@@ -111,7 +111,10 @@ impl std::fmt::Display for Diagnostic {
         write!(
             f,
             "{file}:{}:{}: {sev}: card {:04}: {}",
-            self.line, self.column, self.card, self.message
+            self.line,
+            self.column.max(1),
+            self.card,
+            self.message
         )
     }
 }

@@ -2,15 +2,16 @@
 //! (one print line per punched card, at most 80 columns per card, an error diagnostic for every
 //! halt).
 
-/// A small deterministic xorshift generator (no dependency needed).
-struct Rng(u64);
+/// A seeded generator (`rand`'s `StdRng`: replayable from its seed).
+struct Rng(rand::rngs::StdRng);
 
 impl Rng {
+    fn new(seed: u64) -> Rng {
+        use rand::SeedableRng;
+        Rng(rand::rngs::StdRng::seed_from_u64(seed))
+    }
     fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
+        rand::RngExt::random(&mut self.0)
     }
     fn pick<'a>(&mut self, items: &[&'a str]) -> &'a str {
         items[(self.next() % items.len() as u64) as usize]
@@ -62,7 +63,7 @@ fn loads(deck: &[String]) -> Vec<(String, String)> {
 
 #[test]
 fn random_decks_do_not_panic() {
-    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut r = Rng::new(0x9e37_79b9_7f4a_7c15);
     for _ in 0..300 {
         let n = 1 + (r.next() % 300) as usize;
         let mut src = String::new();
@@ -113,7 +114,7 @@ fn random_decks_do_not_panic() {
 
 #[test]
 fn arbitrary_bytes_do_not_panic() {
-    let mut r = Rng(12345);
+    let mut r = Rng::new(12345);
     for _ in 0..200 {
         let n = (r.next() % 4000) as usize;
         let bytes: Vec<u8> = (0..n).map(|_| (r.next() % 128) as u8).collect();

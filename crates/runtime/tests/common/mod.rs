@@ -6,16 +6,17 @@ use biquinary::Word;
 use mac::runtime::Routine;
 use runtime::{decode_float_word, encode_float_word, ulp_error, word_distance, Session};
 
-/// A small deterministic generator (64-bit LCG, top bits).
-pub struct Lcg(pub u64);
+/// A seeded generator of arguments (`rand`'s `StdRng`: the same arguments for the same seed).
+pub struct Lcg(rand::rngs::StdRng);
 
 impl Lcg {
+    pub fn new(seed: u64) -> Lcg {
+        use rand::SeedableRng;
+        Lcg(rand::rngs::StdRng::seed_from_u64(seed))
+    }
+    /// Uniform in [0, 1).
     pub fn next_f64(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        rand::RngExt::random(&mut self.0)
     }
     /// Uniform in [a, b).
     pub fn uniform(&mut self, a: f64, b: f64) -> f64 {

@@ -1,0 +1,633 @@
+//! # fuzz — every parser, fed arbitrary bytes and mutated real samples, on stable Rust
+//!
+//! No nightly, no `cargo fuzz`: a plain loop, a seeded generator (`rand`'s `StdRng`, so a
+//! failure is replayed by its seed and input number) and checks after every input:
+//!
+//! * **no panic** (each input runs under `catch_unwind`; a panic is a finding with its input);
+//! * **no hang** (each input is timed; one over [`HANG`] is a finding);
+//! * **clean messages**: every error, warning and note a parser produces is non-empty, says
+//!   something after its `FILE:LINE:COL:` place, has no raw control character (escaped as
+//!   `\x1b`), is at most [`MAX_MESSAGE`] characters (echoed input is cut), and has 1-based lines
+//!   and columns;
+//! * **properties** where a parser has one: a parsed deck written out and parsed again gives the
+//!   same cards.
+//!
+//! Inputs: a tenth are random bytes; the rest are the real samples of the target (the
+//! workspace's programs, job files and decks, and the historical kit's decks and sources when
+//! `../shared` is there) with one to four structure-aware mutations: bit flips, random and
+//! "interesting" bytes and tokens (control characters, `é`, `~raw`, `[[step]]`, 309-digit
+//! numbers, …), deleted, duplicated, swapped and spliced lines, truncation.
+//!
+//! Targets ([`Target`]): `deck` (the SIMH deck reader), `job` (job TOML, and one in 64 valid
+//! ones run with a small limit in a scratch folder), `soap` (SOAP II source), `mac` (MAC
+//! source), `params` (the trajectory command's case/engine/model/format and n_i/Tv/Um values).
+//! Hooks for the parsers that are not on main yet — SIMH scripts (`ibm650 simh`), tape (`.tap`)
+//! and disk images — are the commented entries of [`Target::ALL`]: add the parser call in
+//! [`run_one`] and samples in [`corpus`].
+//!
+//! `cargo run --release -p fuzz -- --inputs 1000000` runs every target (docs/fuzzing.md has the
+//! figures); `crates/fuzz/tests/smoke.rs` runs a short smoke of each in the test suite.
+
+use rand::prelude::*;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// An input slower than this is a hang.
+pub const HANG: Duration = Duration::from_secs(5);
+
+/// The longest message a parser may produce.
+pub const MAX_MESSAGE: usize = 1000;
+
+/// A parser under test.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// `cards::Deck::parse_checked`: SIMH deck files.
+    Deck,
+    /// `jobs::parse_job` (and a few runs): job files.
+    Job,
+    /// `soap::assemble`: SOAP II source.
+    Soap,
+    /// `mac::compile`: MAC source.
+    Mac,
+    /// The trajectory parameters (`ibm650 trajectory --case --engine --model --format --ni --tv
+    /// --um`).
+    Params,
+}
+
+impl Target {
+    /// Every target.
+    pub const ALL: [Target; 5] = [
+        Target::Deck,
+        Target::Job,
+        Target::Soap,
+        Target::Mac,
+        Target::Params,
+        // Target::Simh   — SIMH scripts, when `ibm650 simh` lands
+        // Target::Tape   — .tap images, when the 652 tape lands
+        // Target::Disk   — RAMAC disk images, when the 355 lands
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Deck => "deck",
+            Target::Job => "job",
+            Target::Soap => "soap",
+            Target::Mac => "mac",
+            Target::Params => "params",
+        }
+    }
+
+    /// The target named `s`.
+    pub fn from_name(s: &str) -> Option<Target> {
+        Target::ALL.into_iter().find(|t| t.name() == s)
+    }
+}
+
+/// What a run of one target found.
+#[derive(Debug, Default, Clone)]
+pub struct Summary {
+    /// Inputs run.
+    pub inputs: u64,
+    /// Inputs the parser accepted.
+    pub accepted: u64,
+    /// Messages checked.
+    pub messages: u64,
+    /// Findings: panics, hangs, bad messages, broken properties (with the input number).
+    pub findings: Vec<String>,
+    /// The slowest input.
+    pub slowest: Duration,
+    /// Wall time of the run.
+    pub wall: Duration,
+}
+
+/// What one input did.
+#[derive(Debug, Default)]
+struct Outcome {
+    accepted: bool,
+    messages: Vec<String>,
+    problems: Vec<String>,
+}
+
+impl Outcome {
+    fn message(&mut self, m: impl std::fmt::Display) {
+        self.messages.push(m.to_string());
+    }
+}
+
+/// Check one message: see the crate docs.
+pub fn check_message(m: &str) -> Result<(), String> {
+    let body = strip_place(m);
+    if body.trim().is_empty() {
+        return Err(format!("empty message {m:?}"));
+    }
+    if let Some(c) = m.chars().find(|&c| c.is_control() && c != '\n') {
+        return Err(format!("raw control character {c:?} in {:?}", cut(m)));
+    }
+    if m.chars().count() > MAX_MESSAGE {
+        return Err(format!("{} characters: {:?}", m.chars().count(), cut(m)));
+    }
+    if has_zero_place(m) {
+        return Err(format!("a 0 line or column in {:?}", cut(m)));
+    }
+    Ok(())
+}
+
+fn cut(m: &str) -> String {
+    m.chars().take(200).collect()
+}
+
+/// The text after a leading `FILE:LINE:COL: ` (or `FILE:LINE: `) and severity.
+fn strip_place(m: &str) -> &str {
+    let mut rest = m;
+    for sev in ["error: ", "warning: ", "note: "] {
+        if let Some(i) = rest.find(sev) {
+            rest = &rest[i + sev.len()..];
+            return rest;
+        }
+    }
+    // FILE:L:C: message
+    let mut parts = rest.splitn(4, ':');
+    let (_, l, c, tail) = (parts.next(), parts.next(), parts.next(), parts.next());
+    if let (Some(l), Some(c), Some(t)) = (l, c, tail) {
+        if l.bytes().all(|b| b.is_ascii_digit()) && c.bytes().all(|b| b.is_ascii_digit()) {
+            return t;
+        }
+    }
+    rest
+}
+
+/// `name.ext:0:` or `name.ext:3:0:` at the start.
+fn has_zero_place(m: &str) -> bool {
+    let mut parts = m.splitn(4, ':');
+    let _file = parts.next();
+    let l = parts.next().unwrap_or("");
+    let c = parts.next().unwrap_or("");
+    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
+    (digits(l) && l.parse::<u64>() == Ok(0))
+        || (digits(l) && digits(c) && c.parse::<u64>() == Ok(0))
+}
+
+/// The samples of a target: the workspace's own files, and the kit's when present.
+pub fn corpus(target: Target) -> Vec<Vec<u8>> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let mut files: Vec<PathBuf> = Vec::new();
+    let mut add_dir = |dir: &Path, ext: &[&str]| {
+        let mut found = Vec::new();
+        walk(dir, &mut found, 3);
+        found.retain(|p| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| ext.contains(&e))
+        });
+        found.sort();
+        files.extend(found);
+    };
+    let kit = kit::decks_dir();
+    let sw = kit::software_dir();
+    match target {
+        Target::Deck => {
+            add_dir(&root.join("programs"), &["dck"]);
+            if let Some(k) = &kit {
+                add_dir(k, &["dck"]);
+            }
+        }
+        Target::Job => {
+            add_dir(&root.join("tests/jobs"), &["toml"]);
+            if let Some(s) = &sw {
+                add_dir(&s.join("jobs"), &["toml"]);
+            }
+        }
+        Target::Soap => {
+            add_dir(&root.join("programs/lib"), &["soap"]);
+            if let Some(k) = &kit {
+                add_dir(&k.join("soap-cases"), &["txt"]);
+            }
+        }
+        Target::Mac => add_dir(&root.join("programs"), &["mac"]),
+        Target::Params => {}
+    }
+    let mut out: Vec<Vec<u8>> = files
+        .iter()
+        .filter_map(|p| std::fs::read(p).ok())
+        .filter(|b| target != Target::Soap || looks_like_soap(b))
+        .collect();
+    if target == Target::Params {
+        for s in [
+            "all native-f64 reconstructed table 2 10 20",
+            "A native as-printed csv 3.2 5.5 45",
+            "D emulator reconstructed json 1.5 0 89.9",
+            "b native-f64 as-printed table 1e308 -1 90",
+        ] {
+            out.push(s.as_bytes().to_vec());
+        }
+    }
+    if out.is_empty() {
+        out.push(b"X\n".to_vec());
+    }
+    out
+}
+
+/// A kit `.txt` that is SOAP source (not a print file or a console log).
+fn looks_like_soap(b: &[u8]) -> bool {
+    let t = String::from_utf8_lossy(b);
+    !t.contains("\r\n") && t.lines().take(5).any(|l| l.len() > 40)
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>, depth: usize) {
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in rd.flatten() {
+        let p = e.path();
+        if p.is_dir() && depth > 0 {
+            walk(&p, out, depth - 1);
+        } else if p.is_file() {
+            out.push(p);
+        }
+    }
+}
+
+/// Strings that find bugs: control characters, non-ASCII, the formats' own keywords, numbers at
+/// and past every limit.
+const INTERESTING: &[&str] = &[
+    "\u{1b}[2J",
+    "\r",
+    "\n\r",
+    "\t",
+    "\0",
+    "é",
+    "日本",
+    "\u{7f}",
+    "~",
+    "~raw",
+    "~raw7777",
+    "=",
+    "[[step]]",
+    "[machine]",
+    "[paths]",
+    "deck = {",
+    "into = ",
+    "\"",
+    "'",
+    "{",
+    "}",
+    "[",
+    "]",
+    "#",
+    "kit:",
+    "../",
+    "/",
+    "-0",
+    "-",
+    "+",
+    "9999",
+    "10000",
+    "8000",
+    "1951",
+    "0000",
+    "99999999999",
+    "4294967296",
+    "18446744073709551616",
+    "1e308",
+    "nan",
+    "inf",
+    "-inf",
+    "0.0",
+    "1e-320",
+    "start = 8000",
+    "go = true",
+    "expect = { stop = \"limit\" }",
+    "printer = \"p.txt\"",
+    "reader = { decks = [\"a.dck\"] }",
+    " hlt 0000",
+    " bla 0000 1999",
+    "   equ",
+    "rau",
+    "alf",
+    "INTEGRATE",
+    "READ",
+    "PUNCH",
+    "STOP",
+    "IF",
+    "GO TO",
+    "DIMENSION",
+    "**",
+    "(",
+    ")",
+    ",",
+];
+
+/// One mutation of `data` (structure-aware where the input is text lines).
+fn mutate_once(rng: &mut StdRng, data: &mut Vec<u8>, samples: &[Vec<u8>]) {
+    let len = data.len();
+    let pos = |rng: &mut StdRng, n: usize| if n == 0 { 0 } else { rng.random_range(0..=n) };
+    match rng.random_range(0..12) {
+        0 if len > 0 => {
+            let i = rng.random_range(0..len);
+            data[i] ^= 1 << rng.random_range(0..8);
+        }
+        1 if len > 0 => {
+            let i = rng.random_range(0..len);
+            data[i] = rng.random();
+        }
+        2 => {
+            let i = pos(rng, len);
+            data.insert(i, rng.random());
+        }
+        3 | 4 => {
+            let i = pos(rng, len);
+            let t = INTERESTING[rng.random_range(0..INTERESTING.len())];
+            data.splice(i..i, t.bytes());
+        }
+        5 if len > 0 => {
+            let a = rng.random_range(0..len);
+            let b = (a + rng.random_range(1..=16)).min(len);
+            data.drain(a..b);
+        }
+        6 if len > 0 => {
+            let a = rng.random_range(0..len);
+            let b = (a + rng.random_range(1..=32)).min(len);
+            let chunk: Vec<u8> = data[a..b].to_vec();
+            let i = pos(rng, len);
+            data.splice(i..i, chunk);
+        }
+        7 => lines_op(rng, data, samples, LineOp::Swap),
+        8 => lines_op(rng, data, samples, LineOp::Duplicate),
+        9 => lines_op(rng, data, samples, LineOp::Delete),
+        10 => lines_op(rng, data, samples, LineOp::Splice),
+        _ if len > 0 => data.truncate(rng.random_range(0..len)),
+        _ => data.push(rng.random()),
+    }
+}
+
+enum LineOp {
+    Swap,
+    Duplicate,
+    Delete,
+    Splice,
+}
+
+fn lines_op(rng: &mut StdRng, data: &mut Vec<u8>, samples: &[Vec<u8>], op: LineOp) {
+    let mut lines: Vec<Vec<u8>> = data.split(|&b| b == b'\n').map(<[u8]>::to_vec).collect();
+    let n = lines.len();
+    match op {
+        LineOp::Swap if n > 1 => {
+            let (a, b) = (rng.random_range(0..n), rng.random_range(0..n));
+            lines.swap(a, b);
+        }
+        LineOp::Duplicate if n > 0 => {
+            let a = rng.random_range(0..n);
+            let l = lines[a].clone();
+            lines.insert(a, l);
+        }
+        LineOp::Delete if n > 0 => {
+            lines.remove(rng.random_range(0..n));
+        }
+        LineOp::Splice => {
+            let other = &samples[rng.random_range(0..samples.len())];
+            let ol: Vec<&[u8]> = other.split(|&b| b == b'\n').collect();
+            let l = ol[rng.random_range(0..ol.len())].to_vec();
+            let at = rng.random_range(0..=n);
+            lines.insert(at, l);
+        }
+        _ => {}
+    }
+    *data = lines.join(&b'\n');
+}
+
+/// The next input: random bytes, or a window of a sample with 1–4 mutations.
+pub fn input(rng: &mut StdRng, target: Target, samples: &[Vec<u8>]) -> Vec<u8> {
+    if rng.random_range(0..10) == 0 {
+        let n = rng.random_range(0..300);
+        return (0..n).map(|_| rng.random()).collect();
+    }
+    let sample = &samples[rng.random_range(0..samples.len())];
+    // a window of lines keeps large samples (1,400-card sources) fast to parse
+    let max_lines = match target {
+        Target::Soap | Target::Mac => 60,
+        Target::Deck => 100,
+        Target::Job | Target::Params => usize::MAX,
+    };
+    let lines: Vec<&[u8]> = sample.split(|&b| b == b'\n').collect();
+    let mut data = if lines.len() > max_lines {
+        let start = rng.random_range(0..lines.len() - max_lines);
+        lines[start..start + max_lines].join(&b'\n')
+    } else {
+        sample.clone()
+    };
+    for _ in 0..rng.random_range(1..=4) {
+        mutate_once(rng, &mut data, samples);
+    }
+    data
+}
+
+/// A scratch folder for the job runs, with the decks the fuzzed jobs name.
+pub struct Scratch {
+    dir: PathBuf,
+}
+
+impl Scratch {
+    /// Make it (removed when dropped).
+    pub fn new(tag: &str) -> Scratch {
+        let dir = std::env::temp_dir().join(format!("ibm650-fuzz-{tag}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("scratch folder");
+        let _ = std::fs::write(dir.join("a.dck"), "6I19541953 0001 24000080000000000001\n");
+        Scratch { dir }
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// Run one input through the target's parser.
+fn run_one(target: Target, data: &[u8], n: u64, scratch: &Scratch) -> Outcome {
+    let mut o = Outcome::default();
+    match target {
+        Target::Deck => match cards::Deck::parse_checked(data) {
+            Ok((deck, warnings)) => {
+                o.accepted = true;
+                for w in &warnings {
+                    o.message(format!(
+                        "f.dck:{}:{}: warning: {}",
+                        w.line, w.column, w.message
+                    ));
+                }
+                let text = deck.to_text();
+                if !text.len().is_multiple_of(160) {
+                    match cards::Deck::parse(text.as_bytes()) {
+                        Ok(again) if again == deck => {}
+                        _ => o
+                            .problems
+                            .push("a written deck does not parse back the same".into()),
+                    }
+                }
+            }
+            Err(e) => o.message(format!(
+                "f.dck:{}:{}: error: {}",
+                e.line, e.column, e.message
+            )),
+        },
+        Target::Job => {
+            let path = scratch.dir.join("job.toml");
+            match jobs::parse_job(&path, data.to_vec()) {
+                Ok(_) => {
+                    o.accepted = true;
+                    if n.is_multiple_of(64) {
+                        let _ = std::fs::write(&path, data);
+                        let options = jobs::RunOptions {
+                            out_dir: Some(scratch.dir.join("out")),
+                            max_instructions: 20_000,
+                            max_cards: 1_000,
+                            ..Default::default()
+                        };
+                        match jobs::run_job(&path, &options) {
+                            Ok(r) => r.warnings.iter().for_each(|w| o.message(w)),
+                            Err(f) => o.message(&f.error),
+                        }
+                        let _ = std::fs::remove_dir_all(scratch.dir.join("out"));
+                    }
+                }
+                Err(e) => o.message(e),
+            }
+        }
+        Target::Soap => {
+            let text = String::from_utf8_lossy(data);
+            let opts = soap::Options {
+                file_name: "f.soap".into(),
+                ..Default::default()
+            };
+            let asm = soap::assemble(&text, &opts);
+            o.accepted = !asm.has_errors();
+            for d in &asm.diagnostics {
+                o.message(d);
+            }
+        }
+        Target::Mac => {
+            let text = String::from_utf8_lossy(data);
+            match mac::compile(&text, "f.mac") {
+                Ok(_) => o.accepted = true,
+                Err(diags) => diags.iter().for_each(|d| o.message(d)),
+            }
+        }
+        Target::Params => params(data, &mut o),
+    }
+    o
+}
+
+/// The trajectory command's values: case, engine, model, format, n_i, Tv, Um from the words of
+/// the input (missing ones default), through the same `FromStr`s and checks as the CLI.
+fn params(data: &[u8], o: &mut Outcome) {
+    let text = String::from_utf8_lossy(data);
+    let w: Vec<&str> = text.split([' ', '\n']).collect();
+    let word = |i: usize| w.get(i).copied().unwrap_or("");
+    let mut opts = harness::Options::default();
+    let parsed: [Result<(), String>; 4] = [
+        word(0)
+            .parse::<harness::CaseSelection>()
+            .map(|c| opts.case = c),
+        word(1).parse::<harness::Engine>().map(|e| opts.engine = e),
+        word(2).parse::<reference::Model>().map(|m| opts.model = m),
+        word(3).parse::<harness::Format>().map(|f| opts.format = f),
+    ];
+    for r in parsed {
+        if let Err(e) = r {
+            o.message(format!("ibm650: error: {e}"));
+        }
+    }
+    let num = |i: usize| word(i).parse::<f64>().ok();
+    match opts.with_custom(num(4), num(5), num(6)) {
+        Ok(opts) => {
+            o.accepted = true;
+            for i in harness::inputs(&opts) {
+                if let Err(e) = i.params().validate() {
+                    o.message(format!("ibm650: error: bad trajectory parameters: {e}"));
+                }
+            }
+        }
+        Err(e) => o.message(format!("ibm650: error: {e}")),
+    }
+}
+
+/// Run `inputs` inputs of `target` from `seed`; `progress` is called every 100 000 inputs.
+pub fn run(target: Target, inputs: u64, seed: u64, mut progress: impl FnMut(&Summary)) -> Summary {
+    let samples = corpus(target);
+    let scratch = Scratch::new(target.name());
+    let mut rng = StdRng::seed_from_u64(seed ^ (target as u64) << 32);
+    let mut s = Summary::default();
+    let started = Instant::now();
+    for n in 0..inputs {
+        let data = input(&mut rng, target, &samples);
+        let t = Instant::now();
+        let result = std::panic::catch_unwind(|| run_one(target, &data, n, &scratch));
+        let took = t.elapsed();
+        s.inputs += 1;
+        s.slowest = s.slowest.max(took);
+        let shown = String::from_utf8_lossy(&data[..data.len().min(200)]).into_owned();
+        if took > HANG {
+            s.findings.push(format!(
+                "input {n} (seed {seed}): hang, {took:?}: {shown:?}"
+            ));
+        }
+        match result {
+            Err(_) => s
+                .findings
+                .push(format!("input {n} (seed {seed}): panic on {shown:?}")),
+            Ok(o) => {
+                s.accepted += o.accepted as u64;
+                for p in o.problems {
+                    s.findings
+                        .push(format!("input {n} (seed {seed}): {p}: {shown:?}"));
+                }
+                for m in &o.messages {
+                    s.messages += 1;
+                    if let Err(e) = check_message(m) {
+                        s.findings.push(format!("input {n} (seed {seed}): {e}"));
+                    }
+                }
+            }
+        }
+        if (n + 1) % 100_000 == 0 {
+            s.wall = started.elapsed();
+            progress(&s);
+        }
+        if s.findings.len() > 50 {
+            break;
+        }
+    }
+    s.wall = started.elapsed();
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_message_checks_catch_the_kinds_of_issue_10() {
+        assert!(check_message("e.toml:1:4: ").is_err());
+        assert!(check_message("ibm650: error: X = 1\u{1b}[2J").is_err());
+        assert!(check_message(&"9".repeat(1200)).is_err());
+        assert!(check_message("s.soap:3:0: note: card 0001: x").is_err());
+        assert!(check_message("s.soap:0: error: x").is_err());
+        assert!(check_message("s.soap:3:1: note: card 0001: x").is_ok());
+        assert!(check_message("f.dck:2:81: warning: dropped").is_ok());
+    }
+
+    #[test]
+    fn inputs_are_replayable_from_the_seed() {
+        let samples = corpus(Target::Mac);
+        let mut a = StdRng::seed_from_u64(7);
+        let mut b = StdRng::seed_from_u64(7);
+        for _ in 0..50 {
+            assert_eq!(
+                input(&mut a, Target::Mac, &samples),
+                input(&mut b, Target::Mac, &samples)
+            );
+        }
+    }
+}

@@ -1,0 +1,158 @@
+//! Runaway programs stay bounded (issue 10 §3): a program that punches forever is stopped by
+//! `--max-cards` with its own stop kind (the punch file holds exactly the first N cards, written
+//! while the machine ran), one that loops forever by `--timeout` (stop kind `timeout`), and
+//! Ctrl-C leaves neither a half-written output nor a temporary file.
+
+mod common;
+
+use common::{ibm650, stderr, stdout, Scratch};
+
+/// A job whose program punches forever: PCH 0027 with IA 8000, executed from the console's
+/// storage-entry switches.
+const PUNCH_FOREVER: &str = "[[step]]\nname = \"punch forever\"\npunch = { file = \"p.dck\", wiring = \"8word\" }\nstorage_entry = \"7100278000\"\nstart = 8000\n";
+
+/// A job whose program loops forever without punching (NOP 8000 8000).
+const LOOP_FOREVER: &str =
+    "[[step]]\nname = \"loop\"\nstorage_entry = \"0080008000\"\nstart = 8000\n";
+
+#[test]
+fn max_cards_stops_a_punching_loop_with_its_own_stop_kind() {
+    let s = Scratch::new("runaway-cards");
+    let j = s.write("j.toml", PUNCH_FOREVER);
+    let o = ibm650(&[&"run", &j, &"--max-cards", &"25000", &"--json"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["steps"][0]["stop"]["kind"], "card-limit");
+    let err = stderr(&o);
+    assert!(err.contains("stopped after punching 25000 cards"), "{err}");
+    assert!(err.contains("--max-cards"), "{err}");
+    let p = std::fs::read_to_string(s.join("p.dck")).unwrap();
+    assert_eq!(p.lines().count(), 25000);
+    assert!(!common::Scratch::files_in(&s, ".")
+        .iter()
+        .any(|n| n.ends_with(".tmp")));
+    // expected, it is not an error
+    let j = s.write(
+        "k.toml",
+        &format!("{PUNCH_FOREVER}expect = {{ stop = \"card-limit\" }}\n"),
+    );
+    let o = ibm650(&[&"run", &j, &"--max-cards", &"10"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("card-limit stop"), "{}", stdout(&o));
+}
+
+#[test]
+fn timeout_stops_an_endless_loop_with_its_own_stop_kind() {
+    let s = Scratch::new("runaway-time");
+    let j = s.write("j.toml", LOOP_FOREVER);
+    let o = ibm650(&[
+        &"run",
+        &j,
+        &"--timeout",
+        &"0.2",
+        &"--max-instructions",
+        &"100000000000",
+        &"--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["steps"][0]["stop"]["kind"], "timeout");
+    assert!(stderr(&o).contains("(--timeout)"), "{}", stderr(&o));
+    for bad in ["0", "-1", "soon", "nan"] {
+        let o = ibm650(&[&"run", &j, &"--timeout", &bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(stderr(&o).starts_with("ibm650: error:"), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn a_run_in_pieces_is_the_run_uncut() {
+    // the SOAP II example job: the same instructions and word times as SIMH (expect in the job)
+    // although the machine now runs in pieces between which its punch is drained
+    kit::require!("soap2_example1/input/soap/soapII.dck");
+    let s = Scratch::new("runaway-pieces");
+    let o = ibm650(&[
+        &"run",
+        &common::job("soap2_example1.toml"),
+        &"--out",
+        &s.path,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn ctrl_c_leaves_no_temporary_and_no_partial_output() {
+    let s = Scratch::new("runaway-int");
+    let j = s.write("j.toml", PUNCH_FOREVER);
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_ibm650"))
+        .args(["run", "--max-cards", "1000000000000"])
+        .arg(&j)
+        .stderr(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    // wait (bounded) until the punch file's temporary exists and has grown
+    let mut seen = false;
+    for _ in 0..600 {
+        let grown = std::fs::read_dir(&s.path).unwrap().flatten().any(|e| {
+            let n = e.file_name().to_string_lossy().into_owned();
+            n.ends_with(".tmp") && e.metadata().map(|m| m.len() > 100_000).unwrap_or(false)
+        });
+        if grown {
+            seen = true;
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let kill = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    assert!(seen, "the punch file was not streamed to its temporary");
+    assert_eq!(out.status.code(), Some(130));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("interrupted"));
+    let left = s.files_in(".");
+    assert_eq!(left, ["j.toml"], "left behind: {left:?}");
+}
+
+/// A MAC program that never reaches its STOP.
+const MAC_LOOP: &str =
+    "      INTEGER I\n      I = 0\n   10 I = I + 1\n      GO TO 10\n      STOP\n";
+
+#[test]
+fn mac_run_says_why_it_stopped_on_stderr() {
+    let s = Scratch::new("runaway-mac");
+    let src = s.write("loop.mac", MAC_LOOP);
+    let o = ibm650(&[&"mac", &src, &"--run", &"--max-instructions", &"5000"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains(
+            "stopped after 5000 instructions: the limit (--max-instructions 5000) was reached"
+        ),
+        "{err}"
+    );
+    assert!(stdout(&o).contains("stop: limit"), "{}", stdout(&o));
+    let o = ibm650(&[
+        &"mac",
+        &src,
+        &"--run",
+        &"--timeout",
+        &"0.2",
+        &"--max-instructions",
+        &"100000000000",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("(--timeout)"), "{}", stderr(&o));
+    assert!(stdout(&o).contains("stop: timeout"), "{}", stdout(&o));
+}
+
+#[test]
+fn trajectory_timeout_is_its_own_stop() {
+    let o = ibm650(&[&"trajectory", &"--timeout", &"0.01"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("(--timeout)"), "{}", stderr(&o));
+}
