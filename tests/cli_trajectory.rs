@@ -85,6 +85,19 @@ fn negative_values_reach_the_range_check() {
 }
 
 #[test]
+fn a_huge_value_is_echoed_short() {
+    // issue 10 §4: not the 309 digits of 1e308
+    let out = ibm650()
+        .args(["trajectory", "--ni", "2", "--tv", "10", "--um", "1e308"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--um 1e308: must be in [0, 90]"), "{err}");
+    assert!(err.len() < 200, "{err}");
+}
+
+#[test]
 fn case_with_custom_parameters_is_a_usage_error() {
     let out = ibm650()
         .args([

@@ -122,7 +122,7 @@ pub fn params_message(e: &harness::Error) -> String {
                 "um_deg" => "--um",
                 other => other,
             };
-            format!("{flag} {}: {}", p.value, p.reason)
+            format!("{flag} {}: {}", p.value_text(), p.reason)
         }
         other => other.to_string(),
     }

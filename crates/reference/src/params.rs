@@ -404,6 +404,11 @@ fn short(v: f64) -> String {
 }
 
 impl ParamsError {
+    /// The offending value as a message shows it (`1e308`, not its 309 digits).
+    pub fn value_text(&self) -> String {
+        short(self.value)
+    }
+
     fn new(name: &'static str, value: f64, reason: &'static str) -> Self {
         ParamsError {
             name,
