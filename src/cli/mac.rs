@@ -109,9 +109,9 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, Error> {
     }
     plan.check()?;
     let at = Location::file(Path::new("command line"));
-    let bytes = files::read_bytes(&args.source, &at)?;
+    let source = files::read_text(&args.source, &at, "a MAC source")?;
     let name = args.source.display().to_string();
-    let compiled = match mac::compile(&String::from_utf8_lossy(&bytes), &name) {
+    let compiled = match mac::compile(&source, &name) {
         Ok(c) => c,
         Err(diags) => {
             for d in &diags {
@@ -124,7 +124,6 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, Error> {
         }
     };
     let (program, asm) = runtime::assemble_program(&compiled.soap, &name)?;
-    let source = String::from_utf8_lossy(&bytes).to_string();
     let mut commit = outputs::Commit::new();
     if let Some(p) = &args.soap {
         commit.replace(outputs::stage(p, compiled.soap.as_bytes())?);

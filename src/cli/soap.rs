@@ -77,8 +77,11 @@ fn assemble(args: &SoapArgs) -> Result<i32, Error> {
         }
     }
     plan.check()?;
-    let bytes = files::read_bytes(&args.source, &Location::file(Path::new("command line")))?;
-    let source = String::from_utf8_lossy(&bytes);
+    let source = files::read_text(
+        &args.source,
+        &Location::file(Path::new("command line")),
+        "a SOAP source",
+    )?;
     let opts = soap::Options {
         file_name: args.source.display().to_string(),
         optimizer: match args.optimizer {

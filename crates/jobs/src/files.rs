@@ -81,9 +81,42 @@ pub fn read_bytes(path: &Path, at: &Location) -> Result<Vec<u8>, JobError> {
     })
 }
 
+/// `bytes` of the file `path` as text, or an error at the first byte that is not UTF-8, shown
+/// by its value (`byte \xff is not UTF-8 text (a MAC source is UTF-8 text)`): never read
+/// lossily, so no message shows a replacement character for it. `what` names the kind of file.
+pub fn utf8_text(path: &Path, bytes: Vec<u8>, what: &str) -> Result<String, JobError> {
+    String::from_utf8(bytes).map_err(|e| {
+        let good = e.utf8_error().valid_up_to();
+        let bytes = e.as_bytes();
+        let prefix = std::str::from_utf8(&bytes[..good]).unwrap_or("");
+        JobError::Job {
+            at: Location::at_offset(path, prefix, good),
+            message: format!(
+                "byte \\x{:02x} is not UTF-8 text ({what} is UTF-8 text)",
+                bytes[good]
+            ),
+        }
+    })
+}
+
+/// Read a text file ([`read_bytes`], then [`utf8_text`]).
+pub fn read_text(path: &Path, at: &Location, what: &str) -> Result<String, JobError> {
+    utf8_text(path, read_bytes(path, at)?, what)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_byte_that_is_not_utf8_is_shown_by_its_value_and_place() {
+        let e = utf8_text(Path::new("p.mac"), b"ab\nc\xffd".to_vec(), "a MAC source").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "p.mac:2:2: byte \\xff is not UTF-8 text (a MAC source is UTF-8 text)"
+        );
+        assert_eq!(utf8_text(Path::new("p.mac"), "é".into(), "x").unwrap(), "é");
+    }
 
     #[test]
     fn a_missing_file_names_where_it_was_asked_for() {

@@ -98,18 +98,7 @@ pub fn load_job(path: &Path) -> Result<(Source, JobFile), JobError> {
 
 /// Check the bytes of a job file (named `path` in messages) against the schema.
 pub fn parse_job(path: &Path, bytes: Vec<u8>) -> Result<(Source, JobFile), JobError> {
-    let text = String::from_utf8(bytes).map_err(|e| {
-        let good = e.utf8_error().valid_up_to();
-        let bytes = e.as_bytes();
-        let prefix = std::str::from_utf8(&bytes[..good]).unwrap_or("");
-        JobError::Job {
-            at: Location::at_offset(path, prefix, good),
-            message: format!(
-                "byte \\x{:02x} is not UTF-8 text (a job file is UTF-8 TOML)",
-                bytes[good]
-            ),
-        }
-    })?;
+    let text = files::utf8_text(path, bytes, "a job file")?;
     let src = Source {
         file: path.to_path_buf(),
         text,
