@@ -214,13 +214,21 @@ fn a_source_byte_that_is_not_utf8_is_named_by_value_and_place() {
     // issue 10 §4: never a replacement character ('\u{fffd}') in a message
     let s = Scratch::new("not-utf8");
     for (name, text, what) in [
-        ("p.mac", &b"C A COMMENT\n      X = \xff\n"[..], "a MAC source"),
+        (
+            "p.mac",
+            &b"C A COMMENT\n      X = \xff\n"[..],
+            "a MAC source",
+        ),
         ("s.soap", &b"blr 1000 \xff999\n"[..], "a SOAP source"),
     ] {
         let src = s.join(name);
         std::fs::write(&src, text).unwrap();
         let out = s.join("out.dck");
-        let cmd = if name.ends_with(".mac") { "mac" } else { "soap" };
+        let cmd = if name.ends_with(".mac") {
+            "mac"
+        } else {
+            "soap"
+        };
         let o = ibm650(&[&cmd, &src, &"-o", &out]);
         assert_eq!(o.status.code(), Some(2), "{name}");
         let e = error_line(&o);

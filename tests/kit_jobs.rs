@@ -103,7 +103,7 @@ fn text_report_names_each_stop_and_the_total() {
     assert!(lines[3].contains("1201 instructions (+1 failed fetch)"));
     assert_eq!(
         lines[4],
-        "total: 15894 instructions (15895 with failed fetches), 5373166 word times, 515.8 s simulated"
+        "total: 15894 instructions (+1 failed fetch), 5373166 word times, 515.8 s simulated"
     );
 }
 

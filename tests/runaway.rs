@@ -23,6 +23,8 @@ fn max_cards_stops_a_punching_loop_with_its_own_stop_kind() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["steps"][0]["stop"]["kind"], "card-limit");
+    // one card per instruction here: stopped at the very punch of card 25001, not a piece later
+    assert_eq!(v["steps"][0]["instructions"], 25001);
     let err = stderr(&o);
     assert!(err.contains("stopped after punching 25000 cards"), "{err}");
     assert!(err.contains("--max-cards"), "{err}");

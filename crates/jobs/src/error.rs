@@ -166,7 +166,7 @@ pub enum JobError {
     },
     /// The job punched `--max-cards` cards (a runaway program, or a job that needs a larger
     /// limit); the punch file holds the first `limit` cards.
-    #[error("{at}: step {step} ({name}): stopped after punching {limit} cards: the job's limit (--max-cards) was reached; the program may be punching in a loop")]
+    #[error("{at}: step {step} ({name}): stopped after punching {}: the job's limit (--max-cards) was reached; the program may be punching in a loop", diag::count(*limit, "card", "cards"))]
     CardLimit {
         /// The step in the job file.
         at: Location,

@@ -127,11 +127,16 @@ impl JobReport {
             let _ = writeln!(s, "{}", step_line(step));
         }
         let t = &self.total;
+        let failed = t.fast_steps.saturating_sub(t.instructions);
         let _ = writeln!(
             s,
-            "total: {} ({} with failed fetches), {} {}, {:.1} s simulated",
+            "total: {}{}, {} {}, {:.1} s simulated",
             count(t.instructions, "instruction", "instructions"),
-            t.fast_steps,
+            if failed > 0 {
+                format!(" (+{})", count(failed, "failed fetch", "failed fetches"))
+            } else {
+                String::new()
+            },
             t.word_times,
             plural(t.word_times, "word time", "word times"),
             t.simulated_seconds

@@ -72,6 +72,8 @@ struct Files {
     punch_print: bool,
     max_cards: u64,
     cards: u64,
+    /// A card was punched past `max_cards` (not written): the run stops there.
+    over: bool,
 }
 
 impl Files {
@@ -82,6 +84,7 @@ impl Files {
         let room = self.max_cards.saturating_sub(self.cards);
         let keep = (punched.len() as u64).min(room) as usize;
         self.cards += keep as u64;
+        self.over |= keep < punched.len();
         let lines = machine.take_print_lines();
         // lines go with their cards: cut them where the cards were cut
         let lines_kept = if keep < punched.len() {
@@ -214,6 +217,7 @@ impl Session {
                 punch_print: false,
                 max_cards: options.max_cards,
                 cards: 0,
+                over: false,
             },
             max_instructions: options.max_instructions,
             executed: 0,
@@ -399,20 +403,26 @@ impl Session {
         }
     }
 
-    /// PROGRAM START: the machine runs in pieces of [`PIECE`] instructions (one uncut GO, see
-    /// [`Machine::go_in_pieces`]); after each piece its punched cards and print lines go to the
+    /// PROGRAM START: the machine runs in pieces of at most [`PIECE`] instructions (one uncut
+    /// GO, see [`Machine::go_in_sized_pieces`]); after each piece its punched cards and print lines go to the
     /// attached files, and the card limit and the timeout are checked.
     fn go(&mut self) -> Result<Run, JobError> {
         let left = self.max_instructions.saturating_sub(self.executed);
         let (files, deadline) = (&mut self.files, self.deadline);
         let mut failure = None;
         let mut ended = Ended::Machine;
+        // at most one card per instruction: pieces no longer than the cards still allowed plus
+        // one stop the run at the very card that passes the limit (a program that punches
+        // exactly `--max-cards` cards and stops is not cut)
+        let room = std::cell::Cell::new(files.max_cards.saturating_sub(files.cards) + 1);
+        let piece = |_: &Machine| PIECE.min(room.get());
         let between = |m: &mut Machine| {
             if let Err(e) = files.drain(m) {
                 failure = Some(e);
                 return ControlFlow::Break(());
             }
-            if files.cards >= files.max_cards {
+            room.set(files.max_cards.saturating_sub(files.cards) + 1);
+            if files.over {
                 ended = Ended::CardLimit;
                 return ControlFlow::Break(());
             }
@@ -425,10 +435,11 @@ impl Session {
         let (report, _) = match &mut self.inspector {
             Some(ins) => {
                 ins.start_run(&self.machine);
-                self.machine
-                    .go_in_pieces_observed(left, PIECE, ins, between)
+                self.machine.go_in_sized_pieces(left, piece, ins, between)
             }
-            None => self.machine.go_in_pieces(left, PIECE, between),
+            None => self
+                .machine
+                .go_in_sized_pieces(left, piece, &mut machine::NoObserver, between),
         };
         self.executed += report.instructions;
         if let Some(e) = failure {
@@ -603,8 +614,9 @@ impl Session {
         let message = match run.ended {
             Ended::Machine => s.to_string(),
             Ended::CardLimit => format!(
-                "Card limit reached: {} cards punched (--max-cards), IC: {:05}",
-                self.files.max_cards, s.ic
+                "Card limit reached: {} punched (--max-cards), IC: {:05}",
+                diag::count(self.files.max_cards, "card", "cards"),
+                s.ic
             ),
             Ended::Timeout => format!(
                 "Timeout: {} s of wall-clock time (--timeout), IC: {:05}",

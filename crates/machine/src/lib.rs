@@ -473,10 +473,23 @@ impl Machine {
         limit: u64,
         piece: u64,
         observer: &mut O,
+        between: impl FnMut(&mut Machine) -> std::ops::ControlFlow<()>,
+    ) -> (RunReport, bool) {
+        self.go_in_sized_pieces(limit, |_| piece, observer, between)
+    }
+
+    /// [`Machine::go_in_pieces_observed`] with each piece's length chosen before it by
+    /// `piece(&machine)` (at least 1): e.g. no more instructions than cards may still be
+    /// punched, so that a card limit stops the run at the very card that passes it.
+    pub fn go_in_sized_pieces<O: Observer>(
+        &mut self,
+        limit: u64,
+        mut piece: impl FnMut(&Machine) -> u64,
+        observer: &mut O,
         mut between: impl FnMut(&mut Machine) -> std::ops::ControlFlow<()>,
     ) -> (RunReport, bool) {
-        let piece = piece.max(1);
-        let mut total = self.go_observed(limit.min(piece), u64::MAX, observer);
+        let first = piece(self).max(1);
+        let mut total = self.go_observed(limit.min(first), u64::MAX, observer);
         loop {
             if total.stop.kind != StopKind::Limit || total.instructions >= limit {
                 return (total, false);
@@ -484,8 +497,9 @@ impl Machine {
             if between(self).is_break() {
                 return (total, true);
             }
+            let next = piece(self).max(1);
             let r =
-                self.resume_observed((limit - total.instructions).min(piece), u64::MAX, observer);
+                self.resume_observed((limit - total.instructions).min(next), u64::MAX, observer);
             total = RunReport {
                 stop: r.stop,
                 instructions: total.instructions + r.instructions,

@@ -172,3 +172,38 @@ fn a_go_in_pieces_is_the_go_uncut() {
     assert!(ended);
     assert_eq!((r.stop.kind, r.instructions), (StopKind::Limit, 10));
 }
+
+#[test]
+fn pieces_of_changing_length_are_the_go_uncut() {
+    // the same loop, cut into pieces of 1, 2, 3, ... instructions (a card limit shrinks them)
+    let program = [
+        (0, "7100270001"), // 0000 PCH 0027 -> 0001
+        (1, "1000300004"), // 0001 AU 0030 -> 0004
+        (4, "4600090000"), // 0004 BMI 0009 else 0000
+        (30, "0000000001"),
+    ];
+    let mut whole = machine(Config::default(), &program, 0);
+    whole.set_punch(Wiring::EightWord);
+    let mut cut = whole.clone();
+    let r1 = whole.go(500);
+    let mut n = 0;
+    let mut cards = Vec::new();
+    let (r2, ended) = cut.go_in_sized_pieces(
+        500,
+        |_| {
+            n += 1;
+            n
+        },
+        &mut crate::NoObserver,
+        |m| {
+            cards.extend(m.take_punched());
+            std::ops::ControlFlow::Continue(())
+        },
+    );
+    cards.extend(cut.take_punched());
+    assert!(!ended);
+    assert!(n > 20, "{n}");
+    assert_eq!(r1, r2);
+    assert_eq!(cards, whole.take_punched());
+    assert_eq!(cut, whole);
+}
