@@ -153,6 +153,40 @@ fn mac_run_says_why_it_stopped_on_stderr() {
 }
 
 #[test]
+fn mac_run_bounds_a_program_punching_forever() {
+    // the cards of `mac --run` stay in memory until the end: --max-cards bounds them
+    let s = Scratch::new("runaway-mac-cards");
+    let src = s.write(
+        "punch.mac",
+        "      X = 1\n    5 PUNCH X\n      GO TO 5\n      STOP\n",
+    );
+    let deck = s.join("p.dck");
+    let o = ibm650(&[
+        &"mac",
+        &src,
+        &"--run",
+        &"--max-cards",
+        &"7",
+        &"--punch",
+        &deck,
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("stopped after punching 7 cards: the limit (--max-cards 7) was reached"),
+        "{err}"
+    );
+    let out = stdout(&o);
+    assert!(
+        out.contains("card    7: 1\nstop: card-limit (IC: "),
+        "{out}"
+    );
+    assert!(!out.contains("card    8"), "{out}");
+    let punched = std::fs::read_to_string(&deck).unwrap();
+    assert_eq!(punched.lines().count(), 7);
+}
+
+#[test]
 fn trajectory_timeout_is_its_own_stop() {
     let o = ibm650(&[&"trajectory", &"--timeout", &"0.01"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));

@@ -54,6 +54,10 @@ pub struct MacArgs {
     /// With --run: stop a runaway program after this many instructions.
     #[arg(long, value_name = "N", default_value_t = 200_000_000)]
     pub max_instructions: u64,
+    /// With --run: stop a program punching in a loop when it punches a card past this many
+    /// (the cards are kept in memory until the end).
+    #[arg(long, value_name = "N", default_value_t = runtime::DEFAULT_MAX_CARDS)]
+    pub max_cards: u64,
     /// With --run: stop the program after this many seconds of wall-clock time.
     #[arg(long, value_name = "SECONDS", requires = "run", value_parser = super::parse_seconds)]
     pub timeout: Option<std::time::Duration>,
@@ -174,6 +178,7 @@ fn run_on_emulator(
         instructions: args.max_instructions,
         timing: !args.no_timing,
         timeout: args.timeout,
+        cards: args.max_cards,
     };
     let prepared = runtime::prepare_program(program, &data, &limits)?;
     let symbols = args.inspect.symbols(symbols)?;
@@ -210,6 +215,12 @@ fn explain_stop(args: &MacArgs, out: &runtime::RunOutput, hit: Option<&str>) {
         eprintln!(
             "ibm650: error: {file}: the runtime routine {r:?} stopped with a domain error (code {:04})",
             r.error_stop().unwrap_or(0)
+        );
+    } else if out.card_limit {
+        eprintln!(
+            "ibm650: error: {file}: stopped after punching {}: the limit (--max-cards {}) was reached; the program may be punching in a loop",
+            diag::count(args.max_cards, "card", "cards"),
+            args.max_cards
         );
     } else if out.timed_out {
         eprintln!(
@@ -264,14 +275,21 @@ fn run_text(out: &runtime::RunOutput, symbols: &inspect::Symbols, hit: Option<&s
             card_values(card, out.words.get(k).copied())
         ));
     }
-    let kind = if out.timed_out {
+    let kind = if out.card_limit {
+        "card-limit"
+    } else if out.timed_out {
         "timeout"
     } else {
         out.stop.name()
     };
+    // the machine's own stop text says "Instruction limit" for a run ended between pieces
+    let stop = if out.card_limit || out.timed_out {
+        format!("IC: {:05}", out.stop.ic)
+    } else {
+        out.stop.to_string()
+    };
     text.push_str(&format!(
-        "stop: {kind} ({}); {}, {} = {:.1} s of simulated 650 time\n",
-        out.stop,
+        "stop: {kind} ({stop}); {}, {} = {:.1} s of simulated 650 time\n",
         diag::count(out.instructions, "instruction", "instructions"),
         diag::count(out.word_times, "word time", "word times"),
         out.word_times as f64 * 0.096e-3

@@ -467,6 +467,9 @@ pub struct Limits {
     pub timing: bool,
     /// Stop the run after this much wall-clock time (checked every [`PIECE`] instructions).
     pub timeout: Option<std::time::Duration>,
+    /// Stop the run when the program punches a card past this many (the punched cards are
+    /// kept in memory: this bounds it, about 600 bytes a card).
+    pub cards: u64,
 }
 
 impl Default for Limits {
@@ -475,9 +478,14 @@ impl Default for Limits {
             instructions: 200_000_000,
             timing: true,
             timeout: None,
+            cards: DEFAULT_MAX_CARDS,
         }
     }
 }
+
+/// [`Limits::cards`] by default: 100 000 cards, some 60 MB (the trajectory program punches a
+/// few hundred).
+pub const DEFAULT_MAX_CARDS: u64 = 100_000;
 
 /// A program runs in pieces of this many instructions (one uncut GO), between which the
 /// timeout is checked.
@@ -529,6 +537,8 @@ pub struct RunOutput {
     pub word_times: u64,
     /// The run was ended by [`Limits::timeout`] (the stop is then a `limit` stop).
     pub timed_out: bool,
+    /// The run was ended by [`Limits::cards`]: the program punched one card more (not kept).
+    pub card_limit: bool,
 }
 
 impl RunOutput {
@@ -670,9 +680,36 @@ impl Prepared {
             inner: observer,
         };
         let mut m = self.machine;
-        let (r, timed_out) =
-            go_with_timeout_observed(&mut m, limits.instructions, limits.timeout, &mut counter);
-        let punched = m.take_punched();
+        let deadline = limits.timeout.map(|t| std::time::Instant::now() + t);
+        let (mut punched, mut timed_out, mut card_limit) = (Vec::new(), false, false);
+        // at most one card per instruction: pieces no longer than the cards still allowed plus
+        // one end the run at the very card that passes the limit
+        let room = std::cell::Cell::new(limits.cards.saturating_add(1));
+        let (r, _) = m.go_in_sized_pieces(
+            limits.instructions,
+            |_| PIECE.min(room.get()),
+            &mut counter,
+            |m| {
+                punched.extend(m.take_punched());
+                room.set((limits.cards + 1).saturating_sub(punched.len() as u64));
+                if punched.len() as u64 > limits.cards {
+                    card_limit = true;
+                    return std::ops::ControlFlow::Break(());
+                }
+                if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+                    timed_out = true;
+                    return std::ops::ControlFlow::Break(());
+                }
+                std::ops::ControlFlow::Continue(())
+            },
+        );
+        punched.extend(m.take_punched());
+        if punched.len() as u64 > limits.cards {
+            card_limit = true;
+            timed_out = false;
+            punched.truncate(limits.cards as usize);
+            counter.counts.truncate(limits.cards as usize);
+        }
         let values = punched.iter().map(decode_card).collect();
         let mut out = RunOutput {
             punched,
@@ -683,6 +720,7 @@ impl Prepared {
             word_times: r.word_times,
             called_from: None,
             timed_out,
+            card_limit,
         };
         if out.domain_error().is_some() {
             out.called_from = counter.last_call;
