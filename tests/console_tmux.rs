@@ -115,6 +115,18 @@ fn console_steps_the_soap_ii_bootstrap_under_tmux() {
     assert_eq!(s.lines().filter(|l| l.starts_with("195")).count(), 3, "{s}");
     let s = t.command("cards");
     assert!(s.contains("card(s) in the hopper"), "{s}");
+    // the STOP key: a program that loops (NOP 0000 0100 at 0100; SIMH's idle detector stops
+    // the same loop at 0000 by itself) stopped with Ctrl-C
+    t.command("deposit 0100 0000000100+");
+    t.command("deposit ar 0100");
+    t.keys(&["C-l"]);
+    t.wait(|s| s.trim() == "650>");
+    t.keys(&["go", "Enter"]);
+    // the console says so once it has left the line editor (Ctrl-C is then a signal)
+    t.wait(|s| s.contains("running (Ctrl-C is the STOP key)"));
+    t.keys(&["C-c"]);
+    let s = t.wait(|s| s.trim_end().ends_with("650>") && s.contains("stopped by"));
+    assert!(s.contains("stopped by the STOP key, before 0100"), "{s}");
     t.keys(&["quit", "Enter"]);
 }
 

@@ -9,7 +9,8 @@
 //! and the console takes over before its START. Commands (type `help`): `step [N]`, `go [N]`,
 //! `break ADDR|OP`, `watch ADDR`, `delete`, `examine ADDR [N]` (drum, IAS, 8000–8007, or a
 //! register: ar, pr, dist, upper, lower, acc, a, b, c, csw, ov), `deposit ADDR|REG WORD`,
-//! `disasm ADDR [N]`, `cards`, `stop`, `panel`, `set csw|ps|os VALUE`, `quit`. After every
+//! `disasm ADDR [N]`, `cards`, `stop`, `panel`, `set csw|ps|os VALUE`, `quit`; Ctrl-C while
+//! the machine runs is the STOP key (it stops before the next instruction). After every
 //! command that runs the machine the front panel is drawn again (inspect::panel).
 //!
 //! Built on rustyline: a line-oriented console with history and line editing that also works
@@ -24,6 +25,8 @@ use inspect::{Inspector, Settings, Symbols};
 use jobs::{files, Location};
 use machine::{Config, DrumSize, Machine, Stop};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 
 /// Arguments of `ibm650 console`.
 #[derive(Debug, Args)]
@@ -62,11 +65,13 @@ struct Console {
     ins: Inspector,
     last: Option<Stop>,
     punched: Vec<cards::Card>,
+    /// The STOP key: set by Ctrl-C while the machine runs.
+    stop_key: Arc<AtomicBool>,
 }
 
 const HELP: &str = "\
 step [N]            execute N instructions (1), exactly as a run would (no drum reset)
-go [N]              run until a stop, a breakpoint or N instructions (100M)
+go [N]              run until a stop, a breakpoint or N instructions (100M); Ctrl-C = STOP key
 break ADDR|op OP    stop before the instruction at ADDR / with op code OP (e.g. break op hlt)
 watch ADDR          stop after an instruction that changes the word at ADDR
 delete              remove every breakpoint and watchpoint
@@ -75,7 +80,8 @@ examine ADDR [N]    show N words (drum, IAS 9000-9059, 8000-8007) or a register:
 deposit ADDR WORD   store a word (e.g. 6000500007+) in storage or a register
 disasm ADDR [N]     N instructions from ADDR with SOAP mnemonics and symbols
 cards               the reader's hopper, the last cards read and the cards punched
-stop                why the machine stopped last, and the stop indicators
+stop                why the machine stopped last, and the stop indicators (the STOP key
+                    itself is Ctrl-C while the machine runs)
 set csw WORD | set ps stop|run | set os stop|sense   the console switches
 panel               draw the front panel
 quit                leave the console";
@@ -141,11 +147,17 @@ fn console(args: &ConsoleArgs) -> Result<(), Error> {
     if let Some(a) = &args.start {
         m.set_ar(inspect::parse_address(a, &symbols).map_err(usage)?);
     }
+    let mut ins = Inspector::new(Settings::default(), symbols, None);
+    // Ctrl-C while the machine runs is the console's STOP key (Console::run); while a command
+    // is typed, rustyline reads Ctrl-C as a key and the line is dropped
+    let stop_key = Arc::new(AtomicBool::new(false));
+    ins.set_stop_key(stop_key.clone());
     let mut c = Console {
         m,
-        ins: Inspector::new(Settings::default(), symbols, None),
+        ins,
         last: None,
         punched: Vec::new(),
+        stop_key,
     };
     let mut rl = rustyline::DefaultEditor::new().map_err(usage)?;
     println!("IBM 650 console. Type help for the commands.");
@@ -166,6 +178,10 @@ fn console(args: &ConsoleArgs) -> Result<(), Error> {
         let _ = rl.add_history_entry(line);
         if matches!(line, "quit" | "q" | "exit") {
             break;
+        }
+        if matches!(line.split_whitespace().next(), Some("go" | "g")) {
+            println!("running (Ctrl-C is the STOP key)");
+            let _ = std::io::Write::flush(&mut std::io::stdout());
         }
         let out = c.command(line);
         print!("{out}");
@@ -207,7 +223,12 @@ impl Console {
 
     fn run(&mut self, n: u64) -> String {
         self.ins.start_run(&self.m);
+        // the STOP key acts on a running machine only; outside a run Ctrl-C ends the console
+        // as it ends every command (outputs' interrupt handler)
+        self.stop_key.store(false, Ordering::Relaxed);
+        outputs::interrupt_to(Some(self.stop_key.clone()));
         let r = self.m.resume_observed(n, u64::MAX, &mut self.ins);
+        outputs::interrupt_to(None);
         self.punched.extend(self.m.take_punched());
         let mut s = String::new();
         if r.stop.kind != machine::StopKind::Limit || n > 1 {

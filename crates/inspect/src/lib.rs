@@ -67,6 +67,12 @@ pub enum Hit {
         /// Where the instruction is.
         address: u16,
     },
+    /// The operator pressed the console's STOP key (Ctrl-C in `ibm650 console`): the machine
+    /// stops before the next fetch.
+    StopKey {
+        /// The address of the next instruction.
+        address: u16,
+    },
     /// A watched word changed.
     Watch {
         /// The word's address.
@@ -91,6 +97,7 @@ impl Hit {
                 let name = isa::op(*op).map_or(String::new(), |i| format!(" ({})", i.soap));
                 format!("op-code breakpoint {op:02}{name} at {}", at(*address))
             }
+            Hit::StopKey { address } => format!("the STOP key, before {}", at(*address)),
             Hit::Watch {
                 address,
                 old,
@@ -123,6 +130,8 @@ pub struct Inspector {
     watched: Vec<(u16, Option<Word>)>,
     hit: Option<Hit>,
     error: Option<std::io::Error>,
+    /// Set from outside (a signal handler) to stop the machine before the next fetch.
+    stop_key: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
 }
 
 impl std::fmt::Debug for Inspector {
@@ -148,7 +157,14 @@ impl Inspector {
             skip: None,
             hit: None,
             error: None,
+            stop_key: None,
         }
+    }
+
+    /// A STOP key: when `key` becomes true the machine stops before the next fetch (and the key
+    /// is released).
+    pub fn set_stop_key(&mut self, key: std::sync::Arc<std::sync::atomic::AtomicBool>) {
+        self.stop_key = Some(key);
     }
 
     /// Call before each run (GO or resume): takes the watched words' values as they are now
@@ -233,6 +249,12 @@ impl Observer for Inspector {
                 .collect();
         }
         let ar = m.ar();
+        if let Some(key) = &self.stop_key {
+            if key.swap(false, std::sync::atomic::Ordering::Relaxed) {
+                self.hit = Some(Hit::StopKey { address: ar });
+                return ControlFlow::Break(());
+            }
+        }
         if self.skip.take() == Some(ar) {
             return ControlFlow::Continue(());
         }

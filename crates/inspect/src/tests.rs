@@ -236,3 +236,23 @@ fn the_front_panel_lights_show_the_bi_quinary_codes() {
     );
     assert!(p.trim_end().ends_with("at: next 0000"), "{p}");
 }
+
+#[test]
+fn the_stop_key_stops_before_the_next_fetch() {
+    let mut m = machine();
+    let key = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let mut ins = Inspector::new(Settings::default(), Symbols::new(), None);
+    ins.set_stop_key(key.clone());
+    ins.start_run(&m);
+    let r = m.go_observed(1000, u64::MAX, &mut ins);
+    assert_eq!(r.stop.kind, StopKind::Break);
+    assert_eq!(r.instructions, 0);
+    assert_eq!(ins.hit(), Some(&Hit::StopKey { address: 0 }));
+    assert!(
+        !key.load(std::sync::atomic::Ordering::Relaxed),
+        "the key is released"
+    );
+    ins.start_run(&m);
+    let r = m.resume_observed(1000, u64::MAX, &mut ins);
+    assert_eq!(r.stop.kind, StopKind::Programmed);
+}

@@ -8,7 +8,8 @@
 
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, MutexGuard, Once};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard, Once};
 
 /// The live temporaries of this process.
 #[derive(Debug, Default)]
@@ -58,13 +59,30 @@ pub(crate) fn tag() -> String {
     format!("ibm650-{}-", std::process::id())
 }
 
+/// Where an interrupt goes instead of ending the process, while one is set ([`interrupt_to`]).
+static INTERRUPT_KEY: Mutex<Option<Arc<AtomicBool>>> = Mutex::new(None);
+
+/// While `key` is `Some`, Ctrl-C / SIGTERM set it instead of ending the process (the console's
+/// STOP key while the machine runs; no output is being written then); `None` restores the
+/// usual handling. A second interrupt while the key is still set (nobody took the first) ends
+/// the process as usual.
+pub fn interrupt_to(key: Option<Arc<AtomicBool>>) {
+    *INTERRUPT_KEY.lock().unwrap_or_else(|e| e.into_inner()) = key;
+}
+
 /// Install the Ctrl-C / SIGTERM handler (once per process): it removes every live temporary,
 /// says so on standard error, and exits with status 130. A [`crate::Commit`] in progress
-/// finishes its renames first (it holds the same lock).
+/// finishes its renames first (it holds the same lock). While [`interrupt_to`] has set a key,
+/// the interrupt only sets that key.
 pub fn remove_temporaries_on_interrupt() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let _ = ctrlc::set_handler(|| {
+            if let Some(key) = &*INTERRUPT_KEY.lock().unwrap_or_else(|e| e.into_inner()) {
+                if !key.swap(true, Ordering::Relaxed) {
+                    return;
+                }
+            }
             let mut g = lock();
             let live: Vec<PathBuf> = g.live.drain().collect();
             for p in &live {

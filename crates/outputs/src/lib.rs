@@ -50,7 +50,7 @@ pub mod id;
 pub mod plan;
 pub mod write;
 
-pub use cleanup::remove_temporaries_on_interrupt;
+pub use cleanup::{interrupt_to, remove_temporaries_on_interrupt};
 pub use id::{same_file, FileId};
 pub use plan::{check_location, Plan};
 pub use write::{stage, write, Applied, Commit, Staged, Stream};
