@@ -102,6 +102,12 @@ impl Card {
             .iter()
             .map(|&h| code026::hol_to_ascii(h))
             .collect();
+        // a card whose text would read back as the end-of-file card (`~` and blanks) or as a
+        // `~raw` line is written in the `~raw` form, so that it reads back as itself
+        let chars = chars.filter(|s| {
+            let rest = s.strip_prefix('~').map(|r| r.trim_end_matches(' '));
+            !matches!(rest, Some(r) if r.is_empty() || r.starts_with("raw"))
+        });
         match chars {
             Some(s) => s.trim_end_matches(' ').to_string(),
             None => self.to_raw_text(),
@@ -178,6 +184,14 @@ mod tests {
         assert_eq!(c.to_text().len(), 80);
         assert!(Card::from_text("").is_blank());
         assert_eq!(Card::from_text("x   ").to_text(), "x");
+        // not the end-of-file card, not a `~raw` line: the raw form, read back as itself
+        for t in ["~", "~   ", "~raw", "~raw0000"] {
+            let c = Card::from_text(t);
+            assert!(c.to_text().starts_with("~raw"), "{t:?}");
+            let back = crate::Deck::parse(format!("{}\n", c.to_text()).as_bytes()).unwrap();
+            assert_eq!(back.cards, vec![c], "{t:?}");
+        }
+        assert_eq!(Card::from_text("~x").to_text(), "~x");
         assert_eq!(Card::from_text("   ").to_text(), "");
     }
 

@@ -74,7 +74,8 @@ impl Deck {
             return Ok((deck, warnings));
         }
         for (i, line) in split_lines(bytes).enumerate().take(deck.cards.len()) {
-            if line.first() == Some(&b'~') {
+            // `~raw` lines are checked by the parser (the end-of-file card ended the deck)
+            if line.starts_with(b"~raw") {
                 continue;
             }
             let (_, issues) = Card::from_bytes_checked(line);
@@ -358,6 +359,10 @@ mod tests {
             ]
         );
         assert!(Deck::parse_checked(b"~raw0001\nOK\n").unwrap().1.is_empty());
+        // a card starting with `~` is still checked (fuzzing found it was skipped)
+        let (d, w) = Deck::parse_checked(b"~\xff\n").unwrap();
+        assert_eq!(d.cards.len(), 1);
+        assert_eq!((w.len(), w[0].line, w[0].column), (1, 1, 2), "{w:?}");
     }
 
     #[test]
