@@ -59,6 +59,11 @@ fn parse_format(s: &str) -> Result<inspect::Format, String> {
 }
 
 impl InspectArgs {
+    /// The `--trace` file when it is a file (not `-`, standard error): an output to check.
+    pub fn trace_file(&self) -> Option<&Path> {
+        self.trace.as_deref().filter(|t| *t != Path::new("-"))
+    }
+
     /// True when a run must be observed.
     pub fn observed(&self) -> bool {
         self.trace.is_some()

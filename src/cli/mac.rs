@@ -103,12 +103,7 @@ fn compile_and_run(args: &MacArgs) -> Result<i32, Error> {
             plan.output(p, role);
         }
     }
-    if let Some(t) = args
-        .inspect
-        .trace
-        .as_deref()
-        .filter(|t| *t != Path::new("-"))
-    {
+    if let Some(t) = args.inspect.trace_file() {
         plan.output(t, "--trace");
     }
     plan.check()?;

@@ -11,7 +11,7 @@ use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use harness::{CaseSelection, Engine, Format, Options};
 use reference::Model;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `ibm650 trajectory`.
 #[derive(Debug, Args)]
@@ -151,12 +151,7 @@ pub fn run(args: &TrajectoryArgs) -> i32 {
     if let Some(p) = &args.punch {
         plan.output(p, "--punch");
     }
-    if let Some(t) = args
-        .inspect
-        .trace
-        .as_deref()
-        .filter(|t| *t != Path::new("-"))
-    {
+    if let Some(t) = args.inspect.trace_file() {
         plan.output(t, "--trace");
     }
     if let Err(e) = plan.check() {
