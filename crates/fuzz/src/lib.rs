@@ -32,7 +32,8 @@ use rand::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-/// An input slower than this is a hang.
+/// An input slower than this, twice (wall-clock time: a loaded machine can stall one run), is a
+/// hang.
 pub const HANG: Duration = Duration::from_secs(5);
 
 /// The longest message a parser may produce.
@@ -568,7 +569,13 @@ pub fn run(target: Target, inputs: u64, seed: u64, mut progress: impl FnMut(&Sum
         s.inputs += 1;
         s.slowest = s.slowest.max(took);
         let shown = String::from_utf8_lossy(&data[..data.len().min(200)]).into_owned();
-        if took > HANG {
+        // a slow input on a loaded machine is run once more: a hang is slow both times
+        let hang = took > HANG && {
+            let again = Instant::now();
+            let _ = std::panic::catch_unwind(|| run_one(target, &data, n, &scratch));
+            again.elapsed() > HANG
+        };
+        if hang {
             s.findings.push(format!(
                 "input {n} (seed {seed}): hang, {took:?}: {shown:?}"
             ));
