@@ -240,3 +240,25 @@ fn a_source_byte_that_is_not_utf8_is_named_by_value_and_place() {
         assert!(!out.exists());
     }
 }
+
+#[test]
+fn every_deck_command_warns_about_unreadable_characters_and_fails_under_strict() {
+    let s = Scratch::new("deck-strict");
+    let deck = s.join("d.dck");
+    std::fs::write(&deck, b"0000000001\xff\n").unwrap();
+    for cmd in ["list", "show", "disasm"] {
+        let o = ibm650(&[&"deck", &cmd, &deck]);
+        assert_eq!(o.status.code(), Some(0), "{cmd}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("d.dck:1:11: warning: byte \\xff is not a card character"),
+            "{cmd}: {}",
+            stderr(&o)
+        );
+        let o = ibm650(&[&"deck", &cmd, &deck, &"--strict"]);
+        assert_eq!(o.status.code(), Some(2), "{cmd} --strict");
+        assert!(
+            error_line(&o).contains("d.dck:1:11: error: malformed deck"),
+            "{cmd}"
+        );
+    }
+}

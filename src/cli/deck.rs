@@ -125,18 +125,21 @@ pub fn run(args: &DeckArgs) -> i32 {
             wiring,
             float,
         } => list(file, *wiring, *float, strict),
+        // show and disasm read the deck their own way: its warnings (errors under --strict) first
         DeckCommand::Show {
             file,
             cards,
             svg,
             png,
             scale,
-        } => super::deck_show::show(&super::deck_show::ShowArgs {
-            file,
-            cards: *cards,
-            svg: svg.as_ref(),
-            png: png.as_ref(),
-            scale: *scale,
+        } => read(file, strict).and_then(|_| {
+            super::deck_show::show(&super::deck_show::ShowArgs {
+                file,
+                cards: *cards,
+                svg: svg.as_ref(),
+                png: png.as_ref(),
+                scale: *scale,
+            })
         }),
         DeckCommand::Join { files, into } => join(files, into, strict),
         DeckCommand::Split {
@@ -146,7 +149,7 @@ pub fn run(args: &DeckArgs) -> i32 {
             by,
             into,
         } => split(file, *count, *last, *by, into, strict),
-        DeckCommand::Disasm { file } => super::soap::disasm(file),
+        DeckCommand::Disasm { file } => read(file, strict).and_then(|_| super::soap::disasm(file)),
     };
     match result {
         Ok(()) => 0,
