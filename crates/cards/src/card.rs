@@ -95,7 +95,10 @@ impl Card {
     }
 
     /// The line SIMH punches: trailing blanks trimmed; the `~raw` form (`~raw` and 4 octal
-    /// digits per column, 80 columns) when some column has no character.
+    /// digits per column, 80 columns) when some column has no character. A blank card is
+    /// written as one blank (`" "`), not as an empty line: SIMH's trimming loop
+    /// (`sim_punch_card` in `sim_card.c`) stops before removing the first column, so the kit's
+    /// joined decks hold `" "` lines for blank cards; both forms read back as a blank card.
     pub fn to_text(&self) -> String {
         let chars: Option<String> = self
             .columns
@@ -109,7 +112,14 @@ impl Card {
             !matches!(rest, Some(r) if r.is_empty() || r.starts_with("raw"))
         });
         match chars {
-            Some(s) => s.trim_end_matches(' ').to_string(),
+            Some(s) => {
+                let t = s.trim_end_matches(' ');
+                if t.is_empty() {
+                    " ".to_string()
+                } else {
+                    t.to_string()
+                }
+            }
             None => self.to_raw_text(),
         }
     }
@@ -192,7 +202,13 @@ mod tests {
             assert_eq!(back.cards, vec![c], "{t:?}");
         }
         assert_eq!(Card::from_text("~x").to_text(), "~x");
-        assert_eq!(Card::from_text("   ").to_text(), "");
+        assert_eq!(
+            Card::from_text("   ").to_text(),
+            " ",
+            "SIMH keeps one blank"
+        );
+        assert_eq!(Card::BLANK.to_text(), " ");
+        assert!(Card::from_text(" ").is_blank());
     }
 
     #[test]

@@ -3,9 +3,11 @@
 //!
 //! Rows: 12 = 0x800, 11 = 0x400, 0 = 0x200, 1..9 = 0x100 >> (n-1). Lowercase letters get
 //! multi-zone punches (a = 12-0-1, j = 12-11-1, s = 11-0-2) that the 650 numeric decoders treat as
-//! blank. The codes for `" # : ; < > [ \ ] ^ _ \` { | } ~` are not used by any kit deck and
-//! cannot be checked against a reference; they are chosen so that each round-trips through a text
-//! file and none of them is a 650 character.
+//! blank. The whole table is the one SIMH's card library uses for its 026 mode
+//! (`ascii_to_hol_026` in `sim_card.c`), so deck files are read and written as the reference
+//! writes them. Where two characters share a punch (`'`/`@` 4-8, `%`/`(` 0-4-8, `^`/`{` 11-7-8)
+//! the one written back is the later in ASCII order (`@`, `(`, `{`), as SIMH's reverse table is
+//! built by overwriting: the kit's joined decks hold `@` where a source had `'`.
 
 /// Row bit of the 12 (Y, "high") punch.
 pub const ROW_12: u16 = 0x800;
@@ -55,12 +57,12 @@ fn special_punch(b: u8) -> Option<u16> {
         b'\\' => 0x20A,
         b']' => 0x412,
         b'^' => 0x406,
-        b'_' => 0x212,
-        b'`' => 0x806,
-        b'{' => 0x00C,
-        b'|' => 0x805,
-        b'}' => 0x405,
-        b'~' => 0x205,
+        b'_' => 0x082,
+        b'`' => 0x212,
+        b'{' => 0x406,
+        b'|' => 0x806,
+        b'}' => 0x805,
+        b'~' => 0x005,
         _ => return None,
     };
     Some(h)
@@ -80,22 +82,57 @@ pub fn ascii_to_hol(b: u8) -> Option<u16> {
     }
 }
 
-/// Characters tried first when a punch has two characters (`(` before `%`, `'` before `@`).
-const PREFERRED: &[u8] = b"('";
-
 /// The character SIMH writes for a punched column; `None` when the punch has no character (the
-/// card is then written in `~raw` form).
+/// card is then written in `~raw` form). Of two characters with the same punch, the later in
+/// ASCII order.
 pub fn hol_to_ascii(hol: u16) -> Option<char> {
     reverse_table()[(hol & 0xFFF) as usize].map(char::from)
+}
+
+/// The character the reference simulator's 650 panels see in a punched column (its
+/// `sim_hol_to_ascii` in `i650_sys.c`, used by every wiring and by `carddeck print`): `?` for a
+/// 12-punched 0 (12-0), `!` for an 11-punched 0 (11-0), otherwise the first ASCII character with
+/// that punch, the aliases shown as `(` (0-4-8) and `-` (4-8), and `~` for a punch without a
+/// character. (It differs from [`hol_to_ascii`], which gives what a deck file holds: `&` for
+/// 12-0, `@` for 4-8.)
+pub fn panel_char(hol: u16) -> char {
+    let hol = hol & 0xFFF;
+    match hol {
+        0xA00 => return '?',
+        0x600 => return '!',
+        // The panels' table has `}` on 7-8 (the punch of `"`), so 12-7-9, `}` in deck files,
+        // has no character there.
+        0x805 => return '~',
+        _ => {}
+    }
+    match first_table()[hol as usize] {
+        Some(b'%') => '(',
+        Some(b'@' | b'\'') => '-',
+        Some(b) => b as char,
+        None => '~',
+    }
+}
+
+fn first_table() -> &'static [Option<u8>; 4096] {
+    static TABLE: std::sync::OnceLock<[Option<u8>; 4096]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t = [None; 4096];
+        for b in b' '..=b'~' {
+            if let Some(h) = ascii_to_hol(b) {
+                t[h as usize].get_or_insert(b);
+            }
+        }
+        t
+    })
 }
 
 fn reverse_table() -> &'static [Option<u8>; 4096] {
     static TABLE: std::sync::OnceLock<[Option<u8>; 4096]> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| {
         let mut t = [None; 4096];
-        for b in PREFERRED.iter().copied().chain(b' '..=b'~') {
+        for b in b' '..=b'~' {
             if let Some(h) = ascii_to_hol(b) {
-                t[h as usize].get_or_insert(b);
+                t[h as usize] = Some(b);
             }
         }
         t
@@ -157,10 +194,25 @@ mod tests {
             let back = hol_to_ascii(h).unwrap() as u8;
             match b {
                 b'%' => assert_eq!(back, b'('),
-                b'@' => assert_eq!(back, b'\''),
+                b'\'' => assert_eq!(back, b'@'),
+                b'^' => assert_eq!(back, b'{'),
                 _ => assert_eq!(back, b, "{}", b as char),
             }
         }
+    }
+
+    #[test]
+    fn panel_characters() {
+        assert_eq!(panel_char(0xA00), '?');
+        assert_eq!(panel_char(0x600), '!');
+        assert_eq!(panel_char(0x882), '?');
+        assert_eq!(panel_char(0x022), '-');
+        assert_eq!(panel_char(0x222), '(');
+        assert_eq!(panel_char(0x406), '^');
+        assert_eq!(panel_char(0x805), '~');
+        assert_eq!(panel_char(0xFFF), '~');
+        assert_eq!(panel_char(0xB00), 'a');
+        assert_eq!(panel_char(0x900), 'A');
     }
 
     #[test]

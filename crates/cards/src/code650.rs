@@ -2,8 +2,10 @@
 //!
 //! Five characters fill a word, two digits each, the first character in digits 10–9. Reading a
 //! column alphabetically goes punch → character (026 table) → upper case → code; a character
-//! outside the 650 set reads as blank (00). The 4-8 punch (`'`/`@`) reads as code 49, the second
-//! code for minus. Punching goes code → character → punch, letters optionally in lower case.
+//! outside the 650 set reads as blank (00). The 4-8 punch (`'`/`@`) reads as `-`, code 30, as the
+//! reference simulator reads it (its punch-to-character conversion maps 4-8 to `-`); code 49,
+//! the second code for minus, is punched and printed as `-` but never produced by reading.
+//! Punching goes code → character → punch, letters optionally in lower case.
 
 use crate::code026;
 
@@ -55,10 +57,10 @@ pub fn code_to_char(code: u8) -> Option<char> {
 }
 
 /// The code read from one punched column (alphabetic reading): blank for anything outside the
-/// 650 set, letters of either case as the upper-case code, the 4-8 punch as 49.
+/// 650 set, letters of either case as the upper-case code, the 4-8 punch as `-` (30).
 pub fn hol_to_code(hol: u16) -> u8 {
     if hol == 0x022 {
-        return 49;
+        return 30;
     }
     code026::hol_to_ascii(hol)
         .and_then(|c| char_to_code(c.to_ascii_uppercase()))
@@ -72,13 +74,14 @@ pub fn code_to_hol(code: u8, lowercase: bool) -> u16 {
     code026::ascii_to_hol(c as u8).unwrap_or(0)
 }
 
-/// The characters of a word's codes, digits 10–9 first, `n` characters from the left
-/// (invalid codes as blanks). Invalid bi-quinary digits count as 0.
+/// The characters of a word's codes, digits 10–9 first, `n` characters from the left. An
+/// invalid code gives `~`, as the reference simulator's panels print and punch it (its code
+/// table holds `~` for every unused code). Invalid bi-quinary digits count as 0.
 pub fn word_chars(w: &biquinary::Word, n: usize) -> String {
     word_codes(w)
         .iter()
         .take(n)
-        .map(|&c| code_to_char(c).unwrap_or(' '))
+        .map(|&c| code_to_char(c).unwrap_or('~'))
         .collect()
 }
 
@@ -152,8 +155,8 @@ mod tests {
         assert_eq!(code(b'a'), 61);
         assert_eq!(code(b'z'), 89);
         assert_eq!(code(b'%'), 39);
-        assert_eq!(code(b'\''), 49);
-        assert_eq!(code(b'@'), 49);
+        assert_eq!(code(b'\''), 30);
+        assert_eq!(code(b'@'), 30);
         for b in *b"&?!\"#:;<>[\\]^_`{|}~" {
             assert_eq!(code(b), 0, "{}", b as char);
         }

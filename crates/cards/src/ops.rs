@@ -55,16 +55,22 @@ pub fn split_pat(deck: &Deck) -> (Deck, Deck) {
     split_by(deck, is_pat_card)
 }
 
-/// `carddeck print`: the card trimmed, upper case, `?` and `!` shown as `0`, characters
-/// outside the 650 set as blanks (the caller ends the line with CR LF).
+/// `carddeck print`: each column's panel character ([`crate::code026::panel_char`]) upper
+/// case, `?` and `!` (12-0, 11-0) shown as `0`, characters outside the 650 set as blanks — except
+/// `~` (a punch without a character), which the reference prints as it is — then trailing
+/// blanks trimmed (the caller ends the line with CR LF).
 pub fn print_card(card: &Card) -> String {
     let line: String = card
         .columns
         .iter()
-        .map(|&h| match crate::code026::hol_to_ascii(h) {
-            Some('?' | '!') => '0',
-            _ => crate::code_to_char(crate::code650::hol_to_code(h)).unwrap_or(' '),
-        })
+        .map(
+            |&h| match crate::code026::panel_char(h).to_ascii_uppercase() {
+                '?' | '!' => '0',
+                '~' => '~',
+                c if crate::char_to_code(c).is_some() => c,
+                _ => ' ',
+            },
+        )
         .collect();
     line.trim_end().to_string()
 }

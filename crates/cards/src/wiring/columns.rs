@@ -2,7 +2,7 @@
 //! alphabetic fields in the two-digit code, and decimal fields.
 
 use crate::card::Card;
-use crate::code650;
+use crate::{code026, code650};
 
 /// One column read numerically.
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
@@ -40,14 +40,27 @@ pub fn alpha(card: &Card, c1: usize, c2: usize) -> u64 {
     })
 }
 
-/// The decimal number in columns `c1..=c2`: plain digits only; any other character makes the
-/// whole field all 9s, or counts as 0 when `blank_zero` (the "num_blank=0" fields).
+/// The character an alphabetic panel sees in column `col` (1-based): the panel character
+/// ([`code026::panel_char`]; the 4-8 punch is `-`), kept as it is (lowercase stays lowercase)
+/// when its upper case is in the 650 set, otherwise a blank.
+pub fn panel_char(card: &Card, col: usize) -> char {
+    let c = code026::panel_char(card.column(col).unwrap_or(0));
+    if code650::char_to_code(c.to_ascii_uppercase()).is_some() {
+        c
+    } else {
+        ' '
+    }
+}
+
+/// The decimal number in columns `c1..=c2` (as [`panel_char`] sees them): plain digits only;
+/// any other character makes the whole field all 9s — except a blank, which counts as 0 when
+/// `blank_zero` (the "num_blank=0" fields). A character outside the 650 set is a blank.
 pub fn num_field(card: &Card, c1: usize, c2: usize, blank_zero: bool) -> u64 {
     let mut v = 0u64;
     for col in c1..=c2 {
-        let d = match card.char_at(col) {
+        let d = match panel_char(card, col) {
             c @ '0'..='9' => c as u64 - '0' as u64,
-            _ if blank_zero => 0,
+            ' ' if blank_zero => 0,
             _ => return 10u64.pow((c2 - c1 + 1) as u32) - 1,
         };
         v = v * 10 + d;
@@ -89,5 +102,15 @@ mod tests {
         assert_eq!(num_field(&c, 6, 9, false), 27);
         assert_eq!(num_field(&c, 10, 13, false), 9999);
         assert_eq!(num_field(&c, 10, 13, true), 270);
+        let c = Card::from_text("1a2 ?&4");
+        assert_eq!(num_field(&c, 1, 3, true), 999, "a letter is not a blank");
+        assert_eq!(
+            num_field(&c, 4, 7, true),
+            4,
+            "characters outside the 650 set are blanks"
+        );
+        assert_eq!(panel_char(&c, 2), 'a');
+        assert_eq!(panel_char(&c, 5), ' ');
+        assert_eq!(panel_char(&Card::from_text("'@"), 2), '-');
     }
 }

@@ -8,7 +8,17 @@ use biquinary::Word;
 
 /// True when a column holds a 12-punched digit (`A`–`I`, `?`, `&`, or `+` in column 1).
 pub fn is_load_card(card: &Card) -> bool {
-    card.char_at(1) == '+' || (1..=80).any(|col| numeric_column(card, col).y)
+    first_high_punch(card).is_some()
+}
+
+/// The first column (1-based) holding a 12-punched digit under the 8WORD rule (`A`–`I`, `?`,
+/// `&`, or `+` in column 1): the column the RA and FDS panels use to tell their card formats
+/// apart.
+pub fn first_high_punch(card: &Card) -> Option<usize> {
+    if card.char_at(1) == '+' {
+        return Some(1);
+    }
+    (1..=80).find(|&col| numeric_column(card, col).y)
 }
 
 /// The 8WORD read: words 1–8 from the card, 9 and 10 zero; a 12-punch makes a load card.

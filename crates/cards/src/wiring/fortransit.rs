@@ -1,12 +1,14 @@
 //! The FORTRANSIT wiring (MACHINE.md §5.4): FORTRAN statements, IT statements and data cards
 //! in; data, IT header, SOAP and IT source cards out.
 //!
-//! The card layouts follow the spec. The print lines of SOAP, IT source and IT header cards are
-//! not given there and no FORTRANSIT listing is in the kit: the card text in upper case
-//! (unverified); data cards print like IT data output (leading zeros blanked).
+//! The card layouts follow the spec. The print lines are not given there and no FORTRANSIT
+//! listing is in the kit: they follow the reference simulator's `encode_fortransit_wiring`
+//! (see [`punch`]), and the kit's FORTRANSIT runs give the same `print.txt` as the reference
+//! run. A comment card has `C` (or `c`) in column 1; any character of the 650 set in column 6,
+//! `0` included, makes a continuation card.
 
 use super::columns::{alpha, num_field};
-use super::eightword::{sign_zone, word_text, Zone};
+use super::eightword::{word_text, Zone};
 use super::{PunchOut, ReadOut};
 use crate::card::Card;
 use crate::code650::word_chars;
@@ -27,12 +29,12 @@ pub fn read(card: &Card) -> ReadOut {
     for (k, x) in w.iter_mut().take(6).enumerate() {
         *x = word(false, alpha(card, 7 + 5 * k, 11 + 5 * k));
     }
-    let comment = if card.char_at(1) == 'C' {
-        8_000_000_000
-    } else {
-        0
-    };
-    let continuation = if card.column(6) != Some(0) {
+    // Columns 1 and 6 as the panel sees them: upper-cased (the kit's sources are written in
+    // lowercase, `c` for a comment), characters outside the 650 set blank; any other character
+    // in column 6, `0` included, marks a continuation card.
+    let col1 = super::columns::panel_char(card, 1).to_ascii_uppercase();
+    let comment = if col1 == 'C' { 8_000_000_000 } else { 0 };
+    let continuation = if super::columns::panel_char(card, 6) != ' ' {
         800_000_000
     } else {
         0
@@ -41,43 +43,90 @@ pub fn read(card: &Card) -> ReadOut {
     ReadOut::plain(w)
 }
 
-/// FORTRANSIT punch, by the flags of word 10.
+/// FORTRANSIT punch, by the flags of word 10 (the layouts and print lines of the reference
+/// simulator's `encode_fortransit_wiring`).
 pub fn punch(words: &[Word; 10]) -> PunchOut {
     let f = &words[9];
     let number = field(&words[8], 4, 1);
     let flag = |k: u8| digit(f, k) == 8;
     let mut card = Card::BLANK;
+    let negative = |w: &Word| w.is_negative() && !w.is_zero();
     if flag(10) {
+        // Data card: 8 words, negative ones 11-punched; printed with leading zeros blanked, a
+        // zero word after the first as blanks.
         let mut line = String::new();
         for (k, w) in words.iter().take(8).enumerate() {
-            card.put_text(10 * k + 1, &word_text(w, sign_zone(w)));
-            let sign = if w.is_negative() { '-' } else { ' ' };
-            line.push_str(&format!("{:>10}{sign} ", super::it::blank_zeros(w)));
+            let zone = if negative(w) { Zone::X } else { Zone::None };
+            card.put_text(10 * k + 1, &word_text(w, zone));
+            if k > 0 && w.is_zero() {
+                line.push_str(&" ".repeat(11));
+            } else {
+                let sign = if negative(w) { '-' } else { ' ' };
+                line.push_str(&format!("{:>10}{sign}", super::it::blank_zeros(w)));
+            }
+            line.push(' ');
         }
         return PunchOut::printed(card, line);
     }
     if flag(1) {
+        // IT header: an 8-word load card (12-punch on each units digit, 11 if negative);
+        // printed without separators, word 5 as 10 digits, the others with leading zeros
+        // blanked and the units digit shown with its 12-punch (`+` for 0, `A`–`I`).
+        let mut line = String::new();
         for (k, w) in words.iter().take(8).enumerate() {
-            card.put_text(10 * k + 1, &word_text(w, Zone::Y));
+            let zone = if negative(w) { Zone::X } else { Zone::Y };
+            card.put_text(10 * k + 1, &word_text(w, zone));
+            let m = field(w, 10, 1);
+            if k == 4 {
+                line.push_str(&format!("{m:010}"));
+            } else {
+                if m < 10 {
+                    line.push_str(&" ".repeat(9));
+                } else {
+                    line.push_str(&format!("{:>9}", m / 10));
+                }
+                line.push(match m % 10 {
+                    0 => '+',
+                    d => (b'A' + d as u8 - 1) as char,
+                });
+            }
         }
-    } else if flag(2) && !flag(4) {
-        let text = |w: &Word, n: usize| word_chars(w, n).to_ascii_lowercase();
-        card.put_text(43, &text(&words[0], 5));
-        card.put_text(48, &text(&words[3], 3));
-        card.put_text(51, &text(&words[1], 5));
-        card.put_text(57, &text(&words[2], 5));
-        card.put_text(63, &text(&words[4], 5));
-        card.put_text(68, &text(&words[5], 5));
-    } else if flag(4) {
-        card.put_text(1, &format!("{number:04}+"));
-        let text: String = words[..6].iter().map(|w| word_chars(w, 5)).collect();
-        card.put_text(43, &text.to_ascii_lowercase());
-        card.put_text(77, &format!("{number:04}"));
-    } else {
-        return PunchOut::printed(card, String::new());
+        return PunchOut::printed(card, line);
     }
-    let line = card.to_text().to_ascii_uppercase();
-    PunchOut::printed(card, line)
+    let text = |w: &Word, n: usize| word_chars(w, n);
+    if flag(2) && !flag(4) {
+        // SOAP source card (columns 41-42 blank).
+        let (loc, op, d, i) = (
+            text(&words[0], 5),
+            text(&words[3], 3),
+            text(&words[1], 5),
+            text(&words[2], 5),
+        );
+        let remarks = format!("{}{}", text(&words[4], 5), text(&words[5], 5));
+        card.put_text(43, &loc.to_ascii_lowercase());
+        card.put_text(48, &op.to_ascii_lowercase());
+        card.put_text(51, &d.to_ascii_lowercase());
+        card.put_text(57, &i.to_ascii_lowercase());
+        card.put_text(63, &remarks.to_ascii_lowercase());
+        let line = format!("  {number:>4}      {loc}    {op}   {d}   {i}      {remarks}");
+        return PunchOut::printed(card, line);
+    }
+    if flag(4) {
+        // IT source card: number and `+`, the 30 characters in 43-72, the number again.
+        let statement: String = words[..6].iter().map(|w| text(w, 5)).collect();
+        card.put_text(1, &format!("{number:04}+"));
+        card.put_text(43, &statement.to_ascii_lowercase());
+        card.put_text(77, &format!("{number:04}"));
+        let head = if number == 0 {
+            " ".repeat(5)
+        } else {
+            format!("{number:>4}+")
+        };
+        let line = format!("{head}{:37}{statement}    {number:04}", "");
+        return PunchOut::printed(card, line);
+    }
+    // No flag: a blank card and an empty print line.
+    PunchOut::printed(card, String::new())
 }
 
 #[cfg(test)]

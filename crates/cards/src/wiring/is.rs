@@ -1,9 +1,11 @@
 //! The IS wiring (Bell Labs interpretive system, MACHINE.md §5.4): the card formats of the
 //! interpretive system in, its load and output cards out.
 //!
-//! The read formats and the card layouts follow the spec. The print line's spacing is not
-//! given there and no IS listing is in the kit: location, then the words separated by two
-//! blanks (unverified).
+//! The read formats and the card layouts follow the spec. The print line (no IS listing is in
+//! the kit; this is the reference simulator's `encode_is_wiring`, and the kit's IS runs give
+//! the same `print.txt` as the reference run): the location right-aligned in 4 columns (a
+//! blank then 3 digits below 1000), then each word after two blanks as `±N NNNNNNN NN`, or
+//! `±N NNN NNN NNN` for the first three words of a trace card.
 
 use super::eightword::{word_text, Zone};
 use super::{PunchOut, ReadOut};
@@ -118,20 +120,39 @@ pub fn punch(words: &[Word; 10]) -> PunchOut {
         };
     }
     let mut card = Card::BLANK;
-    card.put_text(1, &format!("{:04}", field(&words[9], 8, 5)));
     let loc = field(&words[0], 8, 5);
-    if loc >= 1000 {
-        card.put_text(6, &format!("{loc:04}"));
+    // The word count is punched with all its digits (`%01d`), as the reference does; only
+    // counts up to 6 make sense.
+    let wc = field(&words[1], 8, 5);
+    let head = if loc < 1000 {
+        format!("{:04}  {loc:03}{wc}", field(&words[9], 8, 5))
     } else {
-        card.put_text(7, &format!("{loc:03}"));
+        format!("{:04} {loc:04}{wc}", field(&words[9], 8, 5))
+    };
+    card.put_text(1, &head);
+    let mut col = 1 + head.len();
+    for k in 0..6 {
+        if (k as u64) < wc {
+            let w = &words[2 + k];
+            let sign = if w.is_negative() { '-' } else { '+' };
+            card.put_text(col, &format!("{sign}{:010}", field(w, 10, 1)));
+        }
+        col += 11;
     }
-    let wc = (field(&words[1], 8, 5) as usize).min(6);
-    card.put_text(10, &format!("{}", wc % 10));
+    let problem = if words[8].is_negative() {
+        0
+    } else {
+        field(&words[8], 10, 1).min(999)
+    };
+    card.put_text(col, &format!("{problem:03}"));
     let trace = field(&words[0], 10, 9) != 0;
-    let mut line = format!("{loc:04}");
-    for (k, w) in words[2..2 + wc].iter().enumerate() {
+    let mut line = if loc < 1000 {
+        format!(" {loc:03}")
+    } else {
+        format!("{loc:04}")
+    };
+    for (k, w) in words[2..2 + (wc as usize).min(6)].iter().enumerate() {
         let sign = if w.is_negative() { '-' } else { '+' };
-        card.put_text(11 + 11 * k, &format!("{sign}{:010}", field(w, 10, 1)));
         let m = field(w, 10, 1);
         let printed = if trace && k < 3 {
             format!(
@@ -152,7 +173,6 @@ pub fn punch(words: &[Word; 10]) -> PunchOut {
         line.push_str("  ");
         line.push_str(&printed);
     }
-    card.put_text(77, &format!("{:03}", field(&words[8], 10, 1).min(999)));
     PunchOut::printed(card, line)
 }
 
@@ -227,7 +247,7 @@ mod tests {
         );
         assert_eq!(
             out.print_line.unwrap(),
-            "0123  +0 0000000 12  -0 0000000 05"
+            " 123  +0 0000000 12  -0 0000000 05"
         );
         words[0] = w("-1230000");
         let out = punch(&words);

@@ -1,11 +1,15 @@
 //! The IT wiring (Internal Translator, MACHINE.md §5.4): IT statement and data cards in; data
 //! output and SOAP source cards (for the IT/SOAP chain) out.
 //!
-//! The card layouts follow the spec. Details the spec leaves open, chosen here and unverified
-//! (no IT output is in the kit): the type column 3/4 is punched for reservation cards (word 10
-//! digit 10 = 8) only; the data-output print line shows each word right-aligned in 10 columns
-//! with leading zeros blanked, then its sign and a blank; the SOAP-card print line is the card
-//! text in upper case.
+//! The card layouts follow the spec; where it is silent they follow the reference simulator's
+//! `encode_it_wiring` (SIMH `i650_cdp.c`), and the kit's IT runs give the same files as the
+//! reference run: the type column 3/4 is punched for reservation cards (word 10 digit 10 = 8)
+//! only; in a data-output card both words of the first pair carry a 12-punch over their 3rd
+//! digit, a negative word an 11-punch over its units, −0 is punched as 0; the data-output print
+//! line shows each word right-aligned in 10 columns with leading zeros blanked, then its sign
+//! and a blank (the kit's `it/it_example_1_out.txt` is this line); the SOAP-card print line is
+//! `  CCCC  T  LLLLL  S OOO   DDDDD   IIIII      RRRRRRRRRR` (card number right-aligned, type,
+//! location, sign, op, D, I, remarks, upper case).
 
 use super::columns::{alpha, num_field};
 use super::eightword::{word_text, zoned_digit, Zone};
@@ -42,41 +46,57 @@ pub fn punch(words: &[Word; 10]) -> PunchOut {
         return data_output(words);
     }
     let mut card = Card::BLANK;
-    if digit(f, 10) == 8 {
-        card.put_text(41, if digit(f, 9) == 8 { "4" } else { "3" });
-    }
-    if digit(f, 7) == 8 {
+    let ty = match (digit(f, 10) == 8, digit(f, 9) == 8) {
+        (true, true) => '4',
+        (true, false) => '3',
+        _ => ' ',
+    };
+    let negative = digit(f, 7) == 8;
+    card.put_text(41, &ty.to_string());
+    if negative {
         card.put_text(42, "-");
     }
-    let text = |w: &Word, n: usize| word_chars(w, n).to_ascii_lowercase();
-    card.put_text(43, &text(&words[0], 5));
-    card.put_text(48, &text(&words[1], 3));
-    card.put_text(51, &text(&words[2], 5));
-    card.put_text(57, &text(&words[3], 5));
-    card.put_text(63, &text(&words[4], 5));
-    card.put_text(68, &text(&words[5], 5));
-    let line = card.to_text().to_ascii_uppercase();
+    let text = |w: &Word, n: usize| word_chars(w, n);
+    let (loc, op, d, i) = (
+        text(&words[0], 5),
+        text(&words[1], 3),
+        text(&words[2], 5),
+        text(&words[3], 5),
+    );
+    let remarks = format!("{}{}", text(&words[4], 5), text(&words[5], 5));
+    card.put_text(43, &loc.to_ascii_lowercase());
+    card.put_text(48, &op.to_ascii_lowercase());
+    card.put_text(51, &d.to_ascii_lowercase());
+    card.put_text(57, &i.to_ascii_lowercase());
+    card.put_text(63, &remarks.to_ascii_lowercase());
+    let line = format!(
+        "  {:>4}  {ty}  {loc}  {} {op}   {d}   {i}      {remarks}",
+        field(&words[8], 8, 5),
+        if negative { '-' } else { ' ' }
+    );
     PunchOut::printed(card, line)
 }
 
-/// Up to 4 (variable, value) pairs, stopping after a pair when the next word is 0; the first
-/// pair's variable word is 12-punched on its 3rd digit.
+/// Up to 4 (variable, value) pairs, stopping after a pair when the next word is 0; both words
+/// of the first pair are 12-punched on their 3rd digit.
 fn data_output(words: &[Word; 10]) -> PunchOut {
     let mut card = Card::BLANK;
     let mut line = String::new();
     for p in 0..4 {
-        let (var, val) = (&words[2 * p], &words[2 * p + 1]);
-        for (k, w) in [var, val].into_iter().enumerate() {
+        for k in 0..2 {
+            let w = &words[2 * p + k];
+            let negative = w.is_negative() && !w.is_zero();
             let col = 20 * p + 10 * k + 1;
-            card.put_text(col, &word_text(w, super::eightword::sign_zone(w)));
+            let zone = if negative { Zone::X } else { Zone::None };
+            card.put_text(col, &word_text(w, zone));
+            if p == 0 {
+                card.put_text(col + 2, &zoned_digit(digit(w, 8), Zone::Y).to_string());
+            }
             line.push_str(&format!(
                 "{:>10}{} ",
                 blank_zeros(w),
-                if w.is_negative() { '-' } else { ' ' }
+                if negative { '-' } else { ' ' }
             ));
-        }
-        if p == 0 {
-            card.put_text(3, &zoned_digit(digit(var, 8), Zone::Y).to_string());
         }
         if p == 3 || words[2 * p + 2].is_zero() {
             break;
@@ -132,7 +152,7 @@ mod tests {
         let out = punch(&words);
         assert_eq!(
             out.card.unwrap().to_text(),
-            "00?0000100000000002N00000001010000000007"
+            "00?000010000?000002N00000001010000000007"
         );
         assert!(out
             .print_line

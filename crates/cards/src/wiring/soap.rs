@@ -1,5 +1,9 @@
 //! The SOAP and SOAPA wirings (MACHINE.md §5.4, SOAP.md §2.3 and §12): SOAP II source cards in,
 //! SOAP II output cards and the 407 assembly listing out.
+//!
+//! A type-5 card (the comment card of the SOAP II that IT patches, kit `it/soapII_patch.dck`)
+//! is punched by its flags like any other card but printed as a comment, `5`, 14 blanks and
+//! the card text, as the reference simulator's panel does for types 1 and 5.
 
 use super::columns::{alpha, num_field};
 use super::eightword::{print_word, word_text, Zone};
@@ -17,7 +21,7 @@ pub fn read(card: &Card, soapa: bool) -> [Word; 10] {
         c @ '0'..='9' => c as u64 - '0' as u64,
         _ => 0,
     };
-    let negative = card.char_at(42) == '-';
+    let negative = super::columns::panel_char(card, 42) == '-';
     let w10 = 100 * t + if t != 0 { 80 } else { 0 } + if negative { 8 } else { 0 };
     let op_tags = alpha(card, 48, 50) * 10_000 + alpha(card, 56, 56) * 100 + alpha(card, 62, 62);
     let v = [
@@ -95,12 +99,15 @@ pub fn punch(words: &[Word; 10], soapa: bool) -> PunchOut {
     let mut card = Card::BLANK;
     card.put_text(41, &src.card_text());
     card.put_text(17, &format!("{:04}", field(&words[8], 4, 1)));
-    if src.comment() {
+    if src.type_char == '1' {
         card.put_text(1, "0?0000800?");
         return PunchOut::printed(card, src.comment_line());
     }
     if flags.punch_a() || src.type_char == '2' {
         card.put_text(1, "0?0000800?");
+        if src.type_char == '5' {
+            return PunchOut::printed(card, src.comment_line());
+        }
         let mut line = src.listing_part();
         if flags.bypass() {
             line.push_str("    BYPASS");
@@ -117,6 +124,9 @@ pub fn punch(words: &[Word; 10], soapa: bool) -> PunchOut {
     card.put_text(21, &format!("24{location:04}800?"));
     let zone = if flags.negative() { Zone::X } else { Zone::Y };
     card.put_text(31, &word_text(&words[6], zone));
+    if src.type_char == '5' {
+        return PunchOut::printed(card, src.comment_line());
+    }
     PunchOut::printed(card, generating_line(&src, &words[6], location, flags))
 }
 
@@ -149,13 +159,9 @@ impl Source {
             sign: if flags.negative() { '-' } else { ' ' },
             text: all
                 .into_iter()
-                .map(|c| code_to_char(c).unwrap_or(' '))
+                .map(|c| code_to_char(c).unwrap_or('~'))
                 .collect(),
         }
-    }
-
-    fn comment(&self) -> bool {
-        self.type_char == '1'
     }
 
     fn part(&self, from: usize, len: usize) -> &str {
@@ -172,9 +178,10 @@ impl Source {
         )
     }
 
-    /// `1`, 14 blanks, card columns 43–72.
+    /// The type (`1` for SOAP II comments, `5` for the comments of the SOAP that IT patches),
+    /// 14 blanks, card columns 43–72.
     fn comment_line(&self) -> String {
-        format!("1{:14}{}", "", self.text)
+        format!("{}{:14}{}", self.type_char, "", self.text)
     }
 
     /// Print columns 1–45: type, L, sign, OP, D, D tag, I, I tag, remarks.
