@@ -1,8 +1,12 @@
 //! `ibm650 run JOB.toml [--out DIR] [--json] [--max-instructions N] [--max-cards N]
 //! [--timeout SECONDS] [--strict] [--no-timing] [--dump-drum FILE.dck] [--trace FILE ...]
-//! [--break ADDR ...] [--watch ADDR ...]`: run a job file with the `jobs` crate and print the
+//! [--break ADDR ...] [--watch ADDR ...] [--quiet]`: run a job file with the `jobs` crate and print the
 //! report. A breakpoint or watchpoint ends the job where it stops (exit code 1), its stop and
 //! registers in the report.
+//!
+//! While the job runs, the console lines (the print lines of an echoing punch, `deck = { print
+//! }` listings) go to standard output, or to standard error with `--json` so that standard
+//! output stays one JSON document; `--quiet` drops them.
 
 use clap::Args;
 use std::path::PathBuf;
@@ -41,6 +45,9 @@ pub struct RunArgs {
     /// Trace and breakpoints.
     #[command(flatten)]
     pub inspect: super::inspect_args::InspectArgs,
+    /// Do not show console lines (echoed punch lines, deck listings) while the job runs.
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 /// Run the job; returns the exit code.
@@ -59,6 +66,13 @@ pub fn run(args: &RunArgs) -> i32 {
             return e.exit_code();
         }
     };
+    let console = if args.quiet {
+        jobs::Console::none()
+    } else if args.json {
+        jobs::Console::stderr()
+    } else {
+        jobs::Console::stdout()
+    };
     let options = jobs::RunOptions {
         out_dir: args.out.clone(),
         max_instructions: args.max_instructions,
@@ -70,6 +84,7 @@ pub fn run(args: &RunArgs) -> i32 {
         max_cards: args.max_cards,
         timeout: args.timeout,
         strict: args.strict,
+        console,
     };
     match jobs::run_job(&args.job, &options) {
         Ok(report) => {

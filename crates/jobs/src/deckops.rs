@@ -6,6 +6,11 @@
 //! * `deck = { split = "src.dck", by = "5cd" | "pat", into = ["f1", "f2"] }` moves the 5-words-
 //!   per-card load cards (5cd) or the availability cards (pat) to f2.
 //!
+//! * `deck = { print = "f" }` lists the deck on the 407 printer file and the console (done by
+//!   the session, which holds the printer: [`print_lines`] gives the lines).
+//! * `deck = { delete = ["f", …] }` deletes files that an earlier step of the job wrote (SIMH
+//!   `del`, used by the kit scripts to remove intermediate decks); a file already gone is fine.
+//!
 //! As in SIMH, an empty second file is not written (and an old one at that place is removed;
 //! the step report says so). The outputs of a step are replaced together at its end.
 
@@ -16,35 +21,102 @@ use crate::schema::{DeckOp, IntoFiles, PathText, SplitBy};
 use cards::Deck;
 use toml::Spanned;
 
-/// Perform a deck step; returns the files written and the existing files removed.
+/// The kind of a deck step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// `join`.
+    Join,
+    /// `split`.
+    Split,
+    /// `print`.
+    Print,
+    /// `delete`.
+    Delete,
+}
+
+/// Which operation a deck step is; checks that it has exactly one and only the keys it uses.
+pub fn kind(src: &Source, op: &Spanned<DeckOp>) -> Result<Kind, JobError> {
+    let span = op.span();
+    let op = op.get_ref();
+    let kinds = [
+        (op.join.is_some(), Kind::Join),
+        (op.split.is_some(), Kind::Split),
+        (op.print.is_some(), Kind::Print),
+        (op.delete.is_some(), Kind::Delete),
+    ];
+    let present: Vec<Kind> = kinds.iter().filter(|k| k.0).map(|k| k.1).collect();
+    let [kind] = present[..] else {
+        return Err(src.error(
+            span,
+            "a deck step needs exactly one of `join = [...]`, `split = \"...\"`, `print = \"...\"` or `delete = [...]`",
+        ));
+    };
+    if kind != Kind::Split && (op.count.is_some() || op.last.is_some() || op.by.is_some()) {
+        return Err(src.error(span, "`count`, `last` and `by` belong to `split`"));
+    }
+    match (kind, &op.into) {
+        (Kind::Print | Kind::Delete, Some(into)) => Err(src.error(
+            into.span(),
+            "`into` belongs to `join` and `split`; `print` and `delete` write no file",
+        )),
+        (Kind::Join | Kind::Split, None) => Err(src.error(
+            span,
+            "`join` and `split` need `into` (the file or files to write)",
+        )),
+        _ => Ok(kind),
+    }
+}
+
+/// Perform a join, split or delete step (a print step is done by the session: it needs the
+/// printer); returns the files written and the existing files removed (deleted).
 pub fn run(
     src: &Source,
     paths: &mut Paths,
     op: &Spanned<DeckOp>,
 ) -> Result<outputs::Applied, JobError> {
-    let span = op.span();
+    let kind = kind(src, op)?;
     let op = op.get_ref();
-    match (&op.join, &op.split) {
-        (Some(inputs), None) => {
-            no_split_keys(src, op, span)?;
-            join(src, paths, inputs, &op.into)
+    match (kind, &op.into) {
+        (Kind::Join, Some(into)) => join(src, paths, op.join.as_deref().unwrap_or(&[]), into),
+        (Kind::Split, Some(into)) => {
+            split(src, paths, op, into, op.split.as_ref().expect("split"))
         }
-        (None, Some(input)) => split(src, paths, op, input),
-        _ => Err(src.error(
-            span,
-            "a deck step needs exactly one of `join = [...]` or `split = \"...\"`",
-        )),
+        (Kind::Delete, _) => delete(src, paths, op.delete.as_deref().unwrap_or(&[])),
+        _ => Ok(outputs::Applied::default()),
     }
 }
 
-fn no_split_keys(src: &Source, op: &DeckOp, span: std::ops::Range<usize>) -> Result<(), JobError> {
-    if op.count.is_some() || op.last.is_some() || op.by.is_some() {
-        return Err(src.error(
-            span,
-            "`count`, `last` and `by` belong to `split`, not `join`",
-        ));
+/// The lines `carddeck print` gives for a deck file named in the job (MACHINE.md §5.5).
+pub fn print_lines(src: &Source, paths: &Paths, input: &PathText) -> Result<Vec<String>, JobError> {
+    let deck = read_input(src, paths, input)?;
+    Ok(deck.cards.iter().map(cards::print_card).collect())
+}
+
+/// Delete files the job wrote. Deleting anything else (an input, a `kit:` file) is an error,
+/// found before the job runs (the preflight check); a file already gone is not.
+fn delete(
+    src: &Source,
+    paths: &mut Paths,
+    files: &[PathText],
+) -> Result<outputs::Applied, JobError> {
+    let mut commit = outputs::Commit::new();
+    for f in files {
+        if !paths.was_written(f.get_ref()) {
+            return Err(src.error(
+                f.span(),
+                format!(
+                    "{:?}: `delete` removes only files an earlier step of this job wrote",
+                    f.get_ref()
+                ),
+            ));
+        }
+        commit.remove(paths.output_path(f.get_ref()));
     }
-    Ok(())
+    let done = commit.apply()?;
+    for f in files {
+        paths.forget(f.get_ref());
+    }
+    Ok(done)
 }
 
 /// Read one input deck named in the job.
@@ -81,13 +153,14 @@ fn split(
     src: &Source,
     paths: &mut Paths,
     op: &DeckOp,
+    into: &Spanned<IntoFiles>,
     input: &PathText,
 ) -> Result<outputs::Applied, JobError> {
-    let outs = match op.into.get_ref() {
+    let outs = match into.get_ref() {
         IntoFiles::Many(v) if v.len() == 2 => v.clone(),
         _ => {
             return Err(src.error(
-                op.into.span(),
+                into.span(),
                 "`split` writes two files: `into = [\"first\", \"second\"]`",
             ))
         }

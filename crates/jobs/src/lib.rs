@@ -15,6 +15,7 @@
 //! them. Errors are one enum, [`JobError`], each naming the file, line and column and what is
 //! wrong.
 
+pub mod console;
 pub mod deckops;
 pub mod dump;
 pub mod error;
@@ -26,6 +27,7 @@ pub mod schema;
 pub mod session;
 pub mod trace;
 
+pub use console::Console;
 pub use error::{JobError, Location};
 pub use report::{JobReport, StepReport, StopReport};
 pub use session::Session;
@@ -65,6 +67,8 @@ pub struct RunOptions {
     pub timeout: Option<std::time::Duration>,
     /// A deck character read as a blank column, or columns past 80, is an error, not a warning.
     pub strict: bool,
+    /// Where echoed punch lines and `deck = { print }` listings are shown (default: nowhere).
+    pub console: Console,
 }
 
 impl RunOptions {
@@ -87,6 +91,7 @@ impl Default for RunOptions {
             max_cards: DEFAULT_MAX_CARDS,
             timeout: None,
             strict: false,
+            console: Console::none(),
         }
     }
 }
@@ -227,6 +232,7 @@ fn run_session(
         };
         if let Some(r) = step_report {
             note_outputs(&mut report.outputs, &r.outputs);
+            report.outputs.retain(|o| !r.removed.contains(o));
             report.steps.push(r);
         }
         report.sum();

@@ -149,6 +149,12 @@ impl Paths {
     pub fn was_written(&self, rel: &str) -> bool {
         self.written.contains(&normalise(rel))
     }
+
+    /// Forget that `rel` was written (it was deleted): a later read looks beside the job file
+    /// again.
+    pub fn forget(&mut self, rel: &str) {
+        self.written.remove(&normalise(rel));
+    }
 }
 
 /// The key under which an output is remembered: the path text without `./` segments.

@@ -92,6 +92,24 @@ pub fn preflight(
         let number = k + 1;
         let step = spanned.get_ref();
         crate::session::check_shape(src, step, spanned.span())?;
+        if let Some(op) = &step.deck {
+            crate::deckops::kind(src, op)?;
+            // `delete` removes only what an earlier step of this job wrote
+            for t in op.get_ref().delete.iter().flatten() {
+                let id = File::new(paths.input(src, t)?, String::new(), src.at(t.span())).id;
+                let Some(at) = produced.iter().position(|p| *p == id) else {
+                    return Err(src.error(
+                        t.span(),
+                        format!(
+                            "{:?}: `delete` removes only files an earlier step of this job wrote",
+                            t.get_ref()
+                        ),
+                    ));
+                };
+                produced.remove(at);
+                paths.forget(t.get_ref());
+            }
+        }
         let mut inputs: Vec<File> = Vec::new();
         for (t, what) in step_inputs(step) {
             let path = paths.input(src, t)?;
@@ -186,7 +204,13 @@ fn step_inputs(step: &Step) -> Vec<(&PathText, &'static str)> {
     let mut v: Vec<(&PathText, &'static str)> = Vec::new();
     if let Some(op) = &step.deck {
         let op = op.get_ref();
-        for t in op.join.iter().flatten().chain(op.split.iter()) {
+        for t in op
+            .join
+            .iter()
+            .flatten()
+            .chain(op.split.iter())
+            .chain(op.print.iter())
+        {
             v.push((t, "an input of the deck step"));
         }
     }
@@ -220,8 +244,7 @@ impl Out {
 /// The files a step writes, with what they are.
 fn step_outputs(step: &Step) -> Vec<(PathText, Out)> {
     let mut v: Vec<(PathText, Out)> = Vec::new();
-    if let Some(op) = &step.deck {
-        let into = &op.get_ref().into;
+    if let Some(into) = step.deck.as_ref().and_then(|op| op.get_ref().into.as_ref()) {
         match into.get_ref() {
             IntoFiles::One(name) => {
                 v.push((PathText::new(into.span(), name.clone()), Out::Deck));

@@ -47,7 +47,7 @@ pub struct StepReport {
     pub simulated_seconds: f64,
     /// Files written by the step.
     pub outputs: Vec<String>,
-    /// Existing files the step removed (an empty second half of a split).
+    /// Existing files the step removed (an empty second half of a split, `deck = { delete }`).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub removed: Vec<String>,
 }
@@ -154,10 +154,11 @@ fn step_line(step: &StepReport) -> String {
                 line.push_str(&format!(", wrote {}", step.outputs.join(", ")));
             }
             if !step.removed.is_empty() {
-                line.push_str(&format!(
-                    ", removed {} (the second part is empty)",
-                    step.removed.join(", ")
-                ));
+                let why = match step.outputs.is_empty() {
+                    true => "",
+                    false => " (the second part is empty)",
+                };
+                line.push_str(&format!(", removed {}{why}", step.removed.join(", ")));
             }
             line
         }

@@ -118,14 +118,21 @@ pub struct PunchSpec {
     /// List each punched card's print line on the printer file (absent = unchanged; initially
     /// false).
     pub print: Option<bool>,
+    /// Also show each punched card's print line on the console (SIMH `set cdp1 echo`; absent =
+    /// unchanged; initially false).
+    pub echo: Option<bool>,
 }
 
-/// A card-deck operation (MACHINE.md §5.6).
+/// A card-deck operation (MACHINE.md §5.6), or deleting files.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DeckOp {
     /// `join = [a, b, ...]`, `into = "c"`.
     pub join: Option<Vec<PathText>>,
+    /// `print = "f"`: list the deck on the 407 printer file and the console (`carddeck print`).
+    pub print: Option<PathText>,
+    /// `delete = ["f", ...]`: delete files an earlier step of the job wrote (SIMH `del`).
+    pub delete: Option<Vec<PathText>>,
     /// `split = "src"` with `count`, `last` or `by`, `into = ["first", "second"]`.
     pub split: Option<PathText>,
     /// Split after `count` cards; negative: the last |count| cards go to the second file.
@@ -135,7 +142,7 @@ pub struct DeckOp {
     /// Split by kind of card.
     pub by: Option<SplitBy>,
     /// The output file(s): one for `join`, two for `split`.
-    pub into: Spanned<IntoFiles>,
+    pub into: Option<Spanned<IntoFiles>>,
 }
 
 /// `into = "file"` or `into = ["first", "second"]`.
@@ -214,6 +221,8 @@ pub struct Expect {
     pub lower: Option<WordValue>,
     /// Distributor.
     pub dist: Option<WordValue>,
+    /// The program register's op-code part after the stop (SIMH `PROP`), two digits.
+    pub prop: Option<OpCode>,
     /// Instructions executed in the step.
     pub instructions: Option<u64>,
     /// Word times of the step.
@@ -361,6 +370,48 @@ impl Visitor<'_> for AddressVisitor {
     }
 }
 
+/// A two-digit operation code (`"70"`, or an integer 0..99).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OpCode(pub u8);
+
+impl<'de> Deserialize<'de> for OpCode {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(OpCodeVisitor)
+    }
+}
+
+struct OpCodeVisitor;
+
+impl Visitor<'_> for OpCodeVisitor {
+    type Value = OpCode;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("an operation code 00..99 (integer or string of 1 or 2 digits)")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<OpCode, E> {
+        if (0..=99).contains(&v) {
+            Ok(OpCode(v as u8))
+        } else {
+            Err(E::custom(format!("operation code {v} is not in 00..99")))
+        }
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<OpCode, E> {
+        self.visit_i64(v.min(i64::MAX as u64) as i64)
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<OpCode, E> {
+        let t = v.trim();
+        if t.is_empty() || t.len() > 2 || !t.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(E::custom(format!(
+                "operation code {v:?} is not 1 or 2 digits (00..99)"
+            )));
+        }
+        Ok(OpCode(t.parse().map_err(E::custom)?))
+    }
+}
+
 /// A word, written as a string (`"7019519999"`, `"-0000000001"`, `"70 1951 9999"`, `"-0"`) or a
 /// small integer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -455,6 +506,35 @@ deck = { split = "deck_out.dck", last = 10, into = ["body.dck", "res.dck"] }
         assert_eq!(e.ar, Some(Address(1951)));
         assert_eq!(e.stop.as_ref().unwrap().0, "hopper-empty");
         assert_eq!(steps[2].deck.as_ref().unwrap().get_ref().last, Some(10));
+    }
+
+    #[test]
+    fn echo_print_and_delete_fields() {
+        let j = parse(
+            r#"
+[[step]]
+punch = { file = "d.dck", echo = true }
+[[step]]
+deck = { print = "src.txt" }
+[[step]]
+deck = { delete = ["a.dck", "b.dck"] }
+"#,
+        )
+        .unwrap();
+        let steps: Vec<&Step> = j.steps.iter().map(|s| s.get_ref()).collect();
+        assert_eq!(steps[0].punch.as_ref().unwrap().echo, Some(true));
+        let print = steps[1].deck.as_ref().unwrap().get_ref();
+        assert_eq!(print.print.as_ref().unwrap().get_ref(), "src.txt");
+        assert!(print.into.is_none());
+        let delete = steps[2].deck.as_ref().unwrap().get_ref();
+        assert_eq!(delete.delete.as_ref().unwrap().len(), 2);
+        let e = parse("[[step]]\nstart = 1\nexpect = { prop = \"7\" }\n").unwrap();
+        let p = e.steps[0].get_ref().expect.as_ref().unwrap().get_ref().prop;
+        assert_eq!(p, Some(OpCode(7)));
+        let e = parse("[[step]]\nexpect = { prop = \"700\" }\n").unwrap_err();
+        assert!(e.message().contains("00..99"), "{e}");
+        let e = parse("[[step]]\npunch = { echo = \"yes\" }\n").unwrap_err();
+        assert!(e.message().contains("bool"), "{e}");
     }
 
     #[test]

@@ -10,9 +10,14 @@
 //! attached files ([`outputs::Stream`]), so memory stays bounded whatever a program punches,
 //! and the job's `--max-cards` and `--timeout` are checked. When the machine stops, the punch and
 //! printer files are replaced together by everything written since they were attached
-//! ([`outputs::Commit`]), and `expect` is checked.
+//! ([`outputs::Commit`]), and `expect` is checked. Print lines go to the printer file when the
+//! punch prints (`print = true`) and to the [`Console`] when it echoes (`echo = true`).
+//!
+//! A deck step joins, splits or deletes files ([`deckops`]), or lists a deck (`print`) on the
+//! printer file, if one is attached, and on the console.
 
-use crate::deckops;
+use crate::console::Console;
+use crate::deckops::{self, Kind};
 use crate::error::JobError;
 use crate::paths::{Paths, Source};
 use crate::report::{self, Registers, StepReport, StopReport};
@@ -70,6 +75,9 @@ struct Files {
     punch: Option<Attached>,
     printer: Option<Attached>,
     punch_print: bool,
+    /// `echo = true`: each punched card's print line is also shown on the console.
+    punch_echo: bool,
+    console: Console,
     max_cards: u64,
     cards: u64,
     /// A card was punched past `max_cards` (not written): the run stops there.
@@ -100,13 +108,32 @@ impl Files {
             }
             p.stream.write(text.as_bytes())?;
         }
-        if let (true, Some(pr)) = (self.punch_print, &mut self.printer) {
+        let lines = &lines[..lines_kept];
+        if self.punch_print {
+            self.print(lines, self.punch_echo)?;
+        } else if self.punch_echo {
+            for l in lines {
+                self.console.line(l);
+            }
+        }
+        Ok(())
+    }
+
+    /// Print lines on the printer file (when one is attached) and, with `show`, on the
+    /// console.
+    fn print(&mut self, lines: &[String], show: bool) -> Result<(), JobError> {
+        if let Some(pr) = &mut self.printer {
             let mut text = String::new();
-            for l in &lines[..lines_kept] {
+            for l in lines {
                 text.push_str(l);
                 text.push_str("\r\n");
             }
             pr.stream.write(text.as_bytes())?;
+        }
+        if show {
+            for l in lines {
+                self.console.line(l);
+            }
         }
         Ok(())
     }
@@ -215,6 +242,8 @@ impl Session {
                 punch: None,
                 printer: None,
                 punch_print: false,
+                punch_echo: false,
+                console: options.console.clone(),
                 max_cards: options.max_cards,
                 cards: 0,
                 over: false,
@@ -294,6 +323,13 @@ impl Session {
         };
         if let Some(op) = &step.deck {
             r.action = "deck";
+            if deckops::kind(src, op)? == Kind::Print {
+                let input = op.get_ref().print.as_ref().expect("a print step");
+                let lines = deckops::print_lines(src, paths, input)?;
+                self.files.print(&lines, true)?;
+                r.outputs = self.write_files()?;
+                return Ok(r);
+            }
             let done = deckops::run(src, paths, op)?;
             let shown = |v: &[PathBuf]| v.iter().map(|p| p.display().to_string()).collect();
             r.outputs = shown(&done.written);
@@ -360,6 +396,9 @@ impl Session {
             }
             if let Some(p) = punch.print {
                 self.files.punch_print = p;
+            }
+            if let Some(e) = punch.echo {
+                self.files.punch_echo = e;
             }
             if let Some(file) = &punch.file {
                 self.collect_output()?;
@@ -575,6 +614,11 @@ impl Session {
             "AR",
             e.ar.map(|a| format!("{:04}", a.0)),
             format!("{:04}", run.stop.ar),
+        );
+        want(
+            "PROP",
+            e.prop.map(|p| format!("{:02}", p.0)),
+            format!("{:02}", self.machine.prop()),
         );
         let word = |w: Option<WordValue>| w.map(|w| w.0.to_string());
         want("upper", word(e.upper), self.machine.upper().to_string());
