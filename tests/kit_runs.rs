@@ -115,7 +115,12 @@ fn check_expected_stops(name: &str, job: &Path, report: &Value) {
         if let Some(stop) = want.get("expect").and_then(|e| e.get("stop")) {
             expects += 1;
             assert_eq!(got["action"], "run", "{name}: {}", got["name"]);
-            assert_eq!(got["stop"]["kind"].as_str(), stop.as_str(), "{name}: {}", got["name"]);
+            assert_eq!(
+                got["stop"]["kind"].as_str(),
+                stop.as_str(),
+                "{name}: {}",
+                got["name"]
+            );
         }
     }
     assert!(expects > 0, "{name}: a kit job names its stops");
@@ -179,7 +184,12 @@ fn the_card_jobs_are_the_kit_jobs_without_652() {
     };
     let mut all: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().replace(".toml", ""))
+        .map(|e| {
+            e.unwrap()
+                .file_name()
+                .to_string_lossy()
+                .replace(".toml", "")
+        })
         .collect();
     all.sort();
     assert_eq!(all.len(), 18);
@@ -269,7 +279,11 @@ fn bell_is_example1_sieve() {
             x.round() as i64
         })
         .collect();
-    assert_eq!(values, primes_below(50), "the sieve prints the primes below 50");
+    assert_eq!(
+        values,
+        primes_below(50),
+        "the sieve prints the primes below 50"
+    );
     // the 407 prints location 300 and each prime as ±N NNNNNNN NN
     let print = r.text("print.txt");
     let lines: Vec<&str> = print.lines().collect();
@@ -291,11 +305,16 @@ fn it_example1_prints_the_demo_line() {
     let last = print.lines().last().unwrap().trim();
     assert_eq!(last, "200020005  6400000051   100050005          11");
     // the source listing (carddeck print) heads the printer file
-    let src = std::fs::read_to_string(kit::software_file("sw/it/it_example_1_src.txt").unwrap())
-        .unwrap();
+    let src =
+        std::fs::read_to_string(kit::software_file("sw/it/it_example_1_src.txt").unwrap()).unwrap();
     let first_src = src.lines().next().unwrap().trim_end().to_uppercase();
     assert_eq!(print.lines().next().unwrap().trim_end(), first_src);
-    for f in ["deck_pit.dck", "deck_spit.dck", "deck_soap.dck", "deck_res.dck"] {
+    for f in [
+        "deck_pit.dck",
+        "deck_spit.dck",
+        "deck_soap.dck",
+        "deck_res.dck",
+    ] {
         assert!(!r.dir.join(f).exists(), "{f} deleted at the end");
     }
 }
@@ -406,7 +425,11 @@ fn fortransit_example5_card_graphic() {
     let parts = |x: f64| -> Vec<i64> {
         let t = x.trunc() as i64;
         if (x - x.round()).abs() < 1e-5 {
-            vec![t, x.round() as i64, x.round() as i64 - x.round().signum() as i64]
+            vec![
+                t,
+                x.round() as i64,
+                x.round() as i64 - x.round().signum() as i64,
+            ]
         } else {
             vec![t]
         }

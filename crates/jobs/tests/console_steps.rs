@@ -21,7 +21,11 @@ const PROGRAM: &str = "\
 6I1954195C      0004241977800?000000000D
 ";
 
-fn run(dir: &std::path::Path, job: &str, console: jobs::Console) -> Result<jobs::JobReport, String> {
+fn run(
+    dir: &std::path::Path,
+    job: &str,
+    console: jobs::Console,
+) -> Result<jobs::JobReport, String> {
     std::fs::write(dir.join("prog.dck"), PROGRAM).unwrap();
     std::fs::write(dir.join("src.txt"), "  hello, world? &x\n\n").unwrap();
     let path = dir.join("job.toml");
@@ -117,7 +121,10 @@ deck = {{ delete = [\"a.dck\", \"b.dck\"] }}
     for bad in ["prog.dck", "kit:soap/soapII.dck", "never.dck"] {
         let job = format!("[[step]]\ndeck = {{ delete = [\"{bad}\"] }}\n");
         let e = run(&dir, &job, jobs::Console::none()).unwrap_err();
-        assert!(e.contains("only files an earlier step of this job wrote"), "{e}");
+        assert!(
+            e.contains("only files an earlier step of this job wrote"),
+            "{e}"
+        );
         assert!(e.contains("job.toml:2:"), "{e}");
     }
     assert!(dir.join("prog.dck").exists(), "inputs are never deleted");
@@ -136,10 +143,7 @@ fn deck_step_shapes() {
             "[[step]]\ndeck = { print = \"src.txt\", join = [\"src.txt\"], into = \"x\" }\n",
             "exactly one of",
         ),
-        (
-            "[[step]]\ndeck = { join = [\"src.txt\"] }\n",
-            "need `into`",
-        ),
+        ("[[step]]\ndeck = { join = [\"src.txt\"] }\n", "need `into`"),
         (
             "[[step]]\ndeck = { print = \"missing.txt\" }\n",
             "missing.txt",
