@@ -152,6 +152,10 @@ fn float8(w: &biquinary::Word) -> f64 {
     v.signum() as f64 * m as f64 * 1e-8 * 10f64.powi(e as i32 - 50)
 }
 
+/// The FORTRANSIT examples' own value of pi (`pi=3.1415926` in their sources).
+#[allow(clippy::approx_constant)]
+const PROGRAM_PI: f64 = 3.1415926;
+
 fn primes_below(n: i64) -> Vec<i64> {
     (2..n)
         .filter(|&p| (2..p).take_while(|d| d * d <= p).all(|d| p % d != 0))
@@ -390,7 +394,7 @@ fn fortransit_example4_functions() {
     };
     let out = words(&r.deck("deck_out.dck"));
     // do 1 i=0,20: punch i, a1 = (pi/10)*i, cosf(a1), sinf(a1); then 1111
-    let pi = 3.1415926_f64;
+    let pi = PROGRAM_PI;
     for (i, w) in out.iter().take(21).enumerate() {
         assert_eq!(int(&w[0]), i as i64);
         let a1 = pi / 10.0 * i as f64;
@@ -419,7 +423,7 @@ fn fortransit_example5_card_graphic() {
     };
     let out = words(&r.deck("deck_out.dck"));
     assert_eq!(out.len(), 21);
-    let pi = 3.1415926_f64;
+    let pi = PROGRAM_PI;
     // intf as the program uses it: the integer part; near an integer the 8-digit arithmetic
     // may land on either side, so both neighbours are accepted there
     let parts = |x: f64| -> Vec<i64> {

@@ -333,40 +333,70 @@ pub struct Address(pub u16);
 
 impl<'de> Deserialize<'de> for Address {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(AddressVisitor)
+        d.deserialize_any(Digits {
+            what: "address",
+            width: 4,
+        })
+        .map(|v| Address(v as u16))
     }
 }
 
-struct AddressVisitor;
+/// A number of up to `width` decimal digits, written as an integer or a string of digits.
+struct Digits {
+    what: &'static str,
+    width: u32,
+}
 
-impl Visitor<'_> for AddressVisitor {
-    type Value = Address;
-
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("an address 0000..9999 (integer or string of digits)")
+impl Digits {
+    fn max(&self) -> i64 {
+        10i64.pow(self.width) - 1
     }
 
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Address, E> {
-        if (0..=9999).contains(&v) {
-            Ok(Address(v as u16))
+    fn range(&self) -> String {
+        format!("{:0w$}..{}", 0, self.max(), w = self.width as usize)
+    }
+}
+
+impl Visitor<'_> for Digits {
+    type Value = u64;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        write!(
+            f,
+            "{} {} (integer or string of digits)",
+            self.what,
+            self.range()
+        )
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<u64, E> {
+        if (0..=self.max()).contains(&v) {
+            Ok(v as u64)
         } else {
-            Err(E::custom(format!("address {v} is not in 0000..9999")))
+            Err(E::custom(format!(
+                "{} {v} is not in {}",
+                self.what,
+                self.range()
+            )))
         }
     }
 
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Address, E> {
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<u64, E> {
         self.visit_i64(v.min(i64::MAX as u64) as i64)
     }
 
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<Address, E> {
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<u64, E> {
         let t = v.trim();
-        if t.is_empty() || t.len() > 4 || !t.bytes().all(|b| b.is_ascii_digit()) {
+        if t.is_empty() || t.len() > self.width as usize || !t.bytes().all(|b| b.is_ascii_digit()) {
             return Err(E::custom(format!(
-                "address \"{}\" is not 1 to 4 digits (0000..9999)",
-                diag::shown(v)
+                "{} \"{}\" is not 1 to {} digits ({})",
+                self.what,
+                diag::shown(v),
+                self.width,
+                self.range()
             )));
         }
-        Ok(Address(t.parse().map_err(E::custom)?))
+        t.parse().map_err(E::custom)
     }
 }
 
@@ -376,39 +406,11 @@ pub struct OpCode(pub u8);
 
 impl<'de> Deserialize<'de> for OpCode {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        d.deserialize_any(OpCodeVisitor)
-    }
-}
-
-struct OpCodeVisitor;
-
-impl Visitor<'_> for OpCodeVisitor {
-    type Value = OpCode;
-
-    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("an operation code 00..99 (integer or string of 1 or 2 digits)")
-    }
-
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<OpCode, E> {
-        if (0..=99).contains(&v) {
-            Ok(OpCode(v as u8))
-        } else {
-            Err(E::custom(format!("operation code {v} is not in 00..99")))
-        }
-    }
-
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<OpCode, E> {
-        self.visit_i64(v.min(i64::MAX as u64) as i64)
-    }
-
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<OpCode, E> {
-        let t = v.trim();
-        if t.is_empty() || t.len() > 2 || !t.bytes().all(|b| b.is_ascii_digit()) {
-            return Err(E::custom(format!(
-                "operation code {v:?} is not 1 or 2 digits (00..99)"
-            )));
-        }
-        Ok(OpCode(t.parse().map_err(E::custom)?))
+        d.deserialize_any(Digits {
+            what: "operation code",
+            width: 2,
+        })
+        .map(|v| OpCode(v as u8))
     }
 }
 

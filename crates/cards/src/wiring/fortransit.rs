@@ -96,19 +96,12 @@ pub fn punch(words: &[Word; 10]) -> PunchOut {
     let text = |w: &Word, n: usize| word_chars(w, n);
     if flag(2) && !flag(4) {
         // SOAP source card (columns 41-42 blank).
-        let (loc, op, d, i) = (
-            text(&words[0], 5),
-            text(&words[3], 3),
-            text(&words[1], 5),
-            text(&words[2], 5),
+        let f = super::it::SoapFields::of(words, [0, 3, 1, 2]);
+        f.punch(&mut card);
+        let line = format!(
+            "  {number:>4}      {}    {}   {}   {}      {}",
+            f.loc, f.op, f.d, f.i, f.remarks
         );
-        let remarks = format!("{}{}", text(&words[4], 5), text(&words[5], 5));
-        card.put_text(43, &loc.to_ascii_lowercase());
-        card.put_text(48, &op.to_ascii_lowercase());
-        card.put_text(51, &d.to_ascii_lowercase());
-        card.put_text(57, &i.to_ascii_lowercase());
-        card.put_text(63, &remarks.to_ascii_lowercase());
-        let line = format!("  {number:>4}      {loc}    {op}   {d}   {i}      {remarks}");
         return PunchOut::printed(card, line);
     }
     if flag(4) {

@@ -56,25 +56,58 @@ pub fn punch(words: &[Word; 10]) -> PunchOut {
     if negative {
         card.put_text(42, "-");
     }
-    let text = |w: &Word, n: usize| word_chars(w, n);
-    let (loc, op, d, i) = (
-        text(&words[0], 5),
-        text(&words[1], 3),
-        text(&words[2], 5),
-        text(&words[3], 5),
-    );
-    let remarks = format!("{}{}", text(&words[4], 5), text(&words[5], 5));
-    card.put_text(43, &loc.to_ascii_lowercase());
-    card.put_text(48, &op.to_ascii_lowercase());
-    card.put_text(51, &d.to_ascii_lowercase());
-    card.put_text(57, &i.to_ascii_lowercase());
-    card.put_text(63, &remarks.to_ascii_lowercase());
+    let f = SoapFields::of(words, [0, 1, 2, 3]);
+    f.punch(&mut card);
     let line = format!(
-        "  {:>4}  {ty}  {loc}  {} {op}   {d}   {i}      {remarks}",
+        "  {:>4}  {ty}  {}  {} {}   {}   {}      {}",
         field(&words[8], 8, 5),
-        if negative { '-' } else { ' ' }
+        f.loc,
+        if negative { '-' } else { ' ' },
+        f.op,
+        f.d,
+        f.i,
+        f.remarks
     );
     PunchOut::printed(card, line)
+}
+
+/// The fields of a SOAP source card that the IT and FORTRANSIT panels punch from words: L
+/// (5 characters), OP (the first 3 of its word), D, I, and 10 characters of remarks (words 5
+/// and 6), in the 650 character set (`~` for an invalid code).
+pub(super) struct SoapFields {
+    pub(super) loc: String,
+    pub(super) op: String,
+    pub(super) d: String,
+    pub(super) i: String,
+    pub(super) remarks: String,
+}
+
+impl SoapFields {
+    /// The fields from the words at `[loc, op, d, i]`; remarks from words 5 and 6.
+    pub(super) fn of(words: &[Word; 10], at: [usize; 4]) -> SoapFields {
+        let text = |k: usize, n: usize| word_chars(&words[k], n);
+        SoapFields {
+            loc: text(at[0], 5),
+            op: text(at[1], 3),
+            d: text(at[2], 5),
+            i: text(at[3], 5),
+            remarks: format!("{}{}", text(4, 5), text(5, 5)),
+        }
+    }
+
+    /// Punch columns 43–72 (L 43–47, OP 48–50, D 51–55, I 57–61, remarks 63–72), in lower
+    /// case as the panels punch letters.
+    pub(super) fn punch(&self, card: &mut Card) {
+        for (col, text) in [
+            (43, &self.loc),
+            (48, &self.op),
+            (51, &self.d),
+            (57, &self.i),
+            (63, &self.remarks),
+        ] {
+            card.put_text(col, &text.to_ascii_lowercase());
+        }
+    }
 }
 
 /// Up to 4 (variable, value) pairs, stopping after a pair when the next word is 0; both words
