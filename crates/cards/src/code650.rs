@@ -2,10 +2,10 @@
 //!
 //! Five characters fill a word, two digits each, the first character in digits 10–9. Reading a
 //! column alphabetically goes punch → character (026 table) → upper case → code; a character
-//! outside the 650 set reads as blank (00). The 4-8 punch (`'`/`@`) reads as `-`, code 30, as the
-//! reference simulator reads it (its punch-to-character conversion maps 4-8 to `-`); code 49,
-//! the second code for minus, is punched and printed as `-` but never produced by reading.
-//! Punching goes code → character → punch, letters optionally in lower case.
+//! outside the 650 set reads as blank (00). The 4-8 punch (`'`/`@`) is code 49, the second
+//! code for minus, in [`hol_to_code`] (the 650's own code, which the host SOAP II keeps apart
+//! from 30); the 533 wirings read it as the reference simulator does, as `-` = 30
+//! (`wiring::alpha`). Punching goes code → character → punch, letters optionally in lower case.
 
 use crate::code026;
 
@@ -57,10 +57,10 @@ pub fn code_to_char(code: u8) -> Option<char> {
 }
 
 /// The code read from one punched column (alphabetic reading): blank for anything outside the
-/// 650 set, letters of either case as the upper-case code, the 4-8 punch as `-` (30).
+/// 650 set, letters of either case as the upper-case code, the 4-8 punch as 49.
 pub fn hol_to_code(hol: u16) -> u8 {
     if hol == 0x022 {
-        return 30;
+        return 49;
     }
     code026::hol_to_ascii(hol)
         .and_then(|c| char_to_code(c.to_ascii_uppercase()))
@@ -155,8 +155,8 @@ mod tests {
         assert_eq!(code(b'a'), 61);
         assert_eq!(code(b'z'), 89);
         assert_eq!(code(b'%'), 39);
-        assert_eq!(code(b'\''), 30);
-        assert_eq!(code(b'@'), 30);
+        assert_eq!(code(b'\''), 49);
+        assert_eq!(code(b'@'), 49);
         for b in *b"&?!\"#:;<>[\\]^_`{|}~" {
             assert_eq!(code(b), 0, "{}", b as char);
         }

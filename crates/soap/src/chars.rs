@@ -8,9 +8,10 @@
 //! (a load card, §2.2).
 //!
 //! The assembler works on "SOAP characters": one byte per two-digit code, the upper-case 650
-//! character of the code, except that the second code for minus (49, the 4-8 punch of `'` and
-//! `@`) is kept apart from 30 (`-`) as the byte `'`, since SOAP II compares the codes (a symbol
-//! `a'b` is not `a-b`); it prints and punches as `-`.
+//! character of the code, except that the second code for minus (49) is kept apart from 30
+//! (`-`) as the byte `'`, since SOAP II compares the codes; it prints and punches as `-`. The
+//! 533 (as the reference simulator reads cards) never delivers 49: the 4-8 punch of `'` and `@`
+//! reads as `-`, 30, so a symbol `a'b` is `a-b`.
 
 use cards::code650::{char_to_code, code_to_char};
 use cards::{Card, Deck, ReadOut, Wiring};
@@ -46,11 +47,10 @@ impl CardImage {
         (w.magnitude().unwrap_or(0), w.is_negative())
     }
 
-    /// The SOAP character of column `col` (1-based) read alphabetically.
+    /// The SOAP character of column `col` (1-based) read alphabetically, as the 533's SOAP
+    /// wiring reads it.
     pub fn col(&self, col: usize) -> u8 {
-        soap_char(cards::code650::hol_to_code(
-            self.card.column(col).unwrap_or(0),
-        ))
+        soap_char(cards::wiring::alpha(&self.card, col, col) as u8)
     }
 
     /// The character SIMH shows for column `col` (1-based), `~` if none.
@@ -173,8 +173,8 @@ mod tests {
         let c = image("a%'@#&?");
         assert_eq!(c.col(1), b'A');
         assert_eq!(c.col(2), b'(');
-        assert_eq!(c.col(3), MINUS_49);
-        assert_eq!(c.col(4), MINUS_49);
+        assert_eq!(c.col(3), b'-', "the 4-8 punch reads as code 30");
+        assert_eq!(c.col(4), b'-');
         assert_eq!(c.col(5), b' ');
         assert_eq!(c.col(6), b' ');
         assert_eq!(shown_char(c.col(3)), b'-');

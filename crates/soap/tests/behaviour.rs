@@ -646,16 +646,18 @@ fn operator_continues_after_symbol_table_full() {
     assert_eq!(word_at(&a, 403), (0, 60, 3, 7));
 }
 
-/// Found by the differential test against SOAP II on the emulator (tests/soap_differential.rs):
-/// the 4-8 punch (`'`, `@`) reads as code 49, a second minus that SOAP II keeps apart from 30.
+/// The 4-8 punch (`'`, `@`) reads as `-`, code 30, as the reference simulator's 533 reads it
+/// (its column-to-character conversion maps 4-8 to `-`; the kit's SOAP IIA source has `syn'`
+/// and `std'`), so `a'b` and `a-b` are one symbol. (The 650's code table also has 49 for a
+/// second minus, which no card read delivers.)
 #[test]
-fn four_eight_punch_is_code_49() {
+fn four_eight_punch_reads_as_minus() {
     let a = run(&[card("x", "alf", "a'b@c", "")]);
-    assert_eq!(a.listing[0].word, Some(6149624963));
-    assert!(a.deck[0].contains("614962496C"), "{}", a.deck[0]);
+    assert_eq!(a.listing[0].word, Some(6130623063));
+    assert!(a.deck[0].contains("613062306C"), "{}", a.deck[0]);
     assert!(a.deck[0].ends_with("x    alfa-b-c soap2"), "{}", a.deck[0]);
     let a = run(&[card("a'b", "rau", "a-b", ""), card("a-b", "ral", "a'b", "")]);
-    assert_eq!(a.symbols.len(), 2);
+    assert_eq!(a.symbols.len(), 1);
 }
 
 /// Found by the differential test: after a comment and after a pseudo-op that is not bypassed

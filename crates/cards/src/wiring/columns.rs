@@ -33,10 +33,12 @@ pub fn numeric_column(card: &Card, col: usize) -> Numeric {
 }
 
 /// The codes of columns `c1..=c2` (1-based) packed into the low digits of a number, first
-/// column highest (5 columns fill a word).
+/// column highest (5 columns fill a word): each [`panel_char`] upper-cased, so the 4-8 punch
+/// reads as `-` (30), as in the reference simulator.
 pub fn alpha(card: &Card, c1: usize, c2: usize) -> u64 {
     (c1..=c2).fold(0u64, |a, col| {
-        a * 100 + code650::hol_to_code(card.column(col).unwrap_or(0)) as u64
+        let c = panel_char(card, col).to_ascii_uppercase();
+        a * 100 + code650::char_to_code(c).unwrap_or(0) as u64
     })
 }
 
