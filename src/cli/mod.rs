@@ -15,6 +15,7 @@ pub mod error;
 pub mod inspect_args;
 pub mod mac;
 pub mod run;
+pub mod simh;
 pub mod soap;
 pub mod trajectory;
 
@@ -42,6 +43,8 @@ pub enum Command {
     Trajectory(trajectory::TrajectoryArgs),
     /// The operator's console, interactive: step, go, breakpoints, examine, deposit, the panel.
     Console(console::ConsoleArgs),
+    /// Run a SIMH script of the historical kit unchanged (docs/simh.md).
+    Simh(simh::SimhArgs),
 }
 
 /// Parse the command line and run; returns the exit code.
@@ -61,6 +64,7 @@ pub fn main() -> i32 {
         Command::Mac(args) => mac::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
         Command::Console(args) => console::run(&args),
+        Command::Simh(args) => simh::run(&args),
     }
 }
 

@@ -52,6 +52,10 @@ pub struct RunArgs {
 
 /// Run the job; returns the exit code.
 pub fn run(args: &RunArgs) -> i32 {
+    if let Some(hint) = simh_script_hint(&args.job) {
+        super::report_error(&hint);
+        return 2;
+    }
     let inspected = args
         .inspect
         .symbols(inspect::Symbols::new())
@@ -108,6 +112,18 @@ fn warn(report: &jobs::JobReport) {
     for w in &report.warnings {
         eprintln!("{w}");
     }
+}
+
+/// A SIMH script given to `ibm650 run`: say to use `ibm650 simh`.
+pub fn simh_script_hint(job: &std::path::Path) -> Option<String> {
+    let ext = job.extension()?.to_string_lossy().to_ascii_lowercase();
+    (ext == "ini" || ext == "sim").then(|| {
+        format!(
+            "{}: this is a SIMH script, not a job file; run it with `ibm650 simh {} [ARGS…]` (docs/simh.md)",
+            job.display(),
+            job.display()
+        )
+    })
 }
 
 fn print_report(report: &jobs::JobReport, error: Option<&str>, json: bool) {

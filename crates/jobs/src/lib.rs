@@ -25,6 +25,7 @@ pub mod plan;
 pub mod report;
 pub mod schema;
 pub mod session;
+pub mod simh;
 pub mod trace;
 
 pub use console::Console;

@@ -679,3 +679,60 @@ impl Session {
         }
     }
 }
+
+/// What the SIMH script interpreter ([`crate::simh`]) does at the console beyond job steps: the
+/// machine itself (`d`, `ex`, `set cpu`), the run limit (`runlimit`), and a punch or printer
+/// file attached without `-n`, which SIMH appends to.
+impl Session {
+    /// The machine, to change (deposit, examine, configure).
+    pub fn machine_mut(&mut self) -> &mut Machine {
+        &mut self.machine
+    }
+
+    /// Stop any run after `instructions` more instructions in all (None: no limit,
+    /// `norunlimit`).
+    pub fn limit_from_now(&mut self, instructions: Option<u64>) {
+        self.max_instructions = match instructions {
+            Some(n) => self.executed.saturating_add(n),
+            None => u64::MAX,
+        };
+    }
+
+    /// The instructions executed in the whole session.
+    pub fn executed(&self) -> u64 {
+        self.executed
+    }
+
+    /// The file the punch is attached to.
+    pub fn punch_path(&self) -> Option<&std::path::Path> {
+        self.files.punch.as_ref().map(|a| a.stream.path())
+    }
+
+    /// The cards a punch file held before it was attached (attached without `-n`, SIMH keeps
+    /// them and punches after them): call right after attaching it.
+    pub fn keep_punched(&mut self, cards: &[cards::Card]) -> Result<(), JobError> {
+        if let Some(p) = &mut self.files.punch {
+            let mut text = String::new();
+            for c in cards {
+                text.push_str(&c.to_text());
+                text.push('\n');
+            }
+            p.stream.write(text.as_bytes())?;
+        }
+        Ok(())
+    }
+
+    /// The text a printer file held before it was attached (without `-n`): call right after
+    /// attaching it.
+    pub fn keep_printed(&mut self, text: &str) -> Result<(), JobError> {
+        if let Some(p) = &mut self.files.printer {
+            p.stream.write(text.as_bytes())?;
+        }
+        Ok(())
+    }
+
+    /// The console the session shows lines on.
+    pub fn console(&self) -> &Console {
+        &self.files.console
+    }
+}

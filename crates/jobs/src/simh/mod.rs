@@ -1,0 +1,471 @@
+//! `ibm650 simh SCRIPT.ini [ARGS…]`: the kit's SIMH scripts, run unchanged.
+//!
+//! The historical kit drives the reference simulator with SIMH command files (`run_soap.ini`,
+//! `build_is_from_decks.ini`, `i650_demo_all.ini`, …). This module reads such a file line by
+//! line as SIMH's command processor does and performs each command on a [`Session`] — the same
+//! machine and attached files a job's steps use, so a script and the equivalent job write the
+//! same files. The command subset and every choice are in `docs/simh.md`:
+//!
+//! * [`text`]: lines, comments, labels, `%` substitution, switches, command abbreviations;
+//! * [`cond`]: the conditions of `if` (strings, files, registers, drum words, expressions);
+//! * `commands`: one function per command (`set`, `attach`, `go`, `carddeck`, …).
+//!
+//! A command outside the subset stops the script with an error naming the script, the line and
+//! the command ([`ScriptError`]). A command of the subset that fails (a deck that cannot be
+//! read, a `goto` to no label) is reported with its script and line and the script goes on, as
+//! SIMH does — unless `set on` is in force, when the `on error`/`on runtime` action runs.
+
+mod commands;
+pub mod cond;
+pub mod text;
+
+use crate::console::Console;
+use crate::error::Location;
+use crate::paths::{Paths, Source};
+use crate::schema::{JobFile, Step};
+use crate::session::Session;
+use crate::RunOptions;
+use std::collections::HashMap;
+use std::io::BufRead;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use toml::Spanned;
+
+/// How to run a script (the command-line options).
+pub struct ScriptOptions {
+    /// Skip the "press Enter" prompts (`set env -P`), taking their default values.
+    pub batch: bool,
+    /// Drum timing on (off = SIMH FAST for every run, as `set cpu fast`).
+    pub timing: bool,
+    /// Stop any run after this many instructions in all, until a `runlimit` sets another limit
+    /// (a runaway program; SIMH has no limit by default).
+    pub max_instructions: u64,
+    /// Where `echo`, `ex`, stop messages, echoed punch lines and deck listings go.
+    pub console: Console,
+    /// Where notes (ignored settings) and the messages of failed commands go.
+    pub notes: Console,
+    /// Answers to prompts, one a line (None: standard input).
+    pub answers: Option<Box<dyn BufRead + Send>>,
+}
+
+impl Default for ScriptOptions {
+    fn default() -> Self {
+        ScriptOptions {
+            batch: true,
+            timing: true,
+            max_instructions: crate::DEFAULT_MAX_INSTRUCTIONS,
+            console: Console::none(),
+            notes: Console::none(),
+            answers: None,
+        }
+    }
+}
+
+/// How a script ended.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Outcome {
+    /// `exit N` / `quit`'s status, 0 when the script ran to its end.
+    pub exit_code: i32,
+    /// Commands of the subset that failed (reported, the script went on).
+    pub failed_commands: usize,
+    /// Instructions executed in all.
+    pub instructions: u64,
+}
+
+/// A script that cannot go on: a command outside the subset, or a script that cannot be read.
+#[derive(Debug, thiserror::Error)]
+#[error("{at}: `{command}`: {message}")]
+pub struct ScriptError {
+    /// The script and line.
+    pub at: Location,
+    /// The command as written (after `%` substitution).
+    pub command: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Run `script` with `args` (`%1`…`%9`), in the script's folder.
+pub fn run_script(
+    script: &Path,
+    args: &[String],
+    options: ScriptOptions,
+) -> Result<Outcome, ScriptError> {
+    let loaded = Script::load(script).map_err(|message| ScriptError {
+        at: Location::file(script),
+        command: format!("do {}", script.display()),
+        message,
+    })?;
+    let dir = script
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let name = script
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let mut interp = Interp::new(dir, options);
+    let mut frame_args = vec![name];
+    frame_args.extend(args.iter().cloned());
+    let mut frame = Frame::new(Rc::new(loaded), frame_args);
+    interp.depth = 1;
+    let flow = interp.run_frame(&mut frame)?;
+    Ok(Outcome {
+        exit_code: match flow {
+            Flow::Exit(c) => c,
+            _ => 0,
+        },
+        failed_commands: interp.failed,
+        instructions: interp.session.executed(),
+    })
+}
+
+/// A script's text: its lines and where each starts.
+#[derive(Debug)]
+struct Script {
+    src: Source,
+    /// Byte offset of each line in `src.text`, and the line without its end.
+    lines: Vec<(usize, String)>,
+}
+
+impl Script {
+    fn load(path: &Path) -> Result<Script, String> {
+        let bytes = std::fs::read(path).map_err(|e| format!("cannot read the script: {e}"))?;
+        let text = String::from_utf8_lossy(&bytes).into_owned();
+        let mut lines = Vec::new();
+        let mut start = 0;
+        for l in text.split_inclusive('\n') {
+            let body = l.trim_end_matches(['\n', '\r']);
+            let body = body.strip_prefix('\u{feff}').unwrap_or(body);
+            lines.push((start, body.to_string()));
+            start += l.len();
+        }
+        Ok(Script {
+            src: Source {
+                file: path.to_path_buf(),
+                text,
+            },
+            lines,
+        })
+    }
+}
+
+/// One `do` level: the script, its arguments, where it is, its `on` settings.
+struct Frame {
+    script: Rc<Script>,
+    args: Vec<String>,
+    /// The next line to read.
+    pc: usize,
+    /// The line being done.
+    line: usize,
+    /// `set on` in force.
+    on_check: bool,
+    /// `on COND action` (COND upper case: ERROR, RUNTIME, …).
+    on: HashMap<String, String>,
+}
+
+impl Frame {
+    fn new(script: Rc<Script>, args: Vec<String>) -> Frame {
+        Frame {
+            script,
+            args,
+            pc: 0,
+            line: 0,
+            on_check: false,
+            on: HashMap::new(),
+        }
+    }
+
+    /// The span of the current line in the script.
+    fn span(&self) -> std::ops::Range<usize> {
+        let (start, text) = &self.script.lines[self.line];
+        *start..start + text.len()
+    }
+
+    /// The span of `word` in the current line, if it is written there as it is (else the line).
+    fn span_of(&self, word: &str) -> std::ops::Range<usize> {
+        let (start, text) = &self.script.lines[self.line];
+        match text.find(word).filter(|_| !word.is_empty()) {
+            Some(i) => start + i..start + i + word.len(),
+            None => self.span(),
+        }
+    }
+
+    fn location(&self) -> Location {
+        self.script.src.at(self.span())
+    }
+}
+
+/// What to do after a command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Flow {
+    /// The next line.
+    Next,
+    /// Leave this `do` file (`return`).
+    Return,
+    /// Leave the simulator (`exit N`, `quit`).
+    Exit(i32),
+}
+
+/// Why a SIMH condition failed, for `on`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Status {
+    /// Any failure (`on error`).
+    Error,
+    /// The run limit was reached (`on runtime`).
+    Runtime,
+}
+
+/// A command that did not do what it should.
+#[derive(Debug)]
+enum Failed {
+    /// A SIMH failure: reported, then the script goes on (or `on` acts).
+    Status(Status, String),
+    /// Outside what `ibm650 simh` does: the script stops.
+    Fatal(String),
+    /// A nested script (`do`, or an `if` action) stopped.
+    Script(Box<ScriptError>),
+}
+
+impl From<crate::JobError> for Failed {
+    fn from(e: crate::JobError) -> Failed {
+        Failed::Status(Status::Error, e.to_string())
+    }
+}
+
+type Done = Result<Flow, Failed>;
+
+fn fail(message: impl Into<String>) -> Failed {
+    Failed::Status(Status::Error, message.into())
+}
+
+/// The deepest `do` nesting (SIMH's is 20).
+const MAX_DO_DEPTH: usize = 20;
+
+/// The interpreter: the session and the state SIMH's command processor keeps.
+struct Interp {
+    session: Session,
+    /// The current folder (`cd`); files are named relative to it.
+    cwd: PathBuf,
+    paths: Paths,
+    /// `set env` variables (upper-case names).
+    vars: HashMap<String, String>,
+    batch: bool,
+    console: Console,
+    notes: Console,
+    answers: Option<Box<dyn BufRead + Send>>,
+    /// Steps given to the session (for its reports).
+    steps: usize,
+    /// Commands that failed.
+    failed: usize,
+    /// `runlimit N`, for `%SIM_RUNLIMIT%`.
+    runlimit: Option<u64>,
+    /// `do` nesting.
+    depth: usize,
+}
+
+impl Interp {
+    fn new(cwd: PathBuf, options: ScriptOptions) -> Interp {
+        let mut job: JobFile = toml::from_str("").expect("an empty job is valid");
+        // SIMH's 650 starts with the 1000-word drum (`set cpu 2k` changes it).
+        job.machine.drum = crate::schema::DrumSize(1000);
+        let run = RunOptions {
+            max_instructions: options.max_instructions,
+            timing: options.timing,
+            console: options.console.clone(),
+            ..RunOptions::default()
+        };
+        let session = Session::new(&job, &run);
+        Interp {
+            session,
+            paths: paths_in(&cwd),
+            cwd,
+            vars: HashMap::new(),
+            batch: options.batch,
+            console: options.console,
+            notes: options.notes,
+            answers: options.answers,
+            steps: 0,
+            failed: 0,
+            runlimit: None,
+            depth: 0,
+        }
+    }
+
+    /// Do the lines of a frame until its end, `return` or `exit`.
+    fn run_frame(&mut self, frame: &mut Frame) -> Result<Flow, ScriptError> {
+        while frame.pc < frame.script.lines.len() {
+            frame.line = frame.pc;
+            frame.pc += 1;
+            let raw = frame.script.lines[frame.line].1.trim();
+            if raw.starts_with(';') || raw.starts_with('#') {
+                continue;
+            }
+            let line = self.substitute(raw, &frame.args);
+            let line = line.trim();
+            if line.is_empty() || line.starts_with(':') {
+                continue;
+            }
+            match self.exec(frame, line)? {
+                Flow::Next => {}
+                Flow::Return => return Ok(Flow::Next),
+                Flow::Exit(c) => return Ok(Flow::Exit(c)),
+            }
+        }
+        Ok(Flow::Next)
+    }
+
+    fn substitute(&self, line: &str, args: &[String]) -> String {
+        let special = |name: &str| self.special(name);
+        text::substitute(line, args, &self.vars, &special)
+    }
+
+    /// The SIMH-defined variables the subset knows.
+    fn special(&self, name: &str) -> Option<String> {
+        match name {
+            "SIM_RUNLIMIT" => self.runlimit.map(|n| n.to_string()),
+            "SIM_RUNLIMIT_UNITS" => self.runlimit.map(|_| "instructions".to_string()),
+            _ => None,
+        }
+    }
+
+    /// Do one command (a line, or one action of `if`/`on`).
+    fn exec(&mut self, frame: &mut Frame, line: &str) -> Result<Flow, ScriptError> {
+        let (word, rest) = text::next_word(line);
+        let result = match text::command(&word) {
+            Some(cmd) => self.dispatch(frame, cmd, rest, line),
+            None => Err(Failed::Fatal(format!(
+                "unknown command {word:?}: ibm650 simh does the SIMH command subset of docs/simh.md"
+            ))),
+        };
+        match result {
+            Ok(flow) => Ok(flow),
+            Err(Failed::Script(e)) => Err(*e),
+            Err(Failed::Fatal(message)) => Err(ScriptError {
+                at: frame.location(),
+                command: line.to_string(),
+                message,
+            }),
+            Err(Failed::Status(status, message)) => {
+                self.failed += 1;
+                let at = frame.location();
+                // A file error names this line already: say it once.
+                let here = format!("{}:{}:", at.file.display(), at.line);
+                let message = match message.strip_prefix(&here) {
+                    Some(m) => m.split_once(": ").map_or(m, |(_, m)| m).to_string(),
+                    None => message,
+                };
+                self.notes.line(&format!("{at}: `{line}`: {message}"));
+                self.on_failure(frame, status)
+            }
+        }
+    }
+
+    /// After a failed command: with `set on`, the `on` action for the condition (or `on
+    /// error`'s; in a nested `do` file, `return` when there is none).
+    fn on_failure(&mut self, frame: &mut Frame, status: Status) -> Result<Flow, ScriptError> {
+        if !frame.on_check {
+            return Ok(Flow::Next);
+        }
+        let name = match status {
+            Status::Runtime => "RUNTIME",
+            Status::Error => "ERROR",
+        };
+        let action = frame
+            .on
+            .get(name)
+            .or_else(|| frame.on.get("ERROR"))
+            .cloned();
+        match action {
+            Some(a) => self.run_actions(frame, &a),
+            None if self.depth > 1 => Ok(Flow::Return),
+            None => Ok(Flow::Next),
+        }
+    }
+
+    /// Do `;`-separated commands (the actions of `if` and `on`).
+    fn run_actions(&mut self, frame: &mut Frame, actions: &str) -> Result<Flow, ScriptError> {
+        let pc = frame.pc;
+        for a in text::split_actions(actions) {
+            let flow = self.exec(frame, &a)?;
+            // A `goto` in an action ends the actions (SIMH drops the rest).
+            if flow != Flow::Next || frame.pc != pc {
+                return Ok(flow);
+            }
+        }
+        Ok(Flow::Next)
+    }
+
+    /// Perform a session step written as this line of the script.
+    fn step(&mut self, frame: &Frame, step: Step) -> Result<crate::StepReport, Failed> {
+        self.steps += 1;
+        let spanned = Spanned::new(frame.span(), step);
+        self.session
+            .step(&frame.script.src, &mut self.paths, self.steps, &spanned)
+            .map_err(|f| match f.error {
+                crate::JobError::Limit { executed, .. } => Failed::Status(
+                    Status::Runtime,
+                    format!("Run time limit exhausted ({executed} instructions)"),
+                ),
+                e => e.into(),
+            })
+    }
+
+    /// A note on the notes console: a setting accepted and ignored.
+    fn note(&self, frame: &Frame, line: &str, why: &str) {
+        self.notes
+            .line(&format!("{}: note: `{}` ignored: {why}", frame.location(), line.trim()));
+    }
+
+    /// A file named in the script, relative to the current folder.
+    fn file(&self, name: &str) -> PathBuf {
+        self.cwd.join(name)
+    }
+
+    /// A prompt's answer (`set env -P`): a line from the answers, empty in `--batch` or at the
+    /// end of the input.
+    fn answer(&mut self, prompt: &str) -> String {
+        if self.batch {
+            return String::new();
+        }
+        self.console.line(prompt);
+        let mut line = String::new();
+        let read = match &mut self.answers {
+            Some(r) => r.read_line(&mut line),
+            None => std::io::stdin().lock().read_line(&mut line),
+        };
+        match read {
+            Ok(_) => line.trim_end_matches(['\n', '\r']).to_string(),
+            Err(_) => String::new(),
+        }
+    }
+}
+
+/// Paths for files named relative to `dir`.
+fn paths_in(dir: &Path) -> Paths {
+    Paths::new(&dir.join("script.ini"), None, None)
+}
+
+/// What `if` conditions see: the machine's registers and drum, the variables, the files.
+struct View<'a>(&'a Interp);
+
+impl cond::Context for View<'_> {
+    fn register(&self, name: &str) -> Option<i64> {
+        commands::register_value(self.0.session.machine(), name)
+    }
+
+    fn memory(&self, address: u16) -> Option<i64> {
+        self.0.session.machine().read(address)?.to_i64().ok()
+    }
+
+    fn variable(&self, name: &str) -> Option<String> {
+        self.0
+            .vars
+            .get(&name.to_ascii_uppercase())
+            .cloned()
+            .or_else(|| std::env::var(name).ok())
+            .or_else(|| self.0.special(&name.to_ascii_uppercase()))
+    }
+
+    fn file(&self, name: &str) -> Option<Vec<u8>> {
+        std::fs::read(self.0.file(name)).ok()
+    }
+}

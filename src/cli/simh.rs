@@ -1,0 +1,62 @@
+//! `ibm650 simh SCRIPT.ini [ARGS…] [--batch] [--no-timing] [--max-instructions N] [--quiet]`:
+//! run one of the kit's SIMH scripts unchanged, in the script's folder (`jobs::simh`,
+//! docs/simh.md).
+//!
+//! What the script shows (`echo`, `ex`, stop messages, echoed punch lines, deck listings) goes
+//! to standard output; notes on ignored settings and the messages of failed commands to
+//! standard error. Exit code: the script's `exit N` (0 when it runs to its end); 2 when a command
+//! is outside the subset or the script cannot be read.
+
+use clap::Args;
+use std::path::PathBuf;
+
+/// Arguments of `ibm650 simh`.
+#[derive(Debug, Args)]
+pub struct SimhArgs {
+    /// The SIMH script (`.ini`).
+    pub script: PathBuf,
+    /// The script's arguments (`%1` … `%9`).
+    pub args: Vec<String>,
+    /// Do not wait at the script's "Press Enter" prompts (`set env -P`): take their defaults.
+    #[arg(long)]
+    pub batch: bool,
+    /// Run without the drum timing model (as `set cpu fast` for every run).
+    #[arg(long)]
+    pub no_timing: bool,
+    /// Stop a run after this many instructions in all, unless the script sets a `runlimit`.
+    #[arg(long, value_name = "N", default_value_t = jobs::DEFAULT_MAX_INSTRUCTIONS)]
+    pub max_instructions: u64,
+    /// Show nothing on standard output (notes and failed commands still go to standard error).
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+/// Run the script; returns the exit code.
+pub fn run(args: &SimhArgs) -> i32 {
+    let options = jobs::simh::ScriptOptions {
+        batch: args.batch,
+        timing: !args.no_timing,
+        max_instructions: args.max_instructions,
+        console: match args.quiet {
+            true => jobs::Console::none(),
+            false => jobs::Console::stdout(),
+        },
+        notes: jobs::Console::stderr(),
+        answers: None,
+    };
+    match jobs::simh::run_script(&args.script, &args.args, options) {
+        Ok(outcome) => {
+            if outcome.failed_commands > 0 {
+                eprintln!(
+                    "ibm650 simh: {} command(s) failed (reported above); the script went on, as SIMH does",
+                    outcome.failed_commands
+                );
+            }
+            outcome.exit_code
+        }
+        Err(e) => {
+            super::report_error(&e);
+            2
+        }
+    }
+}
