@@ -18,7 +18,7 @@
 mod common;
 
 use cards::{Deck, Wiring};
-use common::{stderr, stdout, Scratch};
+use common::{copy_tree, stderr, stdout, Scratch};
 use serde_json::Value;
 use std::path::Path;
 
@@ -39,25 +39,6 @@ const CARD_JOBS: [&str; 14] = [
     "fds_example",
     "regional_assembler",
 ];
-
-/// Copy a folder tree; copies are writable (the kit is read-only), so jobs may overwrite the
-/// files they rebuild, as the scripts do.
-fn copy_tree(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        let target = to.join(e.file_name());
-        if e.file_type().unwrap().is_dir() {
-            copy_tree(&e.path(), &target);
-        } else {
-            std::fs::copy(e.path(), &target).unwrap();
-            let mut perm = std::fs::metadata(&target).unwrap().permissions();
-            #[allow(clippy::permissions_set_readonly_false)]
-            perm.set_readonly(false);
-            std::fs::set_permissions(&target, perm).unwrap();
-        }
-    }
-}
 
 /// A kit job run in its scratch copy of `sw/`.
 struct KitRun {

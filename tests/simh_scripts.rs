@@ -1,0 +1,135 @@
+//! `ibm650 simh`: the kit's own SIMH scripts (`../shared/kit/sw/*.ini`), run unchanged.
+//!
+//! * Each kit job is one script invocation (`../shared/kit/jobs/`, its first line names it):
+//!   the script, run by `ibm650 simh` in a fresh scratch copy of `sw/`, must leave exactly the
+//!   files that `ibm650 run` of the job leaves in another fresh copy — the same names, byte for
+//!   byte (the jobs' outputs are themselves checked against independent sources by
+//!   `tests/kit_runs.rs` and the devices' `kit_reference` test).
+//! * `ibm650 run X.ini` says to use `ibm650 simh`; a command outside the subset is an error
+//!   naming the script, the line and the command.
+
+mod common;
+
+use common::{copy_tree, ibm650, stderr, stdout, Scratch};
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::process::Command;
+
+/// The card-only kit jobs and the script invocation each stands for.
+const CARD_SCRIPTS: [(&str, &str); 14] = [
+    ("soap2_example1", "run_soap.ini soap/soap_example_1_src.txt 1000"),
+    ("soap2_build_from_source", "build_soap_from_source.ini"),
+    ("it_example1", "run_it.ini it/it_example_1_src.txt it/it_example_1_data.txt"),
+    ("it_example2", "run_it.ini it/it_example_2_src.txt nul"),
+    ("fortransit_build_pack", "build_fortransit_pack.ini"),
+    ("fortransit_example1", "run_fortransit.ini fortransit/fortransit_example_1_src.txt nul"),
+    (
+        "fortransit_example2",
+        "run_fortransit.ini fortransit/fortransit_example_2_src.txt fortransit/fortransit_example_2_data.txt",
+    ),
+    ("fortransit_example3", "run_fortransit.ini fortransit/fortransit_example_3_src.txt"),
+    ("fortransit_example4", "run_fortransit.ini fortransit/fortransit_example_4_src.txt"),
+    ("fortransit_example5", "run_fortransit.ini fortransit/fortransit_example_5_src.txt"),
+    ("bell_is_build", "build_is_from_decks.ini ntr lbox"),
+    ("bell_is_example1", "run_is.ini bell/is_example_1_src.txt"),
+    ("fds_example", "run_fds.ini fds/example.txt"),
+    (
+        "regional_assembler",
+        "run_ra.ini regional/print_five_field_ctrl_cards.txt regional/print_five_field_src.txt 0900 deck_in.dck",
+    ),
+];
+
+/// Every file under `dir` (relative path → bytes).
+fn tree(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    fn walk(base: &Path, dir: &Path, out: &mut BTreeMap<String, Vec<u8>>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(base, &p, out);
+            } else {
+                let rel = p.strip_prefix(base).unwrap().display().to_string();
+                out.insert(rel, std::fs::read(&p).unwrap());
+            }
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(dir, dir, &mut out);
+    out
+}
+
+/// Run `job` (by `ibm650 run`) and `invocation` (by `ibm650 simh --batch`), each in its own copy
+/// of `sw/`, and compare what they leave.
+fn script_matches_job(job: &str, invocation: &str) -> Option<()> {
+    let job_file = kit::software_file(&format!("jobs/{job}.toml"))?;
+    let sw = kit::software_file("sw")?;
+    let by_job = Scratch::new(&format!("simh-job-{job}"));
+    let by_script = Scratch::new(&format!("simh-ini-{job}"));
+    copy_tree(&sw, &by_job.path);
+    copy_tree(&sw, &by_script.path);
+    std::fs::copy(&job_file, by_job.join("job.toml")).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_ibm650"))
+        .args(["run", "job.toml", "--quiet"])
+        .current_dir(&by_job.path)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{job}: the job failed\n{}", stderr(&o));
+    std::fs::remove_file(by_job.join("job.toml")).unwrap();
+    let mut args = vec!["simh", "--batch"];
+    args.extend(invocation.split_whitespace());
+    let o = Command::new(env!("CARGO_BIN_EXE_ibm650"))
+        .args(&args)
+        .current_dir(&by_script.path)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{invocation}: {}", stderr(&o));
+    assert!(
+        stdout(&o).contains("Stop") || stdout(&o).contains("Error") || stdout(&o).contains("Empty"),
+        "{invocation}: the script ran the machine\n{}",
+        stdout(&o)
+    );
+    let (a, b) = (tree(&by_job.path), tree(&by_script.path));
+    let names = |t: &BTreeMap<String, Vec<u8>>| t.keys().cloned().collect::<Vec<_>>();
+    assert_eq!(names(&a), names(&b), "{job} vs {invocation}: the same files");
+    for (name, bytes) in &a {
+        assert!(
+            bytes == &b[name],
+            "{job} vs {invocation}: {name} differs (job {} bytes, script {} bytes)",
+            bytes.len(),
+            b[name].len()
+        );
+    }
+    Some(())
+}
+
+#[test]
+fn each_card_script_leaves_the_files_of_its_job() {
+    for (job, invocation) in CARD_SCRIPTS {
+        if script_matches_job(job, invocation).is_none() {
+            return;
+        }
+    }
+}
+
+#[test]
+fn run_of_an_ini_file_points_to_simh() {
+    let dir = Scratch::new("simh-hint");
+    let ini = dir.write("run_x.ini", "echo hi\n");
+    let o = ibm650(&[&"run", &ini]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("SIMH script") && e.contains("ibm650 simh"), "{e}");
+}
+
+#[test]
+fn a_command_outside_the_subset_names_script_line_and_command() {
+    let dir = Scratch::new("simh-unknown");
+    let ini = dir.write("x.ini", "; comment\necho before\nshow cpu\necho after\n");
+    let o = ibm650(&[&"simh", &ini]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("x.ini:3") && e.contains("`show cpu`"), "{e}");
+    assert!(e.contains("unknown command"), "{e}");
+    assert_eq!(stdout(&o), "before\n");
+    let o = ibm650(&[&"simh", &dir.join("x.ini"), &"a", &"--quiet"]);
+    assert_eq!((o.status.code(), stdout(&o).as_str()), (Some(2), ""), "flags after the arguments");
+}
