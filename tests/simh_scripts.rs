@@ -89,7 +89,11 @@ fn script_matches_job(job: &str, invocation: &str) -> Option<()> {
     );
     let (a, b) = (tree(&by_job.path), tree(&by_script.path));
     let names = |t: &BTreeMap<String, Vec<u8>>| t.keys().cloned().collect::<Vec<_>>();
-    assert_eq!(names(&a), names(&b), "{job} vs {invocation}: the same files");
+    assert_eq!(
+        names(&a),
+        names(&b),
+        "{job} vs {invocation}: the same files"
+    );
     for (name, bytes) in &a {
         assert!(
             bytes == &b[name],
@@ -117,7 +121,10 @@ fn run_of_an_ini_file_points_to_simh() {
     let o = ibm650(&[&"run", &ini]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("SIMH script") && e.contains("ibm650 simh"), "{e}");
+    assert!(
+        e.contains("SIMH script") && e.contains("ibm650 simh"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -131,5 +138,9 @@ fn a_command_outside_the_subset_names_script_line_and_command() {
     assert!(e.contains("unknown command"), "{e}");
     assert_eq!(stdout(&o), "before\n");
     let o = ibm650(&[&"simh", &dir.join("x.ini"), &"a", &"--quiet"]);
-    assert_eq!((o.status.code(), stdout(&o).as_str()), (Some(2), ""), "flags after the arguments");
+    assert_eq!(
+        (o.status.code(), stdout(&o).as_str()),
+        (Some(2), ""),
+        "flags after the arguments"
+    );
 }

@@ -34,7 +34,9 @@ struct Run {
 
 impl Run {
     fn ok(&self) -> &Outcome {
-        self.outcome.as_ref().unwrap_or_else(|e| panic!("{e}\n{}", self.shown))
+        self.outcome
+            .as_ref()
+            .unwrap_or_else(|e| panic!("{e}\n{}", self.shown))
     }
 
     fn lines(&self) -> Vec<&str> {
@@ -73,7 +75,13 @@ fn run_with(tag: &str, files: &[(&str, &str)], args: &[&str], batch: bool, answe
 }
 
 fn run(tag: &str, script: &str) -> Run {
-    run_with(tag, &[("main.ini", script), ("prog.dck", PROGRAM)], &[], true, "")
+    run_with(
+        tag,
+        &[("main.ini", script), ("prog.dck", PROGRAM)],
+        &[],
+        true,
+        "",
+    )
 }
 
 #[test]
@@ -86,7 +94,12 @@ fn set_cpu_changes_the_drum_and_options() {
     assert_eq!(r.ok().failed_commands, 1, "1999 is not on a 1000-word drum");
     assert_eq!(r.lines(), ["1999:\t0000000005+", "3999:\t0000000007-"]);
     assert!(r.notes.contains("main.ini:5:"), "{}", r.notes);
-    assert!(r.notes.contains("note: `set cpu debug=cmd;data;detail` ignored"), "{}", r.notes);
+    assert!(
+        r.notes
+            .contains("note: `set cpu debug=cmd;data;detail` ignored"),
+        "{}",
+        r.notes
+    );
     let r = run("cpu-bad", "set cpu 3k\n");
     let e = r.outcome.unwrap_err();
     assert!(e.message.contains("CPU option"), "{e}");
@@ -114,7 +127,12 @@ fn deposit_and_examine_registers() {
             "AR:\t00000",
         ]
     );
-    assert_eq!(r.ok().failed_commands, 2, "AR 10000 and register ZZ: {}", r.notes);
+    assert_eq!(
+        r.ok().failed_commands,
+        2,
+        "AR 10000 and register ZZ: {}",
+        r.notes
+    );
     let e = run("regs-pr", "d pr 1\n").outcome.unwrap_err();
     assert!(e.message.contains("not supported"), "{e}");
 }
@@ -130,7 +148,11 @@ fn go_runs_to_the_stop_and_shows_it() {
     r.ok();
     let lines = r.lines();
     assert_eq!(lines[0], "");
-    assert!(lines[1].starts_with("Programmed Stop, IC: 01000 ("), "{}", r.shown);
+    assert!(
+        lines[1].starts_with("Programmed Stop, IC: 01000 ("),
+        "{}",
+        r.shown
+    );
     assert_eq!(lines[2], "programmed");
     assert_eq!(lines[3], "AR:\t00000");
     assert_eq!(lines.last(), Some(&"again"));
@@ -160,7 +182,11 @@ det all
 ";
     let r = run_with(
         "cards",
-        &[("main.ini", script), ("prog.dck", PROGRAM), ("src.txt", "  hello\n")],
+        &[
+            ("main.ini", script),
+            ("prog.dck", PROGRAM),
+            ("src.txt", "  hello\n"),
+        ],
         &[],
         true,
         "",
@@ -172,17 +198,43 @@ det all
     assert_eq!(first.lines().count(), 1);
     assert_eq!(r.file("both.dck").lines().count(), 2);
     assert!(!r.dir.join("second.dck").exists(), "deleted");
-    assert!(!r.dir.join("none.dck").exists(), "an empty second file is not written");
+    assert!(
+        !r.dir.join("none.dck").exists(),
+        "an empty second file is not written"
+    );
     let print = r.file("print.txt");
     let printed: Vec<&str> = print.split("\r\n").collect();
-    assert_eq!(printed[0], "  HELLO", "carddeck print: the 407's upper case");
-    assert_eq!(printed.len(), 4, "listing + two punched cards' print lines: {print:?}");
+    assert_eq!(
+        printed[0], "  HELLO",
+        "carddeck print: the 407's upper case"
+    );
+    assert_eq!(
+        printed.len(),
+        4,
+        "listing + two punched cards' print lines: {print:?}"
+    );
     let shown = r.lines();
     assert_eq!(shown[0], "  HELLO", "carddeck print also shows the deck");
-    let echoed: Vec<&&str> = shown.iter().filter(|l| l.starts_with("00 0000 0004")).collect();
-    assert_eq!(echoed.len(), 2, "set cdp1 echo shows each punched card: {}", r.shown);
-    let last: Vec<&&str> = shown.iter().filter(|l| l.starts_with("6I1954195C")).collect();
-    assert_eq!(last.len(), 2, "echolast 2 shows the last two cards read: {}", r.shown);
+    let echoed: Vec<&&str> = shown
+        .iter()
+        .filter(|l| l.starts_with("00 0000 0004"))
+        .collect();
+    assert_eq!(
+        echoed.len(),
+        2,
+        "set cdp1 echo shows each punched card: {}",
+        r.shown
+    );
+    let last: Vec<&&str> = shown
+        .iter()
+        .filter(|l| l.starts_with("6I1954195C"))
+        .collect();
+    assert_eq!(
+        last.len(),
+        2,
+        "echolast 2 shows the last two cards read: {}",
+        r.shown
+    );
 }
 
 #[test]
@@ -209,7 +261,11 @@ go
     assert_eq!(r.file("out.dck").lines().count(), 4, "appended");
     assert!(r.notes.contains("main.ini:13:"), "{}", r.notes);
     assert!(r.notes.contains("missing.dck"), "{}", r.notes);
-    assert!(r.shown.contains("Card Read Hopper Empty") || r.shown.contains("I/O Error"), "{}", r.shown);
+    assert!(
+        r.shown.contains("Card Read Hopper Empty") || r.shown.contains("I/O Error"),
+        "{}",
+        r.shown
+    );
 }
 
 #[test]
@@ -230,13 +286,29 @@ echo never either
     assert_eq!(r.ok().failed_commands, 0, "{}", r.notes);
     assert_eq!(
         r.lines(),
-        ["sub.ini [a] [b c] [d] []", "[b c]", "b c d", "back", "no-arg"]
+        [
+            "sub.ini [a] [b c] [d] []",
+            "[b c]",
+            "b c d",
+            "back",
+            "no-arg"
+        ]
     );
-    let r = run_with("do-arg", &[("main.ini", "echo %1-%2\n")], &["x", "y"], true, "");
+    let r = run_with(
+        "do-arg",
+        &[("main.ini", "echo %1-%2\n")],
+        &["x", "y"],
+        true,
+        "",
+    );
     assert_eq!(r.lines(), ["x-y"]);
     let r = run("goto-missing", "goto nowhere\necho on\n");
     assert_eq!(r.ok().failed_commands, 1);
-    assert!(r.notes.contains("goto target 'nowhere' not found"), "{}", r.notes);
+    assert!(
+        r.notes.contains("goto target 'nowhere' not found"),
+        "{}",
+        r.notes
+    );
     assert_eq!(r.lines(), ["on"]);
     let r = run("goto-eof", "goto :eof\necho never\n");
     assert!(r.lines().is_empty());
@@ -259,7 +331,12 @@ if (1 + 2 * 3 == 7) echo expr
 if ar==\n";
     let r = run_with(
         "if",
-        &[("main.ini", script), ("a.txt", "x\n"), ("b.txt", "x\n"), ("c.txt", "y\n")],
+        &[
+            ("main.ini", script),
+            ("a.txt", "x\n"),
+            ("b.txt", "x\n"),
+            ("c.txt", "y\n"),
+        ],
         &[],
         true,
         "",
@@ -283,12 +360,19 @@ set env -P \"Press Enter to continue . . . \" dummy=cont
 echo [%DUMMY%] 100%%
 ";
     let r = run_with("echo", &[("main.ini", script)], &[], true, "");
-    assert_eq!(r.lines(), ["plain   text", "", "a\tb", "", "unquoted", "[cont] 100%"]);
+    assert_eq!(
+        r.lines(),
+        ["plain   text", "", "a\tb", "", "unquoted", "[cont] 100%"]
+    );
     let r = run_with("prompt", &[("main.ini", script)], &[], false, "yes\n");
     assert!(r.shown.contains("Press Enter to continue"), "{}", r.shown);
     assert!(r.shown.contains("[yes]"), "{}", r.shown);
     let r = run_with("prompt-enter", &[("main.ini", script)], &[], false, "\n");
-    assert!(r.shown.contains("[cont]"), "Enter keeps the default: {}", r.shown);
+    assert!(
+        r.shown.contains("[cont]"),
+        "Enter keeps the default: {}",
+        r.shown
+    );
 }
 
 #[test]
@@ -339,31 +423,54 @@ echo never
     let r = run("limit", script);
     assert_eq!(r.ok().exit_code, 7, "{}\n{}", r.shown, r.notes);
     assert_eq!(r.lines(), ["limit 1000 instructions"]);
-    let r = run("limit-off", "set cpu 2k\nrunlimit 100\nd 1000 0000001000\nd ar 1000\ngo\necho after\n");
-    assert_eq!(r.ok().failed_commands, 1, "without set on the script goes on");
+    let r = run(
+        "limit-off",
+        "set cpu 2k\nrunlimit 100\nd 1000 0000001000\nd ar 1000\ngo\necho after\n",
+    );
+    assert_eq!(
+        r.ok().failed_commands,
+        1,
+        "without set on the script goes on"
+    );
     assert!(r.notes.contains("Run time limit exhausted"), "{}", r.notes);
     assert_eq!(r.lines(), ["after"]);
-    let r = run("on-error", "set on\non error ignore\ndel gone\necho went on\n");
+    let r = run(
+        "on-error",
+        "set on\non error ignore\ndel gone\necho went on\n",
+    );
     assert_eq!(r.lines(), ["went on"]);
     let r = run("noon", "set on\nset noon\ndel gone\necho went on\nignore\n");
     assert_eq!(r.lines(), ["went on"]);
     let r = run_with(
         "on-return",
-        &[("main.ini", "do sub.ini\necho back\n"), ("sub.ini", "set on\ndel gone\necho never\n")],
+        &[
+            ("main.ini", "do sub.ini\necho back\n"),
+            ("sub.ini", "set on\ndel gone\necho never\n"),
+        ],
         &[],
         true,
         "",
     );
-    assert_eq!(r.lines(), ["back"], "set on with no action: a failure returns from the file");
+    assert_eq!(
+        r.lines(),
+        ["back"],
+        "set on with no action: a failure returns from the file"
+    );
     let r = run("runlimit-bad", "runlimit 5 seconds\n");
     assert!(r.outcome.is_err());
-    let r = run("norunlimit", "set cpu 2k\nrunlimit 10\nnorunlimit\nd 1000 0100001000\nd ar 1000\ngo\n");
+    let r = run(
+        "norunlimit",
+        "set cpu 2k\nrunlimit 10\nnorunlimit\nd 1000 0100001000\nd ar 1000\ngo\n",
+    );
     assert_eq!(r.ok().failed_commands, 0);
 }
 
 #[test]
 fn commands_outside_the_subset_stop_the_script() {
-    let r = run("unknown", "echo first\n\n; a comment\n# another\nboot cdr1\necho never\n");
+    let r = run(
+        "unknown",
+        "echo first\n\n; a comment\n# another\nboot cdr1\necho never\n",
+    );
     let e = r.outcome.unwrap_err();
     assert_eq!(e.at.line, 5);
     assert!(e.at.file.ends_with("main.ini"));
@@ -373,20 +480,39 @@ fn commands_outside_the_subset_stop_the_script() {
     assert_eq!(r.shown, "first\n");
     let r = run_with(
         "unknown-nested",
-        &[("main.ini", "do sub.ini\n"), ("sub.ini", "echo x\nshow cpu\n")],
+        &[
+            ("main.ini", "do sub.ini\n"),
+            ("sub.ini", "echo x\nshow cpu\n"),
+        ],
         &[],
         true,
         "",
     );
     let e = r.outcome.unwrap_err();
     assert!(e.at.file.ends_with("sub.ini") && e.at.line == 2, "{e}");
-    for bad in ["set lpt on\n", "att cdr2 x\n", "set cdp1 format=auto\n", "runlimit 5 seconds\n"] {
+    for bad in [
+        "set lpt on\n",
+        "att cdr2 x\n",
+        "set cdp1 format=auto\n",
+        "runlimit 5 seconds\n",
+    ] {
         let e = run("unsupported", bad).outcome.unwrap_err();
-        assert!(e.message.contains("not in the subset") || e.message.contains("only"), "{bad}: {e}");
+        assert!(
+            e.message.contains("not in the subset") || e.message.contains("only"),
+            "{bad}: {e}"
+        );
     }
-    let r = run("notes", "set console -n log=console.txt\nset debug -q stdout\nset throttle 11k\n");
+    let r = run(
+        "notes",
+        "set console -n log=console.txt\nset debug -q stdout\nset throttle 11k\n",
+    );
     assert_eq!(r.ok().failed_commands, 0);
     assert_eq!(r.notes.matches("ignored").count(), 3, "{}", r.notes);
-    let e = run_script(Path::new("/nonexistent/x.ini"), &[], ScriptOptions::default()).unwrap_err();
+    let e = run_script(
+        Path::new("/nonexistent/x.ini"),
+        &[],
+        ScriptOptions::default(),
+    )
+    .unwrap_err();
     assert!(e.message.contains("cannot read"), "{e}");
 }

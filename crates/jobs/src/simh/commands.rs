@@ -72,7 +72,13 @@ fn wiring(name: &str) -> Result<WiringName, Failed> {
 }
 
 impl Interp {
-    pub(super) fn dispatch(&mut self, frame: &mut Frame, cmd: Command, rest: &str, line: &str) -> Done {
+    pub(super) fn dispatch(
+        &mut self,
+        frame: &mut Frame,
+        cmd: Command,
+        rest: &str,
+        line: &str,
+    ) -> Done {
         match cmd {
             Command::Set => self.set(frame, rest, line),
             Command::Attach => self.attach(frame, rest),
@@ -215,7 +221,11 @@ impl Interp {
             "ON" => {
                 match args.to_ascii_uppercase().as_str() {
                     "" | "INHERIT" | "NOINHERIT" => frame.on_check = true,
-                    _ => return Err(fail(format!("set on {args}: expected INHERIT or NOINHERIT"))),
+                    _ => {
+                        return Err(fail(format!(
+                            "set on {args}: expected INHERIT or NOINHERIT"
+                        )))
+                    }
                 }
                 Ok(Flow::Next)
             }
@@ -224,7 +234,11 @@ impl Interp {
                 Ok(Flow::Next)
             }
             "CONSOLE" | "DEBUG" | "NODEBUG" | "THROTTLE" | "NOTHROTTLE" => {
-                self.note(frame, line, "debug, log and throttle settings are not emulated");
+                self.note(
+                    frame,
+                    line,
+                    "debug, log and throttle settings are not emulated",
+                );
                 Ok(Flow::Next)
             }
             "MT" | "DSK" if is_debug(args) => {
@@ -314,7 +328,10 @@ impl Interp {
             return Err(fail(format!("attach {unit}: which file?")));
         }
         if !extra.trim().is_empty() {
-            return Err(fail(format!("attach {unit}: one file (got {:?} after it)", extra.trim())));
+            return Err(fail(format!(
+                "attach {unit}: one file (got {:?} after it)",
+                extra.trim()
+            )));
         }
         let new = sw.contains('N');
         match unit.to_ascii_uppercase().as_str() {
@@ -480,10 +497,7 @@ impl Interp {
 
     fn examine(&mut self, rest: &str) -> Done {
         let (_, rest) = take_switches(rest);
-        let names: Vec<&str> = rest
-            .split([' ', ','])
-            .filter(|s| !s.is_empty())
-            .collect();
+        let names: Vec<&str> = rest.split([' ', ',']).filter(|s| !s.is_empty()).collect();
         if names.is_empty() {
             return Err(fail("examine what?"));
         }
@@ -539,11 +553,14 @@ impl Interp {
                 }
                 let join = inputs.iter().map(|f| self.path_text(frame, f)).collect();
                 let into = Spanned::new(frame.span_of(dest), IntoFiles::One(dest.clone()));
-                self.deck_step(frame, DeckOp {
-                    join: Some(join),
-                    into: Some(into),
-                    ..deck_op()
-                })
+                self.deck_step(
+                    frame,
+                    DeckOp {
+                        join: Some(join),
+                        into: Some(into),
+                        ..deck_op()
+                    },
+                )
             }
             "SPLIT" => {
                 let [count, source, first, second] = &words[..] else {
@@ -578,10 +595,13 @@ impl Interp {
                     return Err(fail("carddeck print FILE"));
                 };
                 let print = self.path_text(frame, file);
-                self.deck_step(frame, DeckOp {
-                    print: Some(print),
-                    ..deck_op()
-                })
+                self.deck_step(
+                    frame,
+                    DeckOp {
+                        print: Some(print),
+                        ..deck_op()
+                    },
+                )
             }
             "ECHOLAST" => {
                 let [count, unit] = &words[..] else {
@@ -601,7 +621,9 @@ impl Interp {
                 }
                 Ok(Flow::Next)
             }
-            _ => Err(fail(format!("{op:?}: unknown carddeck operation (join, split, print, echolast)"))),
+            _ => Err(fail(format!(
+                "{op:?}: unknown carddeck operation (join, split, print, echolast)"
+            ))),
         }
     }
 
@@ -612,7 +634,9 @@ impl Interp {
             return Ok(source.to_string());
         }
         if !source.eq_ignore_ascii_case("CDP1") {
-            return Err(Failed::Fatal(format!("{source}: only CDP1 is attached by ibm650 simh")));
+            return Err(Failed::Fatal(format!(
+                "{source}: only CDP1 is attached by ibm650 simh"
+            )));
         }
         let path = self
             .session
@@ -676,7 +700,10 @@ impl Interp {
     fn runlimit(&mut self, rest: &str) -> Done {
         let (n, units) = next_word(rest);
         let units = units.trim().to_ascii_uppercase();
-        if !(units.is_empty() || text::matches(&units, "INSTRUCTIONS", 4) || text::matches(&units, "CYCLES", 1)) {
+        if !(units.is_empty()
+            || text::matches(&units, "INSTRUCTIONS", 4)
+            || text::matches(&units, "CYCLES", 1))
+        {
             return Err(Failed::Fatal(format!(
                 "runlimit {units}: only instruction limits are emulated"
             )));
@@ -707,7 +734,9 @@ impl Interp {
             return Err(fail("do which file?"));
         };
         if self.depth >= MAX_DO_DEPTH {
-            return Err(fail(format!("do {name}: nested too deep ({MAX_DO_DEPTH} levels)")));
+            return Err(fail(format!(
+                "do {name}: nested too deep ({MAX_DO_DEPTH} levels)"
+            )));
         }
         let mut path = self.file(&name);
         if !path.exists() && self.file(&format!("{name}.sim")).exists() {
@@ -771,7 +800,9 @@ fn is_debug(s: &str) -> bool {
 }
 
 fn unsupported(what: &str, kind: &str) -> Failed {
-    Failed::Fatal(format!("{what:?}: {kind} not in the subset ibm650 simh runs (docs/simh.md)"))
+    Failed::Fatal(format!(
+        "{what:?}: {kind} not in the subset ibm650 simh runs (docs/simh.md)"
+    ))
 }
 
 fn deck_op() -> DeckOp {

@@ -115,8 +115,8 @@ fn compare_register<'a>(text: &'a str, ctx: &dyn Context) -> Result<(bool, &'a s
             .ok_or_else(|| format!("{name}: no such register (AR, IC, PROP, DIST, ACCUP, ACCLO, PR, OV, CSW, CSWPS, CSWOS)"))?
     };
     let (op, constant) = operator(&cond)?;
-    let n = decimal(constant.trim())
-        .ok_or_else(|| format!("{:?}: not a number", constant.trim()))?;
+    let n =
+        decimal(constant.trim()).ok_or_else(|| format!("{:?}: not a number", constant.trim()))?;
     if rest.trim().is_empty() {
         return Err("`if` needs a command to do when the condition holds".into());
     }
@@ -204,7 +204,12 @@ fn operator(s: &str) -> Result<(Op, &str), String> {
     OPS.iter()
         .find(|(t, _)| upper.starts_with(t))
         .map(|(t, op)| (*op, &s[t.len()..]))
-        .ok_or_else(|| format!("{:?}: expected a comparison (==, !=, <, <=, >, >=)", s.trim()))
+        .ok_or_else(|| {
+            format!(
+                "{:?}: expected a comparison (==, !=, <, <=, >, >=)",
+                s.trim()
+            )
+        })
 }
 
 /// The end (exclusive) of the parenthesised group that starts `s`.
@@ -283,7 +288,10 @@ impl<'a> Expr<'a> {
         let v = self.binary(12)?;
         self.skip();
         if self.pos < self.s.len() {
-            return Err(format!("unexpected {:?} in the expression", &self.s[self.pos..]));
+            return Err(format!(
+                "unexpected {:?} in the expression",
+                &self.s[self.pos..]
+            ));
         }
         v.num()
     }
@@ -447,9 +455,13 @@ mod tests {
             regs: [("AR", 1951), ("PROP", 70), ("ACCUP", 0), ("DIST", -5)]
                 .into_iter()
                 .collect(),
-            files: [("a.dck", &b"x\n"[..]), ("b.dck", &b"x\n"[..]), ("c.dck", &b"y\n"[..])]
-                .into_iter()
-                .collect(),
+            files: [
+                ("a.dck", &b"x\n"[..]),
+                ("b.dck", &b"x\n"[..]),
+                ("c.dck", &b"y\n"[..]),
+            ]
+            .into_iter()
+            .collect(),
         }
     }
 
@@ -461,7 +473,10 @@ mod tests {
     #[test]
     fn string_comparisons() {
         assert_eq!(eval("\"\" == \"\" goto run", ""), (true, "goto run".into()));
-        assert_eq!(eval("\"x\" != \"\" carddeck", ""), (true, "carddeck".into()));
+        assert_eq!(
+            eval("\"x\" != \"\" carddeck", ""),
+            (true, "carddeck".into())
+        );
         assert_eq!(eval("\"ntr\" == \"TR\" x", "I"), (false, "x".into()));
         assert_eq!(eval("\"tr\" == \"TR\" x", "I"), (true, "x".into()));
         assert_eq!(eval("\"tr\" == \"TR\" x", ""), (false, "x".into()));
@@ -490,7 +505,9 @@ mod tests {
         assert!(!eval("0977!=0000000009 echof bad", "").0);
         assert!(eval("0978!=0000000009 echof bad", "").0);
         assert!(evaluate("ar==1951", "", &fake()).is_err(), "no action");
-        assert!(evaluate("zz==1 x", "", &fake()).unwrap_err().contains("no such register"));
+        assert!(evaluate("zz==1 x", "", &fake())
+            .unwrap_err()
+            .contains("no such register"));
         assert!(evaluate("5000==1 x", "", &fake()).is_err());
         assert!(evaluate("ar~1 x", "", &fake()).is_err());
     }

@@ -411,8 +411,11 @@ impl Interp {
 
     /// A note on the notes console: a setting accepted and ignored.
     fn note(&self, frame: &Frame, line: &str, why: &str) {
-        self.notes
-            .line(&format!("{}: note: `{}` ignored: {why}", frame.location(), line.trim()));
+        self.notes.line(&format!(
+            "{}: note: `{}` ignored: {why}",
+            frame.location(),
+            line.trim()
+        ));
     }
 
     /// A file named in the script, relative to the current folder.

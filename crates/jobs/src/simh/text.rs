@@ -96,7 +96,10 @@ fn path_parts(file: &str, parts: &str) -> String {
     for part in parts.chars() {
         match part {
             'p' => {
-                let dir = p.parent().map(|d| d.display().to_string()).unwrap_or_default();
+                let dir = p
+                    .parent()
+                    .map(|d| d.display().to_string())
+                    .unwrap_or_default();
                 if dir.is_empty() {
                     out.push_str("./");
                 } else {
@@ -208,9 +211,9 @@ pub fn take_switches(text: &str) -> (String, &str) {
     let mut rest = text.trim_start();
     loop {
         let (word, after) = next_word(rest);
-        let letters = word.strip_prefix('-').filter(|w| {
-            !w.is_empty() && w.chars().all(|c| c.is_ascii_alphabetic())
-        });
+        let letters = word
+            .strip_prefix('-')
+            .filter(|w| !w.is_empty() && w.chars().all(|c| c.is_ascii_alphabetic()));
         match letters {
             Some(l) => {
                 switches.push_str(&l.to_ascii_uppercase());
@@ -361,9 +364,18 @@ mod tests {
 
     #[test]
     fn arguments_and_variables_are_substituted() {
-        assert_eq!(sub("att cdr1 -q %1", &["run.ini", "a.txt"]), "att cdr1 -q a.txt");
-        assert_eq!(sub("if \"%2\" == \"\" goto end", &["r"]), "if \"\" == \"\" goto end");
-        assert_eq!(sub("echo 100%% %DUMMY% %SIM_RUNLIMIT%", &["r"]), "echo 100% cont 50000000");
+        assert_eq!(
+            sub("att cdr1 -q %1", &["run.ini", "a.txt"]),
+            "att cdr1 -q a.txt"
+        );
+        assert_eq!(
+            sub("if \"%2\" == \"\" goto end", &["r"]),
+            "if \"\" == \"\" goto end"
+        );
+        assert_eq!(
+            sub("echo 100%% %DUMMY% %SIM_RUNLIMIT%", &["r"]),
+            "echo 100% cont 50000000"
+        );
         assert_eq!(sub("echo %*", &["r", "a", "b"]), "echo a b");
         assert_eq!(sub("cd %~p0", &["tests/i650_test.ini"]), "cd tests/");
         assert_eq!(sub("cd %~p0", &["i650_test.ini"]), "cd ./");
@@ -373,7 +385,10 @@ mod tests {
 
     #[test]
     fn words_switches_and_actions() {
-        assert_eq!(split_args("  run_soap4.ini  a.txt   1000 \"x y\""), ["run_soap4.ini", "a.txt", "1000", "x y"]);
+        assert_eq!(
+            split_args("  run_soap4.ini  a.txt   1000 \"x y\""),
+            ["run_soap4.ini", "a.txt", "1000", "x y"]
+        );
         let (sw, rest) = take_switches("-q -N file.dck");
         assert_eq!((sw.as_str(), rest), ("QN", "file.dck"));
         let (sw, rest) = take_switches("-10 cdp1 a b");
