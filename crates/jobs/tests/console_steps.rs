@@ -2,24 +2,10 @@
 //! print`, `del`): what reaches the console and the printer file, what is deleted, and the
 //! errors for deleting a file the job did not write.
 
+mod common;
+
+use common::{scratch, PROGRAM};
 use jobs::console::Captured;
-use std::path::PathBuf;
-
-fn scratch(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("jobs-console-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// SOAP-style load cards for a program that punches the band 1977–1986 twice and stops: 1000
-/// WR1 1977 → 1001; 1001 WR1 1977 → 1002; 1002 HLT 0001; word 1977 = 4.
-const PROGRAM: &str = "\
-6I1954195C      0001241000800?711977100A
-6I1954195C      0002241001800?711977100B
-6I1954195C      0003241002800?010001100B
-6I1954195C      0004241977800?000000000D
-";
 
 fn run(
     dir: &std::path::Path,

@@ -2,28 +2,12 @@
 //! scripts are run in the workspace's `tests/simh_scripts.rs`). What the scripts show is
 //! captured from the console; the files they write are read back.
 
+mod common;
+
+use common::{scratch, PROGRAM};
 use jobs::console::Captured;
 use jobs::simh::{run_script, Outcome, ScriptError, ScriptOptions};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-fn scratch(tag: &str) -> PathBuf {
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let n = N.fetch_add(1, Ordering::SeqCst);
-    let d = std::env::temp_dir().join(format!("jobs-simh-{tag}-{}-{n}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// SOAP-style load cards for a program that punches the band 1977–1986 twice and stops: 1000
-/// WR1 1977 → 1001; 1001 WR1 1977 → 1002; 1002 HLT 0001; word 1977 = 4.
-const PROGRAM: &str = "\
-6I1954195C      0001241000800?711977100A
-6I1954195C      0002241001800?711977100B
-6I1954195C      0003241002800?010001100B
-6I1954195C      0004241977800?000000000D
-";
 
 struct Run {
     outcome: Result<Outcome, ScriptError>,
