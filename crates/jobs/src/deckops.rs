@@ -78,9 +78,7 @@ pub fn run(
     let op = op.get_ref();
     match (kind, &op.into) {
         (Kind::Join, Some(into)) => join(src, paths, op.join.as_deref().unwrap_or(&[]), into),
-        (Kind::Split, Some(into)) => {
-            split(src, paths, op, into, op.split.as_ref().expect("split"))
-        }
+        (Kind::Split, Some(into)) => split(src, paths, op, into, op.split.as_ref().expect("split")),
         (Kind::Delete, _) => delete(src, paths, op.delete.as_deref().unwrap_or(&[])),
         _ => Ok(outputs::Applied::default()),
     }

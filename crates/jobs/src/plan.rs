@@ -96,8 +96,7 @@ pub fn preflight(
             crate::deckops::kind(src, op)?;
             // `delete` removes only what an earlier step of this job wrote
             for t in op.get_ref().delete.iter().flatten() {
-                let id = File::new(paths.input(src, t)?, String::new(), src.at(t.span())).id;
-                let Some(at) = produced.iter().position(|p| *p == id) else {
+                if !paths.was_written(t.get_ref()) {
                     return Err(src.error(
                         t.span(),
                         format!(
@@ -105,8 +104,9 @@ pub fn preflight(
                             t.get_ref()
                         ),
                     ));
-                };
-                produced.remove(at);
+                }
+                let id = File::new(paths.input(src, t)?, String::new(), src.at(t.span())).id;
+                produced.retain(|p| *p != id);
                 paths.forget(t.get_ref());
             }
         }

@@ -100,9 +100,13 @@ deck = {{ delete = [\"a.dck\", \"b.dck\"] }}
     assert!(!dir.join("a.dck").exists() && !dir.join("b.dck").exists());
     assert!(dir.join("out.dck").exists());
     let last = report.steps.last().unwrap();
-    assert_eq!(last.deleted.len(), 2);
+    assert_eq!(last.removed.len(), 2);
     assert!(report.outputs.iter().all(|o| !o.ends_with("a.dck")));
-    assert!(report.to_text().contains("deleted"));
+    let text = report.to_text();
+    assert!(
+        text.contains("removed") && !text.contains("second part"),
+        "{text}"
+    );
 
     for bad in ["prog.dck", "kit:soap/soapII.dck", "never.dck"] {
         let job = format!("[[step]]\ndeck = {{ delete = [\"{bad}\"] }}\n");

@@ -115,8 +115,14 @@ fn compare_register<'a>(text: &'a str, ctx: &dyn Context) -> Result<(bool, &'a s
             .ok_or_else(|| format!("{name}: no such register (AR, IC, PROP, DIST, ACCUP, ACCLO, PR, OV, CSW, CSWPS, CSWOS)"))?
     };
     let (op, constant) = operator(&cond)?;
-    let n =
-        decimal(constant.trim()).ok_or_else(|| format!("{:?}: not a number", constant.trim()))?;
+    let mut constant = constant.trim().to_string();
+    if constant.is_empty() {
+        // `accup == 0`: the value is the next word (SIMH wants it joined to the operator)
+        let (c, r) = next_word(rest);
+        constant = c;
+        rest = r;
+    }
+    let n = decimal(&constant).ok_or_else(|| format!("{constant:?}: not a number"))?;
     if rest.trim().is_empty() {
         return Err("`if` needs a command to do when the condition holds".into());
     }
