@@ -150,7 +150,13 @@ pub fn preflight(
             outs.push(f);
         }
         // what this step writes: its deck outputs, and the files attached to punch and printer
-        let units: Vec<File> = punch.iter().chain(printer.iter()).cloned().collect();
+        // (not in a deck step: the machine does not run, the attached files stay as they are,
+        // and a deck step may read one, as the Regional Assembler's script joins the deck it
+        // has just punched)
+        let units: Vec<File> = match step.deck {
+            Some(_) => Vec::new(),
+            None => punch.iter().chain(printer.iter()).cloned().collect(),
+        };
         let first_unit = active.len();
         active.extend(units);
         for (i, o) in active.iter().enumerate() {
