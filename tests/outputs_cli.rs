@@ -304,6 +304,14 @@ fn out_dir_is_created_but_not_its_missing_parent() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
     assert!(!s.join("typo").exists());
+    // --out naming a file
+    let o = ibm650(&[&"run", &j, &"--out", &s.join("in.dck")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("in.dck: --out names a file, not a folder"),
+        "{}",
+        stderr(&o)
+    );
     // an output in a sub-folder of the job that does not exist: refused before step 1
     let j = s.write(
         "sub.toml",

@@ -322,6 +322,12 @@ fn make_out_dir(dir: &Path) -> Result<(), JobError> {
             folder: parent.to_path_buf(),
         }));
     }
+    if dir.exists() {
+        return Err(JobError::Output(outputs::Error::NotAFile {
+            path: dir.to_path_buf(),
+            what: "--out names a file, not a folder",
+        }));
+    }
     std::fs::create_dir(dir).map_err(|source| JobError::OutDir {
         path: dir.to_path_buf(),
         source,
