@@ -1,7 +1,8 @@
 //! Runaway programs stay bounded (issue 10 §3): a program that punches forever is stopped by
 //! `--max-cards` with its own stop kind (the punch file holds exactly the first N cards, written
 //! while the machine ran), one that loops forever by `--timeout` (stop kind `timeout`), and
-//! Ctrl-C leaves neither a half-written output nor a temporary file.
+//! Ctrl-C leaves neither a half-written output nor a temporary file; `mac --run` and `simh` are
+//! bounded the same way.
 
 mod common;
 
@@ -184,6 +185,39 @@ fn mac_run_bounds_a_program_punching_forever() {
     assert!(!out.contains("card    8"), "{out}");
     let punched = std::fs::read_to_string(&deck).unwrap();
     assert_eq!(punched.lines().count(), 7);
+}
+
+#[test]
+fn simh_scripts_are_bounded_too() {
+    let s = Scratch::new("runaway-simh");
+    let punch = s.write(
+        "punch.ini",
+        "set cpu 2k\nset cdp1 wiring=8word\natt cdp1 -n p.dck\nd csw 7100278000\nd ar 8000\ngo\n",
+    );
+    let o = ibm650(&[&"simh", &punch, &"--max-cards", &"5"]);
+    let err = stderr(&o);
+    assert!(err.contains("punch.ini:6:1: `go`"), "{err}");
+    assert!(err.contains("stopped after punching 5 cards"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(s.join("p.dck"))
+            .unwrap()
+            .lines()
+            .count(),
+        5
+    );
+    let looping = s.write("loop.ini", "d csw 0080008000\nd ar 8000\ngo\ngo\n");
+    let o = ibm650(&[
+        &"simh",
+        &looping,
+        &"--timeout",
+        &"0.2",
+        &"--max-instructions",
+        &"100000000000",
+    ]);
+    let err = stderr(&o);
+    assert!(err.contains("loop.ini:3:1: `go`"), "{err}");
+    assert!(err.contains("loop.ini:4:1: `go`"), "{err}");
+    assert!(err.contains("(--timeout)"), "{err}");
 }
 
 #[test]

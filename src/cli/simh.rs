@@ -1,4 +1,5 @@
-//! `ibm650 simh SCRIPT.ini [ARGS…] [--batch] [--no-timing] [--max-instructions N] [--quiet]`:
+//! `ibm650 simh SCRIPT.ini [ARGS…] [--batch] [--no-timing] [--max-instructions N]
+//! [--max-cards N] [--timeout SECONDS] [--quiet]`:
 //! run one of the kit's SIMH scripts unchanged, in the script's folder (`jobs::simh`,
 //! docs/simh.md).
 //!
@@ -26,6 +27,13 @@ pub struct SimhArgs {
     /// Stop a run after this many instructions in all, unless the script sets a `runlimit`.
     #[arg(long, value_name = "N", default_value_t = jobs::DEFAULT_MAX_INSTRUCTIONS)]
     pub max_instructions: u64,
+    /// Stop a run when this many cards have been punched in all (a program punching in a loop);
+    /// the punch file keeps the first N cards.
+    #[arg(long, value_name = "N", default_value_t = jobs::DEFAULT_MAX_CARDS)]
+    pub max_cards: u64,
+    /// Stop the runs after this many seconds of wall-clock time (e.g. 2.5).
+    #[arg(long, value_name = "SECONDS", value_parser = super::parse_seconds)]
+    pub timeout: Option<std::time::Duration>,
     /// Show nothing on standard output (notes and failed commands still go to standard error).
     #[arg(long, short)]
     pub quiet: bool,
@@ -37,6 +45,8 @@ pub fn run(args: &SimhArgs) -> i32 {
         batch: args.batch,
         timing: !args.no_timing,
         max_instructions: args.max_instructions,
+        max_cards: args.max_cards,
+        timeout: args.timeout,
         console: match args.quiet {
             true => jobs::Console::none(),
             false => jobs::Console::stdout(),
@@ -48,8 +58,8 @@ pub fn run(args: &SimhArgs) -> i32 {
         Ok(outcome) => {
             if outcome.failed_commands > 0 {
                 eprintln!(
-                    "ibm650 simh: {} command(s) failed (reported above); the script went on, as SIMH does",
-                    outcome.failed_commands
+                    "ibm650 simh: {} failed (reported above); the script went on, as SIMH does",
+                    diag::count(outcome.failed_commands as u64, "command", "commands")
                 );
             }
             outcome.exit_code

@@ -40,6 +40,12 @@ pub struct ScriptOptions {
     /// Stop any run after this many instructions in all, until a `runlimit` sets another limit
     /// (a runaway program; SIMH has no limit by default).
     pub max_instructions: u64,
+    /// Stop a run when the script's runs have punched a card past this many in all (a program
+    /// punching in a loop; `--max-cards`).
+    pub max_cards: u64,
+    /// Stop runs once this much wall-clock time has passed since the script started
+    /// (`--timeout`; each later run stops at once, so the script ends soon).
+    pub timeout: Option<std::time::Duration>,
     /// Where `echo`, `ex`, stop messages, echoed punch lines and deck listings go.
     pub console: Console,
     /// Where notes (ignored settings) and the messages of failed commands go.
@@ -54,6 +60,8 @@ impl Default for ScriptOptions {
             batch: true,
             timing: true,
             max_instructions: crate::DEFAULT_MAX_INSTRUCTIONS,
+            max_cards: crate::DEFAULT_MAX_CARDS,
+            timeout: None,
             console: Console::none(),
             notes: Console::none(),
             answers: None,
@@ -269,6 +277,8 @@ impl Interp {
         job.machine.drum = crate::schema::DrumSize(1000);
         let run = RunOptions {
             max_instructions: options.max_instructions,
+            max_cards: options.max_cards,
+            timeout: options.timeout,
             timing: options.timing,
             console: options.console.clone(),
             ..RunOptions::default()
