@@ -13,8 +13,8 @@ pub mod table;
 pub mod tags;
 
 pub use table::{
-    op, op_by_mnemonic, op_by_soap_mnemonic, AddrClass, Family, OpInfo, OptionNeeded, Timing, OPS,
-    SOAP_ALIASES,
+    op, op_by_mnemonic, op_by_soap_mnemonic, AddrClass, Family, OpInfo, OptionNeeded, RamacOp,
+    TapeOp, Timing, OPS, SOAP_ALIASES,
 };
 pub use tags::{index_tag, IndexReg, Tagged};
 

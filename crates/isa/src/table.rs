@@ -2,8 +2,8 @@
 //!
 //! Columns: op number, SIMH mnemonic, SOAP mnemonic, option needed, legal data-address classes,
 //! reads an operand (R), writes storage (W), timing formula kind, execution family, and whether
-//! this emulator implements it (the 652 tape/RAMAC ops and the inquiry ops are listed but not
-//! implemented; executing them stops with "Unknown Opcode" as SIMH does without the 652).
+//! this emulator implements it (the inquiry ops BIN and RPY are listed but not implemented, as
+//! in SIMH; executing them stops with "Unknown Opcode").
 
 use crate::tags::IndexReg;
 use biquinary::float::AddKind;
@@ -261,8 +261,62 @@ pub enum Family {
         /// Synchronizer 1, 2 or 3.
         sync: u8,
     },
-    /// 652 tape and RAMAC ops, 26 BIN, 79 RPY: not implemented (a later issue / not in SIMH).
+    /// 03 RTC, 04 RTN, 05 RTA, 06 WTN, 07 WTA, 55 RWD, 56 WTM, 57 BST: a 727 tape operation
+    /// (652; the unit is the DA's units digit, DA 8010–8015).
+    Tape(TapeOp),
+    /// 25 NTS (branch when the last tape operation raised no indicator), 54 NEF (`end_of_file`:
+    /// branch unless it met a tape mark).
+    TapeBranch {
+        /// NEF: test for end of file only.
+        end_of_file: bool,
+    },
+    /// 85 SDS, 86 RDS, 87 WDS: a 355 RAMAC operation (652 + 653; DA 9000, the disk address in
+    /// the distributor).
+    Ramac(RamacOp),
+    /// 26 BIN, 79 RPY (the inquiry station): not implemented (not in SIMH either).
     NotImplemented,
+}
+
+/// The 727 tape operations.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum TapeOp {
+    /// 03 RTC: read a record for checking (nothing transferred).
+    ReadCheck,
+    /// 04 RTN: read a numeric record into IAS, from the timing ring to 9059.
+    ReadNumeric,
+    /// 05 RTA: read an alphameric record (control word and 9 words per IAS block).
+    ReadAlpha,
+    /// 06 WTN: write IAS from the timing ring to 9059 as a numeric record.
+    WriteNumeric,
+    /// 07 WTA: write IAS as an alphameric record.
+    WriteAlpha,
+    /// 56 WTM: write a tape mark.
+    WriteMark,
+    /// 55 RWD: rewind.
+    Rewind,
+    /// 57 BST: backspace one record.
+    Backspace,
+}
+
+impl TapeOp {
+    /// True for the ops that move words between the tape and the IAS (and hold the IAS).
+    pub const fn uses_ias(self) -> bool {
+        matches!(
+            self,
+            TapeOp::ReadNumeric | TapeOp::ReadAlpha | TapeOp::WriteNumeric | TapeOp::WriteAlpha
+        )
+    }
+}
+
+/// The 355 RAMAC operations.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum RamacOp {
+    /// 85 SDS: seek (move the arm to the disk and track).
+    Seek,
+    /// 86 RDS: read the track into 9000–9059.
+    Read,
+    /// 87 WDS: write 9000–9059 to the track.
+    Write,
 }
 
 /// One row of the op-code table.
@@ -286,7 +340,7 @@ pub struct OpInfo {
     pub timing: Timing,
     /// Execution family.
     pub family: Family,
-    /// False for ops this emulator does not execute (652 ops, BIN, RPY).
+    /// False for ops this emulator does not execute (BIN, RPY).
     pub implemented: bool,
 }
 
@@ -357,11 +411,11 @@ pub static OPS: [Option<OpInfo>; 100] = {
     t[0] = e(0, "NOOP", "NOP", Basic, ALL, N, Tm::Fixed(0), F::NoOperation);
     t[1] = e(1, "STOP", "HLT", Basic, ALL, N, Tm::Fixed(0), F::Stop);
     t[2] = e(2, "FASN", "UFA", StorageUnit, DRXI, R, Tm::FloatAdd, F::FloatAdd(AddKind::Unnormalized));
-    t[3] = e(3, "RCT", "RTC", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[4] = e(4, "RT", "RTN", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[5] = e(5, "RAT", "RTA", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[6] = e(6, "WT", "WTN", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[7] = e(7, "WAT", "WTA", ControlUnit, T, N, Tm::Fixed(5), NI);
+    t[3] = e(3, "RCT", "RTC", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::ReadCheck));
+    t[4] = e(4, "RT", "RTN", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::ReadNumeric));
+    t[5] = e(5, "RAT", "RTA", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::ReadAlpha));
+    t[6] = e(6, "WT", "WTN", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::WriteNumeric));
+    t[7] = e(7, "WAT", "WTA", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::WriteAlpha));
     t[8] = e(8, "LBB", "LIB", StorageUnit, D, N, Tm::IasTransfer, F::IasLoad { block: true });
     t[9] = e(9, "LB", "LDI", StorageUnit, D, N, Tm::IasTransfer, F::IasLoad { block: false });
     t[10] = e(10, "AU", "AUP", Basic, DRXI, R, Tm::AddUpper, ad(true, false, false));
@@ -377,7 +431,7 @@ pub static OPS: [Option<OpInfo>; 100] = {
     t[22] = e(22, "STDA", "SDA", Basic, DI, W, Tm::PlusOdd(4), F::StoreDataAddress);
     t[23] = e(23, "STIA", "SIA", Basic, DI, W, Tm::PlusOdd(4), F::StoreInstructionAddress);
     t[24] = e(24, "STD", "STD", Basic, DI, W, Tm::Fixed(4), F::StoreDistributor);
-    t[25] = e(25, "BNTS", "NTS", ControlUnit, DRXI, N, Tm::Branch, NI);
+    t[25] = e(25, "BNTS", "NTS", ControlUnit, DRXI, N, Tm::Branch, F::TapeBranch { end_of_file: false });
     t[26] = e(26, "BIN", "BIN", ControlUnit, D, N, Tm::None, NI);
     t[27] = e(27, "SET", "SET", StorageUnit, I, N, Tm::Fixed(3), F::SetRing);
     t[28] = e(28, "STBB", "SIB", StorageUnit, D, N, Tm::IasTransfer, F::IasStore { block: true });
@@ -406,10 +460,10 @@ pub static OPS: [Option<OpInfo>; 100] = {
     t[51] = e(51, "SA", "SXA", StorageUnit, DRI, N, Tm::Fixed(3), ixa(A, true));
     t[52] = e(52, "AB", "AXB", StorageUnit, DRI, N, Tm::Fixed(3), ixa(B, false));
     t[53] = e(53, "SB", "SXB", StorageUnit, DRI, N, Tm::Fixed(3), ixa(B, true));
-    t[54] = e(54, "BRNEF", "NEF", ControlUnit, DRXI, N, Tm::Branch, NI);
-    t[55] = e(55, "RWD", "RWD", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[56] = e(56, "WTM", "WTM", ControlUnit, T, N, Tm::Fixed(5), NI);
-    t[57] = e(57, "BSP", "BST", ControlUnit, T, N, Tm::Fixed(5), NI);
+    t[54] = e(54, "BRNEF", "NEF", ControlUnit, DRXI, N, Tm::Branch, F::TapeBranch { end_of_file: true });
+    t[55] = e(55, "RWD", "RWD", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::Rewind));
+    t[56] = e(56, "WTM", "WTM", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::WriteMark));
+    t[57] = e(57, "BSP", "BST", ControlUnit, T, N, Tm::Fixed(5), F::Tape(TapeOp::Backspace));
     t[58] = e(58, "AC", "AXC", StorageUnit, DRI, N, Tm::Fixed(3), ixa(C, false));
     t[59] = e(59, "SC", "SXC", StorageUnit, DRI, N, Tm::Fixed(3), ixa(C, true));
     t[60] = e(60, "RAU", "RAU", Basic, DRXI, R, Tm::PlusEven(5), ra(true, false, false));
@@ -436,9 +490,9 @@ pub static OPS: [Option<OpInfo>; 100] = {
     t[82] = e(82, "RAB", "RAB", StorageUnit, DRI, N, Tm::Fixed(3), ixl(B, false));
     t[83] = e(83, "RSB", "RSB", StorageUnit, DRI, N, Tm::Fixed(3), ixl(B, true));
     t[84] = e(84, "TLU", "TLU", Basic, DI, N, Tm::TableLookup, F::TableLookup { equal: false });
-    t[85] = e(85, "SDS", "SDS", ControlAndStorage, I9, N, Tm::Fixed(5), NI);
-    t[86] = e(86, "RDS", "RDS", ControlAndStorage, I9, N, Tm::Fixed(5), NI);
-    t[87] = e(87, "WDS", "WDS", ControlAndStorage, I9, N, Tm::Fixed(5), NI);
+    t[85] = e(85, "SDS", "SDS", ControlAndStorage, I9, N, Tm::Fixed(5), F::Ramac(RamacOp::Seek));
+    t[86] = e(86, "RDS", "RDS", ControlAndStorage, I9, N, Tm::Fixed(5), F::Ramac(RamacOp::Read));
+    t[87] = e(87, "WDS", "WDS", ControlAndStorage, I9, N, Tm::Fixed(5), F::Ramac(RamacOp::Write));
     t[88] = e(88, "RAC", "RAC", StorageUnit, DRI, N, Tm::Fixed(3), ixl(C, false));
     t[89] = e(89, "RSC", "RSC", StorageUnit, DRI, N, Tm::Fixed(3), ixl(C, true));
     t[90] = e(90, "BRD10", "BDO", Basic, DRXI, N, Tm::Branch, bd(10));

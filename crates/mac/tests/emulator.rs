@@ -33,6 +33,7 @@ fn run(src: &str) -> Run {
         storage_unit: true,
         table_lookup_equal: false,
         timing: false,
+        ..Config::default()
     });
     m.load_reader(cards, Wiring::EightWord);
     m.console.storage_entry = Word::instruction(70, 1951, 9999);

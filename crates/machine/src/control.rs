@@ -33,7 +33,11 @@ impl OpTable {
                         OptionNeeded::Basic => true,
                         OptionNeeded::StorageUnit => config.storage_unit,
                         OptionNeeded::TableLookupEqual => config.table_lookup_equal,
-                        OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => false,
+                        // Without the 653 the RAMAC ops decode but their DA 9000 does not
+                        // exist: Address Error, as in SIMH.
+                        OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => {
+                            config.control_unit
+                        }
                     }
             });
         }
@@ -145,6 +149,7 @@ impl Machine {
         match addr {
             8000..=8003 => AddrClass::REGISTER,
             8005..=8007 if su => AddrClass::INDEX,
+            8010..=8015 if self.config.control_unit => AddrClass::TAPE,
             9000 if su => AddrClass::IAS.or(AddrClass::IAS_9000),
             9001..=9059 if su => AddrClass::IAS,
             _ => AddrClass(0),
@@ -303,6 +308,8 @@ impl Machine {
             (t, self.drum.decoded(ar))
         } else if self.is_ias(ar) {
             let t = self.ias_ready(ready, self.config.timing);
+            // Reading an IAS word moves the timing ring to it, a fetch too (SIMH).
+            self.ias.ring = (ar - 9000) as u8;
             (t, self.ias.decoded((ar - 9000) as usize))
         } else if self.class_of(ar).intersects(EXECUTABLE) {
             match self.read_checked(ar) {
@@ -379,7 +386,8 @@ impl Machine {
             }
             self.dist = operand;
         }
-        if ias_da {
+        // SIMH moves the ring for every IAS DA except the RAMAC ops' 9000.
+        if ias_da && info.da != AddrClass::IAS_9000 {
             self.ias.ring = (da - 9000) as u8;
         }
         let p = self.timing.position(t);

@@ -38,6 +38,7 @@ mod devices;
 mod drum;
 mod ias;
 mod index;
+pub mod media;
 pub mod observer;
 mod ops;
 mod stop;
@@ -45,10 +46,12 @@ pub mod timing;
 
 pub use cards::{Card, Wiring};
 pub use console::Console;
+pub use devices::tape::TapeIndicator;
 pub use devices::Unit;
 pub use isa::IndexReg;
+pub use media::{DiskImage, MediaError, TapeImage};
 pub use observer::{Executed, NoObserver, Observer};
-pub use stop::{Stop, StopKind};
+pub use stop::{Mnemonics, Stop, StopKind};
 
 use accumulator::Accumulator;
 use biquinary::{Digit, Word};
@@ -92,6 +95,11 @@ pub struct Config {
     pub table_lookup_equal: bool,
     /// Drum timing on (SIMH REALTIME). Off = SIMH FAST: every instruction costs one word time.
     pub timing: bool,
+    /// The 652 control unit (`SET CPU CNTRLUNIT`): tape units MT0–MT5, and with the 653 the 355
+    /// RAMAC units DSK0–DSK3.
+    pub control_unit: bool,
+    /// `SET CPU 1DSKARM`: every RAMAC op uses arm 0 of its unit.
+    pub one_disk_arm: bool,
 }
 
 impl Default for Config {
@@ -102,6 +110,8 @@ impl Default for Config {
             storage_unit: false,
             table_lookup_equal: false,
             timing: true,
+            control_unit: false,
+            one_disk_arm: false,
         }
     }
 }
@@ -403,6 +413,48 @@ impl Machine {
     /// Take the 407 print lines (all punches, in punching order; no line terminators).
     pub fn take_print_lines(&mut self) -> Vec<String> {
         self.io.printer.take()
+    }
+
+    // ---- the 652: 727 tapes and 355 RAMAC disks ----
+
+    /// Mount a reel on tape unit `unit` (0–5; `MT0`–`MT5`), rewound, with or without its write
+    /// ring (`protect`: writes set the write-protect indicator and write nothing). Returns the
+    /// reel that was there (a command it was executing is dropped, as SIMH's re-attach does).
+    pub fn attach_tape(&mut self, unit: u8, reel: TapeImage, protect: bool) -> Option<TapeImage> {
+        let u = unit.min(5);
+        self.io.events.cancel(devices::DeviceId::Tape, u);
+        self.io.tapes.mount(u as usize, reel, protect)
+    }
+    /// Unload tape unit `unit` (`det mtN`); the reel as it is now.
+    pub fn detach_tape(&mut self, unit: u8) -> Option<TapeImage> {
+        let u = unit.min(5);
+        self.io.events.cancel(devices::DeviceId::Tape, u);
+        self.io.tapes.unmount(u as usize)
+    }
+    /// The reel on tape unit `unit`, if any.
+    pub fn tape(&self, unit: u8) -> Option<&TapeImage> {
+        self.io.tapes.units.get(unit as usize)?.reel.as_ref()
+    }
+    /// The tape indicator (what the last tape operation met; NTS branches when it is off).
+    pub fn tape_indicator(&self) -> TapeIndicator {
+        self.io.tapes.indicator
+    }
+    /// Attach a disk file to RAMAC unit `unit` (0–3; `DSK0`–`DSK3`); its arms start at disk 0,
+    /// track 0. Returns the file that was there (commands in progress on it are dropped).
+    pub fn attach_disk(&mut self, unit: u8, pack: DiskImage) -> Option<DiskImage> {
+        let u = unit.min(3);
+        self.io.events.cancel(devices::DeviceId::Ramac, u);
+        self.io.ramac.attach(u as usize, pack)
+    }
+    /// Detach RAMAC unit `unit` (`det dskN`); the file as it is now.
+    pub fn detach_disk(&mut self, unit: u8) -> Option<DiskImage> {
+        let u = unit.min(3);
+        self.io.events.cancel(devices::DeviceId::Ramac, u);
+        self.io.ramac.detach(u as usize)
+    }
+    /// The disk file attached to RAMAC unit `unit`, if any.
+    pub fn disk(&self, unit: u8) -> Option<&DiskImage> {
+        self.io.ramac.units.get(unit as usize)?.pack.as_ref()
     }
 
     // ---- running ----

@@ -106,24 +106,51 @@ impl Stop {
     }
 }
 
-impl fmt::Display for Stop {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}, IC: {:05}", self.kind.message(), self.ic)?;
+/// The mnemonics a stop message shows the instruction with (SIMH `SET CPU DEFAULTMNE` /
+/// `SOAPMNE`; display only).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, Default)]
+pub enum Mnemonics {
+    /// The Manual of Operation's: `RD`, `STOP`, `BRNZU` (SIMH's default).
+    #[default]
+    Simh,
+    /// SOAP's: `RD1`, `HLT`, `NZU`.
+    Soap,
+}
+
+impl Stop {
+    /// SIMH's stop message with the given mnemonics (`Display` uses [`Mnemonics::Simh`]).
+    pub fn message(&self, mnemonics: Mnemonics) -> String {
+        let mut out = format!("{}, IC: {:05}", self.kind.message(), self.ic);
         if let Some(w) = self.instruction {
             // SIMH disassembles with the options in force: an op that stopped as unknown shows
-            // as "NN Unknown opcode" even when it is defined for another option.
+            // as "N Unknown opcode" even when it is defined for another option.
+            let unknown = |op: u8| format!(" {op} Unknown opcode");
             let text = Fields::from_word(&w).ok().map(|fl| match self.kind {
-                StopKind::UnknownOpcode => format!(" {:02} Unknown opcode", fl.op),
-                _ => isa::disassemble_simh(&fl)
-                    .unwrap_or_else(|| format!(" {:02} Unknown opcode", fl.op)),
+                StopKind::UnknownOpcode => unknown(fl.op),
+                _ => match isa::op(fl.op) {
+                    Some(info) => {
+                        let name = match mnemonics {
+                            Mnemonics::Simh => info.simh,
+                            Mnemonics::Soap => info.soap,
+                        };
+                        format!("{name:<6}{:04}  {:04}", fl.da, fl.ia)
+                    }
+                    None => unknown(fl.op),
+                },
             });
             match text {
-                Some(t) if t.starts_with(' ') => write!(f, " ( {w}   {t})")?,
-                Some(t) => write!(f, " ( {w}   {t} )")?,
-                None => write!(f, " ( {w} )")?,
+                Some(t) if t.starts_with(' ') => out.push_str(&format!(" ( {w}   {t})")),
+                Some(t) => out.push_str(&format!(" ( {w}   {t} )")),
+                None => out.push_str(&format!(" ( {w} )")),
             }
         }
-        Ok(())
+        out
+    }
+}
+
+impl fmt::Display for Stop {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(Mnemonics::Simh))
     }
 }
 
@@ -161,5 +188,29 @@ mod tests {
         };
         assert_eq!(s.to_string(), "Address Error, IC: 09999");
         assert_eq!(s.name(), "address-error");
+        let s = Stop {
+            kind: StopKind::HopperEmpty,
+            ic: 8000,
+            ar: 1951,
+            instruction: Some(Word::instruction(70, 1951, 9999)),
+        };
+        assert_eq!(
+            s.message(Mnemonics::Soap),
+            "I/O Error, IC: 08000 ( 7019519999+   RD1   1951  9999 )"
+        );
+        assert_eq!(
+            s.to_string(),
+            "I/O Error, IC: 08000 ( 7019519999+   RD    1951  9999 )"
+        );
+        let s = Stop {
+            kind: StopKind::UnknownOpcode,
+            ic: 1,
+            ar: 1,
+            instruction: Some(Word::instruction(4, 8010, 2)),
+        };
+        assert_eq!(
+            s.to_string(),
+            "Unknown Opcode, IC: 00001 ( 0480100002+    4 Unknown opcode)"
+        );
     }
 }

@@ -25,6 +25,7 @@ fn any_config() -> impl Strategy<Value = Config> {
             storage_unit: su,
             table_lookup_equal: tle,
             timing,
+            ..Config::default()
         }
     })
 }

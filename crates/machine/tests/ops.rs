@@ -943,16 +943,31 @@ fn every_implemented_op_code_executes() {
     for info in isa::OPS.iter().flatten().filter(|o| o.implemented) {
         let da = if info.da.contains(isa::AddrClass::DRUM) {
             1955
+        } else if info.da.contains(isa::AddrClass::TAPE) {
+            8010
+        } else if info.da.contains(isa::AddrClass::IAS_9000) {
+            9000
         } else {
             9010
         };
-        let mut m = Machine::new(full());
+        let mut m = Machine::new(Config {
+            control_unit: true,
+            ..full()
+        });
+        m.attach_disk(0, machine::DiskImage::new());
         m.write(1, ins(info.code, da, 2));
         m.write(2, ins(1, 0, 0));
         m.write(1955, w("3000000051"));
         m.set_upper(w("6000000051"));
         let tlu = matches!(info.family, isa::Family::TableLookup { .. });
-        m.set_distributor(w(if tlu { "3000000051" } else { "9999999999" }));
+        let disk = matches!(info.family, isa::Family::Ramac(_));
+        m.set_distributor(w(if tlu {
+            "3000000051"
+        } else if disk {
+            "0000000000"
+        } else {
+            "9999999999"
+        }));
         for unit in 1..=3 {
             m.load_reader_unit(unit, vec![card("0000000042")], Wiring::EightWord);
             m.set_punch_unit(unit, Wiring::EightWord);
@@ -985,7 +1000,7 @@ fn every_implemented_op_code_executes() {
         );
         count += 1;
     }
-    assert_eq!(count, 44 + 37 + 1); // basic + 653 + TLE
+    assert_eq!(count, 44 + 37 + 1 + 13); // basic + 653 + TLE + 652 (without BIN, RPY)
 }
 
 #[test]

@@ -58,6 +58,7 @@ fn replay(block: &Block) -> (Machine, Vec<RunReport>) {
         storage_unit: false,
         table_lookup_equal: false,
         timing: true,
+        ..Config::default()
     };
     let mut m = Machine::new(config);
     let mut reports = Vec::new();

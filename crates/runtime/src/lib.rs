@@ -565,6 +565,7 @@ pub fn new_machine(timing: bool) -> Machine {
         storage_unit: true,
         table_lookup_equal: false,
         timing,
+        ..Config::default()
     })
 }
 

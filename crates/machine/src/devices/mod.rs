@@ -1,13 +1,14 @@
 //! # The device seam: every peripheral unit of the 650 behind one shape
 //!
-//! The 533 read-punch ([`read_punch`]), the 407's print lines ([`printer`]) — and the 652 control
-//! unit's tapes and disks when they are added — are described the same way:
+//! The 533 read-punch ([`read_punch`]), the 407's print lines ([`printer`]), the 652 control
+//! unit's 727 tapes ([`tape`]) and 355 RAMAC disks ([`ramac`]) are described the same way:
 //!
 //! * **What a unit is.** Each device is a plain value (its units, their media and state) held in
 //!   [`Io`], the machine's I/O side, and a zero-sized marker type implementing [`Device`]. Units
-//!   are named as SIMH names them ([`Unit`]: `CDR1`, `CDP1`, `CDP0`, …).
-//! * **How it is attached.** A medium (a hopper of cards, a punch stacker, …) is given to the
-//!   machine as a value by the caller and taken back as a value: the machine does no file I/O.
+//!   are named as SIMH names them ([`Unit`]: `CDR1`, `CDP1`, `CDP0`, `MT2`, `DSK0`, …).
+//! * **How it is attached.** A medium (a hopper of cards, a punch stacker, a tape reel, a disk
+//!   file — see `crate::media`) is given to the machine as a value by the caller and taken back
+//!   as a value: the machine does no file I/O.
 //!   Each device offers `attach`/`detach` functions on [`Machine`](crate::Machine).
 //! * **How it interlocks.** A device's controls are [`Lock`]s in one [`Interlocks`] table, each
 //!   held as the word time from which it is free (SIMH counts them down every word time; GO
@@ -36,7 +37,9 @@
 //! machine was made (see `timing.rs`); "free at t" means an op may execute in iteration t.
 
 pub(crate) mod printer;
+pub(crate) mod ramac;
 pub(crate) mod read_punch;
+pub(crate) mod tape;
 
 use crate::control::{Exec, Instr};
 use crate::Machine;
@@ -44,7 +47,9 @@ use isa::Family;
 use std::fmt;
 
 pub(crate) use printer::Printer;
+pub(crate) use ramac::Ramac;
 pub(crate) use read_punch::ReadPunch;
+pub(crate) use tape::Tapes;
 
 /// A unit of a peripheral device, named as SIMH names it.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -55,6 +60,10 @@ pub enum Unit {
     Punch(u8),
     /// The 407 accounting machine printing the punched cards' lines (SIMH `CDP0`).
     Printer,
+    /// A 727 tape unit, 0–5 (`MT0`–`MT5`).
+    Tape(u8),
+    /// A 355 RAMAC unit, 0–3 (`DSK0`–`DSK3`).
+    Disk(u8),
 }
 
 impl fmt::Display for Unit {
@@ -63,6 +72,8 @@ impl fmt::Display for Unit {
             Unit::Reader(n) => write!(f, "CDR{n}"),
             Unit::Punch(n) => write!(f, "CDP{n}"),
             Unit::Printer => f.write_str("CDP0"),
+            Unit::Tape(n) => write!(f, "MT{n}"),
+            Unit::Disk(n) => write!(f, "DSK{n}"),
         }
     }
 }
@@ -75,6 +86,10 @@ pub(crate) enum DeviceId {
     /// The 653's immediate-access storage, as far as it interlocks (LDI/LIB/STI/SIB/SET wait
     /// for the IAS interlock that tape and disk transfers set).
     Ias,
+    /// The 652's tape control and the 727 units.
+    Tape,
+    /// The 652's RAMAC control and the 355 units.
+    Ramac,
 }
 
 /// The device that executes (or interlocks) an op family; `None` for the CPU's own ops.
@@ -83,6 +98,8 @@ pub(crate) fn device_of(family: Family) -> Option<DeviceId> {
     match family {
         Family::CardRead { .. } | Family::CardPunch { .. } => Some(DeviceId::ReadPunch),
         Family::IasLoad { .. } | Family::IasStore { .. } | Family::SetRing => Some(DeviceId::Ias),
+        Family::Tape(_) | Family::TapeBranch { .. } => Some(DeviceId::Tape),
+        Family::Ramac(_) => Some(DeviceId::Ramac),
         _ => None,
     }
 }
@@ -100,10 +117,14 @@ pub(crate) enum Lock {
     Sync23Punch,
     /// The immediate-access storage (held by tape and disk transfers).
     Ias,
+    /// The 652's tape control (TCI), held by a tape command until it completes.
+    TapeControl,
+    /// The 652's RAMAC control, held 75 ms after a disk command.
+    RamacControl,
 }
 
 impl Lock {
-    const COUNT: usize = 5;
+    const COUNT: usize = 7;
 }
 
 /// Every lock as the iteration from which it is free (0 = free).
@@ -126,7 +147,6 @@ impl Interlocks {
     }
 
     /// Free `lock` from iteration `t` on, if it is held longer (SIMH: clear the counter).
-    #[allow(dead_code)]
     #[inline]
     pub(crate) fn release(&mut self, lock: Lock, t: u64) {
         let f = &mut self.free[lock as usize];
@@ -177,9 +197,8 @@ impl Events {
         self.next
     }
 
-    /// Schedule an event (one per device, unit and code: a new one replaces the old, as SIMH's
+    /// Schedule an event (one per device and unit: a new one replaces the old, as SIMH's
     /// `sim_cancel` + `sim_activate`).
-    #[allow(dead_code)]
     pub(crate) fn schedule(&mut self, e: Event) {
         self.cancel(e.device, e.unit);
         self.pending.push(e);
@@ -220,6 +239,10 @@ pub(crate) struct Io {
     pub(crate) read_punch: ReadPunch,
     /// The 407's print lines.
     pub(crate) printer: Printer,
+    /// The 727 tape units and the tape indicator.
+    pub(crate) tapes: Tapes,
+    /// The 355 RAMAC units.
+    pub(crate) ramac: Ramac,
     /// The interlocks.
     pub(crate) locks: Interlocks,
     /// Scheduled device work.
@@ -286,6 +309,8 @@ impl Machine {
             let free = match device {
                 DeviceId::ReadPunch => read_punch::ReadPunchUnit::ready_at(self, family, da, t),
                 DeviceId::Ias => IasUnit::ready_at(self, family, da, t),
+                DeviceId::Tape => tape::TapeControl::ready_at(self, family, da, t),
+                DeviceId::Ramac => ramac::RamacControl::ready_at(self, family, da, t),
             };
             if free <= t {
                 return t;
@@ -317,6 +342,8 @@ impl Machine {
         match device {
             DeviceId::ReadPunch => read_punch::ReadPunchUnit::execute(self, x),
             DeviceId::Ias => IasUnit::execute(self, x),
+            DeviceId::Tape => tape::TapeControl::execute(self, x),
+            DeviceId::Ramac => ramac::RamacControl::execute(self, x),
         }
     }
 
@@ -335,6 +362,8 @@ impl Machine {
             match e.device {
                 DeviceId::ReadPunch => read_punch::ReadPunchUnit::event(self, e),
                 DeviceId::Ias => IasUnit::event(self, e),
+                DeviceId::Tape => tape::TapeControl::event(self, e),
+                DeviceId::Ramac => ramac::RamacControl::event(self, e),
             }
         }
     }

@@ -62,6 +62,8 @@ impl Machine {
                 self.io_execute(DeviceId::Ias, x)
             }
             F::CardRead { .. } | F::CardPunch { .. } => self.io_execute(DeviceId::ReadPunch, x),
+            F::Tape(_) | F::TapeBranch { .. } => self.io_execute(DeviceId::Tape, x),
+            F::Ramac(_) => self.io_execute(DeviceId::Ramac, x),
             F::NotImplemented => Err(StopKind::UnknownOpcode),
         }
     }
