@@ -79,6 +79,32 @@ pub fn word_text(w: &Word, units: Zone) -> String {
     s
 }
 
+/// The units zone of a word punched "12 on the units digit" as SIMH punches load-card words:
+/// an 11-punch instead when the word is negative (not for −0).
+pub fn high_punch_zone(w: &Word) -> Zone {
+    if w.is_negative() && !w.is_zero() {
+        Zone::X
+    } else {
+        Zone::Y
+    }
+}
+
+/// The five instruction locations of a five-per-card load card, held in two words four digits
+/// each (`NNNN NNNN NN|NN NNNN NNNN`), printed as `NNNN ` five times.
+pub fn five_locations(a: &Word, b: &Word) -> String {
+    let f = crate::field;
+    [
+        f(a, 10, 7),
+        f(a, 6, 3),
+        f(a, 2, 1) * 100 + f(b, 10, 9),
+        f(b, 8, 5),
+        f(b, 4, 1),
+    ]
+    .iter()
+    .map(|l| format!("{l:04} "))
+    .collect()
+}
+
 /// The units zone of a word punched with its sign (11-punch if negative).
 pub fn sign_zone(w: &Word) -> Zone {
     if w.is_negative() {

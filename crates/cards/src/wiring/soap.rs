@@ -6,7 +6,7 @@
 //! the card text, as the reference simulator's panel does for types 1 and 5.
 
 use super::columns::{alpha, num_field};
-use super::eightword::{print_word, word_text, Zone};
+use super::eightword::{five_locations, high_punch_zone, word_text, Zone};
 use crate::card::Card;
 use crate::code650::{code_to_char, word_codes};
 use crate::{digit, field, word};
@@ -151,10 +151,11 @@ impl Source {
         all.extend(codes(&words[4]));
         all.extend(codes(&words[5]));
         Source {
-            type_char: if flags.typed() {
-                (b'0' + digit(&words[7], 1)) as char
-            } else {
-                ' '
+            // The type digit as SIMH punches and prints it: blank for type 0 (SOAPA marks
+            // typed cards in the flags word without a type digit).
+            type_char: match digit(&words[7], 1) {
+                0 => ' ',
+                t => (b'0' + t) as char,
             },
             sign: if flags.negative() { '-' } else { ' ' },
             text: all
@@ -233,19 +234,28 @@ fn generating_line(src: &Source, w: &Word, location: u64, flags: Flags) -> Strin
     line
 }
 
-/// "Punch B": words 1–8, each 12-punched on its units digit. Printed as the availability table
-/// (4 × first address, word, last address) or, for a SOAPA 5-per-card card, as 8 words.
+/// "Punch B": words 1–8, each 12-punched on its units digit (11-punched when negative). Printed
+/// as the availability table (4 × first address, word, last address) or, for a SOAPA
+/// 5-per-card card, as `01 AAAA NNNN`, the five instructions (`NNNNNNNNNN` and their sign or a
+/// blank) and their five locations.
 fn punch_table(words: &[Word; 10], five_per_card: bool) -> PunchOut {
     let mut card = Card::BLANK;
     for (k, w) in words.iter().take(8).enumerate() {
-        card.put_text(10 * k + 1, &word_text(w, Zone::Y));
+        card.put_text(10 * k + 1, &word_text(w, high_punch_zone(w)));
     }
     let line = if five_per_card {
-        words
-            .iter()
-            .take(8)
-            .map(|w| format!("{}  ", print_word(w)))
-            .collect()
+        let mut line = format!(
+            "01 {:04} {:04} ",
+            field(&words[0], 8, 5),
+            field(&words[0], 4, 1)
+        );
+        for w in &words[1..6] {
+            let sign = if w.is_negative() { '-' } else { ' ' };
+            line.push_str(&format!("{:010}{sign}", field(w, 10, 1)));
+        }
+        line.push(' ');
+        line.push_str(&five_locations(&words[6], &words[7]));
+        line
     } else {
         (0..4)
             .map(|g| {
