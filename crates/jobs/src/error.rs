@@ -94,6 +94,19 @@ pub enum JobError {
         /// What is wrong.
         message: String,
     },
+    /// A tape or disk image named by the job is malformed (a truncated or foreign `.tap`, a
+    /// RAMAC file of the wrong size). Nothing is mounted and the file is left as it is.
+    #[error("{at}: {}: byte {offset}: {message}", path.display())]
+    Media {
+        /// Where the file was named in the job.
+        at: Location,
+        /// The image file.
+        path: PathBuf,
+        /// Byte offset in the file.
+        offset: u64,
+        /// What is wrong.
+        message: String,
+    },
     /// An output file could not be written.
     #[error(transparent)]
     Output(#[from] outputs::Error),

@@ -3,7 +3,10 @@
 //! [`preflight`] walks the steps as the job will run them and, before the first step:
 //! * checks every step's shape, and that every input deck no earlier step writes exists and
 //!   parses; collects the reader's warnings about those decks (characters read as blank
-//!   columns, columns past 80), errors under `--strict`;
+//!   columns, columns past 80), errors under `--strict`; and that every tape (`.tap`) and RAMAC
+//!   image no earlier step mounted is well formed (an error names the file and the byte). Images
+//!   are read-write media, written back in place as SIMH writes its attached files, so they are
+//!   not counted as inputs or outputs below;
 //! * refuses an output that is an **original input** of the job — the job file itself, or a
 //!   file the job reads before (or without) writing it — so a job never destroys its inputs
 //!   and running it twice gives the same result. A file the job itself wrote earlier (an
@@ -128,8 +131,30 @@ pub fn preflight(
             match u {
                 crate::schema::Unit::Punch => punch = None,
                 crate::schema::Unit::Printer => printer = None,
-                crate::schema::Unit::Reader => {}
+                crate::schema::Unit::All => {
+                    punch = None;
+                    printer = None;
+                }
+                crate::schema::Unit::Reader
+                | crate::schema::Unit::Tape
+                | crate::schema::Unit::Ramac => {}
             }
+        }
+        // A tape or disk image the job has not written yet must be well formed before anything
+        // runs (a new tape is not read). Images are read-write media, written back in place as
+        // SIMH writes its attached files: they are neither original inputs nor outputs here.
+        let tape = step.tape.as_ref().map(|t| (&t.file, !t.new, true));
+        let ramac = step.ramac.as_ref().map(|r| (&r.file, true, false));
+        for (t, read, is_tape) in tape.into_iter().chain(ramac) {
+            let id = FileId::of(&paths.input(src, t)?);
+            if read && !produced.contains(&id) {
+                if is_tape {
+                    crate::session::read_tape(src, &paths, t)?;
+                } else {
+                    crate::session::read_disk(src, &paths, t)?;
+                }
+            }
+            produced.push(id);
         }
         for (t, kind) in step_outputs(step) {
             let path = paths.output(src, &t)?;

@@ -57,12 +57,16 @@ pub struct StepReport {
 pub struct Registers {
     /// Address register.
     pub ar: String,
+    /// The op code of the last instruction fetched (SIMH `PROP`), 2 digits.
+    pub prop: String,
     /// Distributor.
     pub dist: String,
     /// Upper accumulator.
     pub upper: String,
     /// Lower accumulator.
     pub lower: String,
+    /// The overflow indicator.
+    pub overflow: bool,
 }
 
 /// Totals over the job.

@@ -40,6 +40,9 @@ pub struct MachineSection {
     /// Optional units.
     #[serde(default)]
     pub options: Vec<MachineOption>,
+    /// The mnemonics of the console's messages (display only).
+    #[serde(default)]
+    pub mnemonics: MnemonicsName,
 }
 
 impl Default for MachineSection {
@@ -47,8 +50,20 @@ impl Default for MachineSection {
         MachineSection {
             drum: DrumSize(2000),
             options: Vec::new(),
+            mnemonics: MnemonicsName::default(),
         }
     }
+}
+
+/// `mnemonics = "simh" | "soap"` (SIMH `SET CPU SOAPMNE`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MnemonicsName {
+    /// The Manual of Operation's (SIMH's default): `RD`, `STOP`, `BRNZU`.
+    #[default]
+    Simh,
+    /// SOAP's: `RD1`, `HLT`, `NZU`.
+    Soap,
 }
 
 /// `[paths]`.
@@ -70,6 +85,10 @@ pub struct Step {
     /// Units to detach before anything else in this step.
     #[serde(default)]
     pub detach: Vec<Unit>,
+    /// Mount a reel on a 727 tape unit (652).
+    pub tape: Option<TapeSpec>,
+    /// Attach a disk file to a 355 RAMAC unit (652 + 653).
+    pub ramac: Option<RamacSpec>,
     /// Attach decks to the reader and/or set its wiring.
     pub reader: Option<ReaderSpec>,
     /// Attach a new punch file and/or set the punch's wiring and print flag.
@@ -121,6 +140,67 @@ pub struct PunchSpec {
     /// Also show each punched card's print line on the console (SIMH `set cdp1 echo`; absent =
     /// unchanged; initially false).
     pub echo: Option<bool>,
+}
+
+/// `tape = { unit = N, file = "...", new = true, protect = true }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TapeSpec {
+    /// The unit, 0–5 (`MT0`–`MT5`).
+    pub unit: TapeUnitNumber,
+    /// The `.tap` image (created empty when missing).
+    pub file: PathText,
+    /// Start a new, empty tape (the file is emptied: SIMH `att -n`).
+    #[serde(default)]
+    pub new: bool,
+    /// Mount without the write ring: writes set the write-protect indicator (SIMH
+    /// `set mtN locked`).
+    #[serde(default)]
+    pub protect: bool,
+}
+
+/// `ramac = { unit = N, file = "..." }`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RamacSpec {
+    /// The unit, 0–3 (`DSK0`–`DSK3`).
+    pub unit: RamacUnitNumber,
+    /// The disk file (created empty when missing, filled with blank disks at first use).
+    pub file: PathText,
+}
+
+/// A tape unit number 0–5.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TapeUnitNumber(pub u8);
+
+impl<'de> Deserialize<'de> for TapeUnitNumber {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let n = i64::deserialize(d)?;
+        if (0..=5).contains(&n) {
+            Ok(TapeUnitNumber(n as u8))
+        } else {
+            Err(de::Error::custom(format!(
+                "tape unit {n}: the 652 has tape units 0 to 5 (MT0-MT5)"
+            )))
+        }
+    }
+}
+
+/// A RAMAC unit number 0–3.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RamacUnitNumber(pub u8);
+
+impl<'de> Deserialize<'de> for RamacUnitNumber {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let n = i64::deserialize(d)?;
+        if (0..=3).contains(&n) {
+            Ok(RamacUnitNumber(n as u8))
+        } else {
+            Err(de::Error::custom(format!(
+                "RAMAC unit {n}: the 652 has RAMAC units 0 to 3 (DSK0-DSK3)"
+            )))
+        }
+    }
 }
 
 /// A card-deck operation (MACHINE.md §5.6), or deleting files.
@@ -203,6 +283,12 @@ pub enum Unit {
     Punch,
     /// The 407 printer file.
     Printer,
+    /// Every tape unit (`det mt0` … `det mt5`).
+    Tape,
+    /// Every RAMAC unit (`det dsk0` … `det dsk3`).
+    Ramac,
+    /// Everything (`det all`): reader, punch, printer, tapes, RAMAC units.
+    All,
 }
 
 /// `expect = { ... }`.
@@ -258,6 +344,10 @@ pub enum MachineOption {
     StorageUnit,
     /// Table lookup on equal (op 63).
     TableLookupEqual,
+    /// The 652 control unit: tape units MT0–MT5, RAMAC units DSK0–DSK3 (with the 653).
+    ControlUnit,
+    /// Every RAMAC op on arm 0 (SIMH `SET CPU 1DSKARM`).
+    OneDiskArm,
 }
 
 impl<'de> Deserialize<'de> for MachineOption {
@@ -266,11 +356,10 @@ impl<'de> Deserialize<'de> for MachineOption {
         match s.to_ascii_lowercase().as_str() {
             "653" => Ok(MachineOption::StorageUnit),
             "tle" => Ok(MachineOption::TableLookupEqual),
-            "652" => Err(de::Error::custom(
-                "option \"652\" (tape and RAMAC control unit) is not emulated",
-            )),
+            "652" => Ok(MachineOption::ControlUnit),
+            "1dskarm" => Ok(MachineOption::OneDiskArm),
             _ => Err(de::Error::custom(format!(
-                "unknown option \"{}\" (known: \"653\", \"tle\")",
+                "unknown option \"{}\" (known: \"652\", \"653\", \"tle\", \"1dskarm\")",
                 diag::shown(&s)
             ))),
         }

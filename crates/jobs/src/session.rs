@@ -1,17 +1,23 @@
 //! The operator's session: one [`Machine`] and the files attached to its units, stepped through
 //! a job as a SIMH script would be.
 //!
-//! Per run step, in this order: detach what `detach` names; attach the reader's decks (joined,
-//! replacing the hopper, as `att cdr1` does) and set its wiring; attach a new, empty punch file
-//! (`att cdp1 -n`) and set its wiring and print flag; attach a new, empty printer file (`att cdp0
-//! -n`); set the console switches and registers; set the address register (`d ar`) and press
-//! PROGRAM START (`go`). The machine runs in pieces of [`PIECE`] instructions (one uncut GO);
+//! Per run step, in this order: detach what `detach` names; mount a tape reel (`att mtN`, a new
+//! empty one with `new`) and attach a RAMAC disk file (`att dskN`); attach the reader's decks
+//! (joined, replacing the hopper, as `att cdr1` does) and set its wiring; attach a new, empty
+//! punch file (`att cdp1 -n`) and set its wiring and print flag; attach a new, empty printer file
+//! (`att cdp0 -n`); set the console switches and registers; set the address register (`d ar`)
+//! and press PROGRAM START (`go`). The machine runs in pieces of [`PIECE`] instructions (one uncut GO);
 //! after each piece its punched cards and print lines are appended to the temporaries of the
 //! attached files ([`outputs::Stream`]), so memory stays bounded whatever a program punches,
 //! and the job's `--max-cards` and `--timeout` are checked. When the machine stops, the punch and
 //! printer files are replaced together by everything written since they were attached
-//! ([`outputs::Commit`]), and `expect` is checked. Print lines go to the printer file when the
+//! ([`outputs::Commit`]), with every tape and disk image that changed, and `expect` is checked. Print lines go to the printer file when the
 //! punch prints (`print = true`) and to the [`Console`] when it echoes (`echo = true`).
+//!
+//! Tape and disk images are read when they are mounted (a malformed one is an error naming the
+//! file and the byte, and nothing is mounted or written) and written back whole, atomically, at
+//! the end of every step in which they changed — so after each step the files are what SIMH's
+//! would be.
 //!
 //! A deck step joins, splits or deletes files ([`deckops`]), or lists a deck (`print`) on the
 //! printer file, if one is attached, and on the console.
@@ -19,12 +25,15 @@
 use crate::console::Console;
 use crate::deckops::{self, Kind};
 use crate::error::JobError;
+use crate::files;
 use crate::paths::{Paths, Source};
 use crate::report::{self, Registers, StepReport, StopReport};
-use crate::schema::{Expect, JobFile, MachineOption, Step, Unit, WordValue};
+use crate::schema::{
+    Expect, JobFile, MachineOption, MnemonicsName, PathText, Step, Unit, WordValue,
+};
 use crate::RunOptions;
 use cards::{Deck, Wiring};
-use machine::{Config, DrumSize, Machine, RunReport};
+use machine::{Config, DiskImage, DrumSize, Machine, Mnemonics, RunReport, TapeImage};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 use toml::Spanned;
@@ -139,9 +148,13 @@ impl Files {
     }
 
     /// Replace the attached punch and printer files by everything written to them since they
-    /// were attached, together (they stay attached: the streams go on).
-    fn commit(&mut self) -> Result<Vec<String>, JobError> {
+    /// were attached, together with the `media` images staged (they stay attached: the streams
+    /// go on).
+    fn commit(&mut self, media: Vec<outputs::Staged>) -> Result<Vec<String>, JobError> {
         let mut commit = outputs::Commit::new();
+        for m in media {
+            commit.replace(m);
+        }
         for a in self.punch.iter_mut().chain(self.printer.iter_mut()) {
             commit.replace(a.stream.snapshot()?);
         }
@@ -161,10 +174,21 @@ struct Run {
     ended: Ended,
 }
 
+/// A tape or disk image file mounted on a unit: where it is written, and the bytes the file
+/// holds now (to write it only when the medium changed).
+#[derive(Debug)]
+struct MediumFile {
+    path: PathBuf,
+    on_file: Option<Vec<u8>>,
+}
+
 /// The machine and its attached files.
 #[derive(Debug)]
 pub struct Session {
     machine: Machine,
+    mnemonics: Mnemonics,
+    tapes: [Option<MediumFile>; 6],
+    disks: [Option<MediumFile>; 4],
     reader_wiring: Wiring,
     punch_wiring: Wiring,
     files: Files,
@@ -184,6 +208,8 @@ pub(crate) fn check_shape(
 ) -> Result<(), JobError> {
     if let Some(op) = &step.deck {
         let busy = step.reader.is_some()
+            || step.tape.is_some()
+            || step.ramac.is_some()
             || step.punch.is_some()
             || step.printer.is_some()
             || !step.detach.is_empty()
@@ -233,9 +259,17 @@ impl Session {
                 .options
                 .contains(&MachineOption::TableLookupEqual),
             timing: options.timing,
+            control_unit: job.machine.options.contains(&MachineOption::ControlUnit),
+            one_disk_arm: job.machine.options.contains(&MachineOption::OneDiskArm),
         };
         Session {
             machine: Machine::new(config),
+            mnemonics: match job.machine.mnemonics {
+                MnemonicsName::Simh => Mnemonics::Simh,
+                MnemonicsName::Soap => Mnemonics::Soap,
+            },
+            tapes: Default::default(),
+            disks: Default::default(),
             reader_wiring: Wiring::EightWord,
             punch_wiring: Wiring::EightWord,
             files: Files {
@@ -362,20 +396,58 @@ impl Session {
 
     fn detach(&mut self, units: &[Unit]) -> Result<(), JobError> {
         for u in units {
-            match u {
-                Unit::Reader => self.machine.load_reader(Vec::new(), self.reader_wiring),
-                Unit::Punch => {
-                    self.collect_output()?;
-                    self.machine.detach_punch();
-                    self.files.punch = None;
+            let all = *u == Unit::All;
+            if all || *u == Unit::Reader {
+                self.machine.load_reader(Vec::new(), self.reader_wiring);
+            }
+            if all || *u == Unit::Punch {
+                self.collect_output()?;
+                self.machine.detach_punch();
+                self.files.punch = None;
+            }
+            if all || *u == Unit::Printer {
+                self.files.printer = None;
+            }
+            if all || *u == Unit::Tape {
+                for unit in 0..6 {
+                    self.machine.detach_tape(unit);
+                    self.tapes[unit as usize] = None;
                 }
-                Unit::Printer => self.files.printer = None,
+            }
+            if all || *u == Unit::Ramac {
+                for unit in 0..4 {
+                    self.machine.detach_disk(unit);
+                    self.disks[unit as usize] = None;
+                }
             }
         }
         Ok(())
     }
 
     fn attach(&mut self, src: &Source, paths: &mut Paths, step: &Step) -> Result<(), JobError> {
+        if let Some(t) = &step.tape {
+            let (reel, on_file) = if t.new {
+                (TapeImage::new(), None)
+            } else {
+                read_tape(src, paths, &t.file)?
+            };
+            let from = paths.input(src, &t.file)?;
+            let path = paths.output(src, &t.file)?;
+            // read elsewhere (`--out`): written to the output folder at the end of the step
+            let on_file = on_file.filter(|_| from == path);
+            self.machine.detach_tape(t.unit.0);
+            self.machine.attach_tape(t.unit.0, reel, t.protect);
+            self.tapes[t.unit.0 as usize] = Some(MediumFile { path, on_file });
+        }
+        if let Some(r) = &step.ramac {
+            let (pack, on_file) = read_disk(src, paths, &r.file)?;
+            let from = paths.input(src, &r.file)?;
+            let path = paths.output(src, &r.file)?;
+            let on_file = on_file.filter(|_| from == path);
+            self.machine.detach_disk(r.unit.0);
+            self.machine.attach_disk(r.unit.0, pack);
+            self.disks[r.unit.0 as usize] = Some(MediumFile { path, on_file });
+        }
         if let Some(reader) = &step.reader {
             if let Some(w) = reader.wiring {
                 self.reader_wiring = w.0;
@@ -492,8 +564,31 @@ impl Session {
         self.files.drain(&mut self.machine)
     }
 
+    /// Replace the punch and printer files, and the tape and disk images that changed, together.
     fn write_files(&mut self) -> Result<Vec<String>, JobError> {
-        self.files.commit()
+        let mut media = Vec::new();
+        let mut changed = Vec::new();
+        let tapes = self.tapes.iter_mut().enumerate().map(|(u, f)| {
+            let reel = self.machine.tape(u as u8).map(|r| r.as_bytes());
+            (f, reel)
+        });
+        let disks = self.disks.iter_mut().enumerate().map(|(u, f)| {
+            let pack = self.machine.disk(u as u8).map(|p| p.as_bytes());
+            (f, pack)
+        });
+        for (slot, bytes) in tapes.chain(disks) {
+            if let (Some(f), Some(bytes)) = (slot.as_mut(), bytes) {
+                if f.on_file.as_deref() != Some(bytes) {
+                    media.push(outputs::stage(&f.path, bytes)?);
+                    changed.push((f, bytes.to_vec()));
+                }
+            }
+        }
+        let written = self.files.commit(media)?;
+        for (f, bytes) in changed {
+            f.on_file = Some(bytes);
+        }
+        Ok(written)
     }
 
     fn fill_run(&self, r: &mut StepReport, run: &Run) {
@@ -502,9 +597,11 @@ impl Session {
         let run = &run.report;
         r.registers = Some(Registers {
             ar: format!("{:04}", run.stop.ar),
+            prop: format!("{:02}", self.machine.prop()),
             dist: self.machine.distributor().to_string(),
             upper: self.machine.upper().to_string(),
             lower: self.machine.lower().to_string(),
+            overflow: self.machine.overflow(),
         });
         r.instructions = run.instructions;
         r.failed_fetches = run.failed_fetches;
@@ -656,7 +753,7 @@ impl Session {
     fn stop_report(&self, run: &Run) -> StopReport {
         let s = &run.report.stop;
         let message = match run.ended {
-            Ended::Machine => s.to_string(),
+            Ended::Machine => s.message(self.mnemonics),
             Ended::CardLimit => format!(
                 "Card limit reached: {} punched (--max-cards), IC: {:05}",
                 diag::count(self.files.max_cards, "card", "cards"),
@@ -735,4 +832,55 @@ impl Session {
     pub fn console(&self) -> &Console {
         &self.files.console
     }
+}
+
+/// Read a tape image named in the job: the reel and the bytes on file (`None` when the file does
+/// not exist yet: SIMH creates it, empty, when it is attached).
+pub(crate) fn read_tape(
+    src: &Source,
+    paths: &Paths,
+    text: &PathText,
+) -> Result<(TapeImage, Option<Vec<u8>>), JobError> {
+    let path = paths.input(src, text)?;
+    let Some(bytes) = read_medium(src, &path, text)? else {
+        return Ok((TapeImage::new(), None));
+    };
+    let reel = TapeImage::from_bytes(bytes.clone()).map_err(|e| JobError::Media {
+        at: src.at(text.span()),
+        path: path.clone(),
+        offset: e.offset,
+        message: e.message,
+    })?;
+    Ok((reel, Some(bytes)))
+}
+
+/// Read a RAMAC disk file named in the job (`None` for the bytes when it does not exist yet).
+pub(crate) fn read_disk(
+    src: &Source,
+    paths: &Paths,
+    text: &PathText,
+) -> Result<(DiskImage, Option<Vec<u8>>), JobError> {
+    let path = paths.input(src, text)?;
+    let Some(bytes) = read_medium(src, &path, text)? else {
+        return Ok((DiskImage::new(), None));
+    };
+    let pack = DiskImage::from_bytes(bytes.clone()).map_err(|e| JobError::Media {
+        at: src.at(text.span()),
+        path: path.clone(),
+        offset: e.offset,
+        message: e.message,
+    })?;
+    Ok((pack, Some(bytes)))
+}
+
+/// A medium file's bytes, `None` when it does not exist.
+fn read_medium(
+    src: &Source,
+    path: &std::path::Path,
+    text: &PathText,
+) -> Result<Option<Vec<u8>>, JobError> {
+    if !path.exists() {
+        return Ok(None);
+    }
+    files::read_bytes(path, &src.at(text.span())).map(Some)
 }
