@@ -128,6 +128,7 @@ impl Workload {
             storage_unit: self.storage_unit,
             table_lookup_equal: false,
             timing: true,
+            ..Config::default()
         }
     }
 
