@@ -226,6 +226,7 @@ impl JobError {
             JobError::Job { at, .. }
             | JobError::Read { at, .. }
             | JobError::Deck { at, .. }
+            | JobError::Media { at, .. }
             | JobError::Files { at, .. }
             | JobError::Expect { at, .. }
             | JobError::Limit { at, .. }

@@ -8,7 +8,7 @@
 //!
 //! The RAMAC job is also run repeatedly: the reference simulator's RAMAC unit/arm check reads
 //! uninitialised variables and fails at random (MACHINE.md §2.11); ours must give the same
-//! outputs every time: 100 runs (about 20 s, most of it copying `sw/` and writing the 7.2 MB disk
+//! outputs every time: 100 runs (under a minute, most of it copying `sw/` and writing the 7.2 MB disk
 //! image; `IBM650_RAMAC_RUNS=N` changes the count).
 
 use std::path::{Path, PathBuf};
