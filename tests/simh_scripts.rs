@@ -144,3 +144,60 @@ fn a_command_outside_the_subset_names_script_line_and_command() {
         "flags after the arguments"
     );
 }
+
+/// A script in the style of SIMH's own regression script for this simulator
+/// (`I650/tests/i650_test.ini`): started from another folder, it moves to the kit with `cd
+/// %~p0`, bounds the run, runs the FDS example and checks AR and three drum words against the
+/// values SIMH's regression script expects of it (0977 = 9, 0978 = 5090000000, 0979 =
+/// 5030000000: the FDS interpreter's integer, floating and square-root results for 9).
+#[test]
+fn a_regression_style_script_checks_the_fds_results() {
+    let Some(sw) = kit::software_file("sw") else {
+        return;
+    };
+    let dir = Scratch::new("simh-regression");
+    copy_tree(&sw, &dir.join("sw"));
+    std::fs::create_dir_all(dir.join("tests")).unwrap();
+    let check = |limit: &str| {
+        format!(
+            "\
+:: checks in the style of SIMH's regression scripts
+cd %~p0
+cd ../sw
+set console -n log=console.txt
+runlimit {limit} instructions
+set on
+on error ignore
+on runtime echof \"runtime limit %SIM_RUNLIMIT% %SIM_RUNLIMIT_UNITS%\"; exit 1
+do run_fds.ini fds/example.txt
+if ar!=9999 echof \"FDS failed (bad ar)\";exit 1
+if 0977!=0000000009 echof \"FDS failed (bad 0977)\";exit 1
+if 0978!=5090000000 echof \"FDS failed (bad 0978)\";exit 1
+if 0979!=5030000000 echof \"FDS failed (bad 0979)\";exit 1
+if -f not \"deck_out.dck\" == \"deck_out.dck\" echof \"compare failed\"; exit 1
+echof \"FDS Ok\"
+exit 0
+"
+        )
+    };
+    let ini = dir.write("tests/check.ini", &check("50M"));
+    let o = ibm650(&[&"simh", &ini, &"--batch"]);
+    assert_eq!(o.status.code(), Some(0), "{}\n{}", stdout(&o), stderr(&o));
+    assert!(stdout(&o).ends_with("FDS Ok\n"), "{}", stdout(&o));
+    assert!(stderr(&o).contains("check.ini:4:1: note"), "{}", stderr(&o));
+    // A limit the FDS run cannot meet: the run in run_fds.ini (no `set on` there) fails and is
+    // reported, the script goes on, and the check of AR ends it with status 1.
+    let ini = dir.write("tests/check.ini", &check("1000"));
+    let o = ibm650(&[&"simh", &ini, &"--batch"]);
+    assert_eq!(o.status.code(), Some(1), "{}\n{}", stdout(&o), stderr(&o));
+    assert!(
+        stdout(&o).ends_with("FDS failed (bad ar)\n"),
+        "{}",
+        stdout(&o)
+    );
+    assert!(
+        stderr(&o).contains("Run time limit exhausted"),
+        "{}",
+        stderr(&o)
+    );
+}
