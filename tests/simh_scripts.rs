@@ -5,6 +5,8 @@
 //!   files that `ibm650 run` of the job leaves in another fresh copy — the same names, byte for
 //!   byte (the jobs' outputs are themselves checked against independent sources by
 //!   `tests/kit_runs.rs` and the devices' `kit_reference` test).
+//! * The kit's demo, `i650_demo_all.ini`, runs end to end under `--batch`, and shows what its
+//!   own text says each program prints.
 //! * `ibm650 run X.ini` says to use `ibm650 simh`; a command outside the subset is an error
 //!   naming the script, the line and the command.
 
@@ -15,8 +17,12 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
 
-/// The card-only kit jobs and the script invocation each stands for.
-const CARD_SCRIPTS: [(&str, &str); 14] = [
+/// The kit jobs and the script invocation each stands for (the first four need the 652).
+const KIT_SCRIPTS: [(&str, &str); 18] = [
+    ("soap4_build_from_source", "run_soap4.ini soap/soap4_src.txt"),
+    ("soap4_tap_lib", "build_soap4_tap_lib.ini"),
+    ("supersoap_drum_example", "run_supersoap.ini supersoap/ssoap_example_src.txt"),
+    ("supersoap_ramac_build_and_example", "build_ssoap_ramac_from_decks.ini"),
     ("soap2_example1", "run_soap.ini soap/soap_example_1_src.txt 1000"),
     ("soap2_build_from_source", "build_soap_from_source.ini"),
     ("it_example1", "run_it.ini it/it_example_1_src.txt it/it_example_1_data.txt"),
@@ -106,8 +112,8 @@ fn script_matches_job(job: &str, invocation: &str) -> Option<()> {
 }
 
 #[test]
-fn each_card_script_leaves_the_files_of_its_job() {
-    for (job, invocation) in CARD_SCRIPTS {
+fn each_kit_script_leaves_the_files_of_its_job() {
+    for (job, invocation) in KIT_SCRIPTS {
         if script_matches_job(job, invocation).is_none() {
             return;
         }
@@ -200,4 +206,60 @@ exit 0
         "{}",
         stderr(&o)
     );
+}
+
+/// The demo runs every script of the kit in one session. Its text says what some programs print
+/// ("should print one line: …", "last line is: …", "should display A up to B"): each of those
+/// must be shown after the text that announces it.
+#[test]
+fn the_demo_runs_end_to_end_and_shows_what_it_announces() {
+    let Some(sw) = kit::software_file("sw") else {
+        return;
+    };
+    let dir = Scratch::new("simh-demo");
+    copy_tree(&sw, &dir.path);
+    let o = Command::new(env!("CARGO_BIN_EXE_ibm650"))
+        .args(["simh", "i650_demo_all.ini", "--batch"])
+        .current_dir(&dir.path)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let shown = stdout(&o);
+    let lines: Vec<&str> = shown.lines().collect();
+    let demo = std::fs::read_to_string(sw.join("i650_demo_all.ini")).unwrap();
+    let mut announced = Vec::new();
+    for l in demo.lines() {
+        for marker in ["should print one line: ", "last line is: "] {
+            if let Some(i) = l.find(marker) {
+                announced.push((
+                    l.trim_start_matches("echo ").to_string(),
+                    l[i + marker.len()..].trim().to_string(),
+                ));
+            }
+        }
+        if let Some(rest) = l.split("should display ").nth(1) {
+            for part in rest.split(" up to ") {
+                announced.push((
+                    l.trim_start_matches("echo ").to_string(),
+                    part.trim().to_string(),
+                ));
+            }
+        }
+    }
+    assert!(announced.len() >= 5, "{announced:?}");
+    for (announcement, text) in &announced {
+        let at = lines
+            .iter()
+            .position(|l| l.trim_end() == announcement.trim_end())
+            .unwrap_or_else(|| panic!("the demo shows {announcement:?}"));
+        assert!(
+            lines[at + 1..]
+                .iter()
+                .any(|l| l.trim_start().starts_with(text.as_str())),
+            "after {announcement:?} the demo shows a line starting {text:?}"
+        );
+    }
+    for stop in ["Programmed Stop", "Address Error", "I/O Error"] {
+        assert!(shown.contains(stop), "{stop}");
+    }
 }

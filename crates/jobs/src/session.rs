@@ -832,6 +832,27 @@ impl Session {
     pub fn console(&self) -> &Console {
         &self.files.console
     }
+
+    /// The mnemonics of the stop messages (SIMH `SET CPU SOAPMNE` / `DEFAULTMNE`).
+    pub fn set_mnemonics(&mut self, mnemonics: Mnemonics) {
+        self.mnemonics = mnemonics;
+    }
+
+    /// Unload tape unit `unit` (`det mtN`); its image file holds what was written.
+    pub fn detach_tape(&mut self, unit: u8) {
+        self.machine.detach_tape(unit);
+        if let Some(slot) = self.tapes.get_mut(unit as usize) {
+            *slot = None;
+        }
+    }
+
+    /// Detach RAMAC unit `unit` (`det dskN`); its disk file holds what was written.
+    pub fn detach_disk(&mut self, unit: u8) {
+        self.machine.detach_disk(unit);
+        if let Some(slot) = self.disks.get_mut(unit as usize) {
+            *slot = None;
+        }
+    }
 }
 
 /// Read a tape image named in the job: the reel and the bytes on file (`None` when the file does

@@ -500,3 +500,41 @@ fn commands_outside_the_subset_stop_the_script() {
     .unwrap_err();
     assert!(e.message.contains("cannot read"), "{e}");
 }
+
+#[test]
+fn tapes_disks_and_the_control_unit() {
+    let script = "\
+set cpu 2k
+set cpu CntrlUnit, StorageUnit, 1dskarm
+at mt2 -q -n t.tap
+at dsk0 d.dsk
+det mt2
+set cpu soapmne
+d 1000 0100001000
+d ar 1000
+go
+set cpu defaultmne
+go 1000
+det all
+";
+    let r = run("media", script);
+    assert_eq!(r.ok().failed_commands, 0, "{}", r.notes);
+    assert_eq!(
+        std::fs::metadata(r.dir.join("t.tap")).unwrap().len(),
+        0,
+        "a new, empty reel"
+    );
+    assert!(r.dir.join("d.dsk").exists(), "the disk file is created");
+    let stops: Vec<&str> = r
+        .lines()
+        .into_iter()
+        .filter(|l| l.contains("Stop"))
+        .collect();
+    assert_eq!(stops.len(), 2, "{}", r.shown);
+    assert!(stops[0].contains("HLT"), "SOAP mnemonics: {}", stops[0]);
+    assert!(stops[1].contains("STOP"), "SIMH's: {}", stops[1]);
+    for bad in ["at mt6 x.tap\n", "at dsk4 x.dsk\n", "det mt9\n"] {
+        let e = run("media-bad", bad).outcome.unwrap_err();
+        assert!(e.message.contains("not in the subset"), "{bad}: {e}");
+    }
+}

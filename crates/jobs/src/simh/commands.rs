@@ -5,11 +5,12 @@ use super::text::{self, next_word, take_switches, unquote, Command};
 use super::{cond, fail, paths_in, Done, Failed, Flow, Frame, Interp, Script, View};
 use super::{Rc, MAX_DO_DEPTH};
 use crate::schema::{
-    DeckOp, IntoFiles, PathText, PunchSpec, ReaderSpec, SplitBy, Step, Unit, WiringName,
+    DeckOp, IntoFiles, PathText, PunchSpec, RamacSpec, RamacUnitNumber, ReaderSpec, SplitBy, Step,
+    TapeSpec, TapeUnitNumber, Unit, WiringName,
 };
 use biquinary::Word;
 use cards::Wiring;
-use machine::{DrumSize, Machine};
+use machine::{DrumSize, Machine, Mnemonics};
 use toml::Spanned;
 
 /// A register's value as `if` and expressions see it (words as signed numbers).
@@ -279,14 +280,25 @@ impl Interp {
         Ok(())
     }
 
-    fn set_mnemonics(&mut self, _soap: bool) {
-        // The stop messages' mnemonics come with the 652's stop messages (the devices work).
+    fn set_mnemonics(&mut self, soap: bool) {
+        self.session.set_mnemonics(match soap {
+            true => Mnemonics::Soap,
+            false => Mnemonics::Simh,
+        });
     }
 
+    /// `set cpu CntrlUnit` (the 652: tapes, and with the 653 the RAMAC units), `NoCntrlUnit`,
+    /// `1dskarm` (every RAMAC operation on arm 0).
     fn set_control_unit(&mut self, item: &str) -> Result<(), Failed> {
-        Err(fail(format!(
-            "set cpu {item}: the 652 control unit (tapes, RAMAC) is not in this build"
-        )))
+        let m = self.session.machine_mut();
+        let mut c = m.config();
+        match item {
+            "NOCNTRLUNIT" => c.control_unit = false,
+            "1DSKARM" => c.one_disk_arm = true,
+            _ => c.control_unit = true,
+        }
+        m.set_config(c);
+        Ok(())
     }
 
     fn set_env(&mut self, args: &str) -> Done {
@@ -399,8 +411,30 @@ impl Interp {
         Ok(Flow::Next)
     }
 
-    fn attach_medium(&mut self, _frame: &mut Frame, unit: &str, _file: &str, _new: bool) -> Done {
-        Err(unsupported(unit, "unit to attach"))
+    /// `at mtN [-n] F` (a tape reel; `-n` a new, empty one) and `at dskN F` (a RAMAC disk file,
+    /// created blank when missing).
+    fn attach_medium(&mut self, frame: &mut Frame, unit: &str, file: &str, new: bool) -> Done {
+        let step = match medium_unit(unit) {
+            Some(Medium::Tape(n)) => Step {
+                tape: Some(TapeSpec {
+                    unit: TapeUnitNumber(n),
+                    file: self.path_text(frame, file),
+                    new,
+                    protect: false,
+                }),
+                ..Step::default()
+            },
+            Some(Medium::Disk(n)) => Step {
+                ramac: Some(RamacSpec {
+                    unit: RamacUnitNumber(n),
+                    file: self.path_text(frame, file),
+                }),
+                ..Step::default()
+            },
+            None => return Err(unsupported(unit, "unit to attach")),
+        };
+        self.step(frame, step)?;
+        Ok(Flow::Next)
     }
 
     /// The cards already in a punch file attached without `-n` (SIMH punches after them).
@@ -420,7 +454,7 @@ impl Interp {
             "CDR" | "CDR1" => vec![Unit::Reader],
             "CDP" | "CDP1" => vec![Unit::Punch],
             "CDP0" => vec![Unit::Printer],
-            "ALL" => vec![Unit::Reader, Unit::Punch, Unit::Printer],
+            "ALL" => vec![Unit::All],
             u => return self.detach_medium(frame, u),
         };
         self.step(
@@ -434,7 +468,12 @@ impl Interp {
     }
 
     fn detach_medium(&mut self, _frame: &mut Frame, unit: &str) -> Done {
-        Err(unsupported(unit, "unit to detach"))
+        match medium_unit(unit) {
+            Some(Medium::Tape(n)) => self.session.detach_tape(n),
+            Some(Medium::Disk(n)) => self.session.detach_disk(n),
+            None => return Err(unsupported(unit, "unit to detach")),
+        }
+        Ok(Flow::Next)
     }
 
     // ---- deposit / examine / go ----
@@ -791,6 +830,25 @@ impl Interp {
         self.run_actions(frame, actions)
             .map_err(|e| Failed::Script(Box::new(e)))
     }
+}
+
+/// A tape or RAMAC unit named in a command.
+enum Medium {
+    /// `MT0`…`MT5`.
+    Tape(u8),
+    /// `DSK0`…`DSK3`.
+    Disk(u8),
+}
+
+fn medium_unit(unit: &str) -> Option<Medium> {
+    let u = unit.to_ascii_uppercase();
+    let number = |rest: &str, max: u8| rest.parse::<u8>().ok().filter(|n| *n <= max);
+    if let Some(n) = u.strip_prefix("MT").and_then(|r| number(r, 5)) {
+        return Some(Medium::Tape(n));
+    }
+    u.strip_prefix("DSK")
+        .and_then(|r| number(r, 3))
+        .map(Medium::Disk)
 }
 
 /// True for `debug=…` and `nodebug` settings.
