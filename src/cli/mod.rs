@@ -17,6 +17,7 @@ pub mod mac;
 pub mod run;
 pub mod simh;
 pub mod soap;
+pub mod study;
 pub mod trajectory;
 
 /// IBM 650 emulator, SOAP II assembler, MAC-like compiler and the 1961 trajectory study.
@@ -41,6 +42,8 @@ pub enum Command {
     Mac(mac::MacArgs),
     /// The main job: the 1961 trajectory program on the emulated 650, compared with Table V.
     Trajectory(trajectory::TrajectoryArgs),
+    /// The thesis's parametric study recomputed: burnout table and Figs. 5–31 (docs/study.md).
+    Study(study::StudyArgs),
     /// The operator's console, interactive: step, go, breakpoints, examine, deposit, the panel.
     Console(console::ConsoleArgs),
     /// Run a SIMH script of the historical kit unchanged (docs/simh.md).
@@ -63,6 +66,7 @@ pub fn main() -> i32 {
         Command::Soap(args) => soap::run(&args),
         Command::Mac(args) => mac::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
+        Command::Study(args) => study::run(&args),
         Command::Console(args) => console::run(&args),
         Command::Simh(args) => simh::run(&args),
     }

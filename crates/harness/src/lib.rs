@@ -43,6 +43,7 @@ pub mod libarith;
 pub mod limits;
 pub mod options;
 pub mod report;
+pub mod study;
 
 pub use agree::{agreement, Agreement, QuantityAgreement};
 pub use engine::{Computed, Inputs, SimTime};
@@ -94,6 +95,12 @@ pub enum Error {
     /// The trajectory ended before burnout (back below the ground, or the interval bound).
     #[error("no burnout: {0}")]
     NoBurnout(String),
+    /// A study grid file that cannot be read, or a grid point without meaning.
+    #[error("grid: {0}")]
+    Grid(String),
+    /// The study's burnout table could not be made.
+    #[error("burnout table: {0}")]
+    Table(#[from] csv::Error),
     /// The combination of options is not supported.
     #[error("{0}")]
     Unsupported(String),
