@@ -4,19 +4,12 @@
 //! the byte; nothing runs, nothing is written, and the bad file keeps its bytes. Good images
 //! (empty, missing, `new = true` over anything) are accepted.
 
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod common;
 
-fn scratch() -> PathBuf {
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let d = std::env::temp_dir().join(format!(
-        "jobs-media-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::SeqCst)
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+use std::path::Path;
+
+fn scratch() -> std::path::PathBuf {
+    common::scratch("media")
 }
 
 /// A SIMH `.tap` data record: length, bytes (padded to even), length.
