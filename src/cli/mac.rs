@@ -287,7 +287,7 @@ fn run_text(out: &runtime::RunOutput, symbols: &inspect::Symbols, hit: Option<&s
         "stop: {kind} ({stop}); {}, {} = {:.1} s of simulated 650 time\n",
         diag::count(out.instructions, "instruction", "instructions"),
         diag::count(out.word_times, "word time", "word times"),
-        out.word_times as f64 * 0.096e-3
+        out.word_times as f64 * machine::timing::WORD_TIME_S
     ));
     if let Some(h) = hit {
         text.push_str(&format!("stopped by {h}\n"));

@@ -66,14 +66,14 @@ impl Inputs {
 pub struct SimTime {
     /// Instructions executed.
     pub instructions: u64,
-    /// Word times (96 µs each).
+    /// Word times (`machine::timing::WORD_TIME_US` each).
     pub word_times: u64,
 }
 
 impl SimTime {
     /// Simulated 650 time.
     pub fn duration(&self) -> Duration {
-        Duration::from_micros(self.word_times * 96)
+        Duration::from_micros(self.word_times * machine::timing::WORD_TIME_US)
     }
 }
 

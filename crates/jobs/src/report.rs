@@ -4,8 +4,8 @@
 use serde::Serialize;
 use std::fmt::Write as _;
 
-/// Seconds per word time (96 µs: 12 500 rpm, 50 words per revolution).
-pub const SECONDS_PER_WORD_TIME: f64 = 0.000_096;
+/// Seconds per word time (`machine::timing::WORD_TIME_US`, 96 µs).
+pub const SECONDS_PER_WORD_TIME: f64 = machine::timing::WORD_TIME_S;
 
 /// How a step stopped.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]

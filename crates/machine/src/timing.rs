@@ -4,8 +4,13 @@
 //! stepping word by word. The devices' interlocks are kept (in `devices::Interlocks`) as the
 //! iteration from which each is free.
 
-/// One word time in milliseconds (12,500 rpm, 50 words per revolution).
-pub const WORD_TIME_MS: f64 = 0.096;
+/// One word time in microseconds (12,500 rpm, 50 words per revolution): the one word-time
+/// constant of the workspace; the others are derived from it.
+pub const WORD_TIME_US: u64 = 96;
+/// One word time in milliseconds.
+pub const WORD_TIME_MS: f64 = WORD_TIME_US as f64 / 1000.0;
+/// One word time in seconds.
+pub const WORD_TIME_S: f64 = WORD_TIME_US as f64 / 1e6;
 
 /// Word times → milliseconds.
 pub fn word_times_to_ms(word_times: u64) -> f64 {

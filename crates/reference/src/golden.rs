@@ -6,7 +6,7 @@
 //! (a quoted field may contain commas; `""` is a literal quote).
 
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::str::FromStr;
 
 use crate::params::Case;
@@ -182,19 +182,15 @@ pub enum GoldenError {
 /// The expected header line.
 pub const HEADER: &str = "case,n_i,Tv,Um,T,t_flag,star,quantity,value,flag,ocr,note";
 
-/// Path of the golden Table V in the repository.
-pub fn table_v_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden/table_v.csv")
-}
+/// The golden Table V, `tests/golden/table_v.csv`, embedded in the binary when it is built: an
+/// installed `ibm650` works anywhere, without the source checkout.
+pub const TABLE_V_CSV: &str = include_str!("../../../tests/golden/table_v.csv");
+/// Its name in messages.
+pub const TABLE_V_NAME: &str = "tests/golden/table_v.csv";
 
-/// Load `tests/golden/table_v.csv`.
+/// Parse the embedded golden Table V ([`TABLE_V_CSV`]).
 pub fn load_table_v() -> Result<Vec<GoldenValue>, GoldenError> {
-    let path = table_v_path();
-    let text = std::fs::read_to_string(&path).map_err(|source| GoldenError::Io {
-        path: path.clone(),
-        source,
-    })?;
-    parse_table_v(&text, &path.display().to_string())
+    parse_table_v(TABLE_V_CSV, TABLE_V_NAME)
 }
 
 /// Parse golden text; `label` names the source in error messages.

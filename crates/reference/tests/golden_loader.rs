@@ -7,7 +7,12 @@ use reference::{load_table_v, Case, Flag, Quantity};
 #[test]
 fn every_line_parses() {
     let g = load_table_v().expect("table_v.csv parses");
-    let text = std::fs::read_to_string(reference::golden::table_v_path()).unwrap();
+    // the file in the checkout, read here; the binary's copy is embedded (include_str!) and
+    // must be the same text
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden/table_v.csv");
+    let text = std::fs::read_to_string(path).unwrap();
+    assert_eq!(text, reference::golden::TABLE_V_CSV);
     let data_lines = text
         .lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())

@@ -2,52 +2,24 @@
 //! ±0.mmmmmmmm × 10^(cc−50), and the data-card format the library reads and punches
 //! (8 such words per card, 8WORD rule).
 
-use biquinary::Word;
+use biquinary::{Float8, Word};
 use cards::{Card, Wiring};
 
 use crate::Error;
 
 /// The value of a 653 floating word (an unnormalised word is read the same way; a word with
-/// an invalid digit reads as NaN).
+/// an invalid digit reads as NaN): `biquinary::Float8::to_f64`, the workspace's one conversion.
 pub fn decode_float_word(w: Word) -> f64 {
-    let Ok(mag) = w.magnitude() else {
-        return f64::NAN;
-    };
-    let (m, c) = (mag / 100, (mag % 100) as i32);
-    let v: f64 = format!("{m}e{}", c - 58).parse().unwrap_or(f64::NAN);
-    if w.is_negative() {
-        -v
-    } else {
-        v
-    }
+    Float8::from_word(w).map_or(f64::NAN, Float8::to_f64)
 }
 
-/// Round `x` to 8 significant digits: (mantissa 10^7..10^8−1, decimal exponent e) with
-/// x ≈ mantissa × 10^(e−8), or None for zero / non-finite.
-fn round8(x: f64) -> Option<(u64, i32)> {
-    if x == 0.0 || !x.is_finite() {
-        return None;
-    }
-    let s = format!("{:.7e}", x.abs());
-    let (mant, exp) = s.split_once('e')?;
-    let digits: String = mant.chars().filter(|c| c.is_ascii_digit()).collect();
-    let m: u64 = digits.parse().ok()?;
-    let e: i32 = exp.parse().ok()?;
-    Some((m, e + 1))
-}
-
-/// The 653 floating word nearest to `x` (8 significant digits, half away from zero as the
-/// decimal formatting rounds), or an error when the characteristic would leave 00..99.
+/// The 653 floating word nearest to `x` (8 significant digits, exact halves away from zero:
+/// `biquinary::Float8::from_f64`, the workspace's one conversion), or an error when the
+/// characteristic would leave 00..99.
 pub fn try_encode_float_word(x: f64) -> Result<Word, Error> {
-    if x == 0.0 {
-        return Ok(Word::ZERO);
-    }
-    let (m, e) = round8(x).ok_or(Error::Range(x))?;
-    let c = e + 50;
-    if !(0..=99).contains(&c) {
-        return Err(Error::Range(x));
-    }
-    Word::from_magnitude(x < 0.0, m * 100 + c as u64).ok_or(Error::Range(x))
+    Float8::from_f64(x)
+        .map(Float8::word)
+        .map_err(|_| Error::Range(x))
 }
 
 /// [`try_encode_float_word`], with values too small for the 653 given as +0 and values too
@@ -62,9 +34,11 @@ pub fn encode_float_word(x: f64) -> Word {
 
 /// The unit in the 8th significant digit of the correctly rounded `exact` (1e-60 for zero).
 pub fn ulp_of(exact: f64) -> f64 {
-    match round8(exact) {
-        Some((_, e)) => format!("1e{}", e - 8).parse().unwrap_or(f64::NAN),
-        None => 1e-60,
+    match Float8::from_f64(exact) {
+        Ok(f) if f.mantissa() != 0 => format!("1e{}", f.characteristic() as i32 - 58)
+            .parse()
+            .unwrap_or(f64::NAN),
+        _ => 1e-60,
     }
 }
 
