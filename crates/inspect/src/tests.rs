@@ -256,3 +256,37 @@ fn the_stop_key_stops_before_the_next_fetch() {
     let r = m.resume_observed(1000, u64::MAX, &mut ins);
     assert_eq!(r.stop.kind, StopKind::Programmed);
 }
+
+#[test]
+fn the_trace_shows_d_and_i_after_index_tagging() {
+    // 653 index register A = 5; RAU 2100 2002 (both addresses tagged A) at 0000: D 0105, I 0007
+    let mut m = Machine::new(Config {
+        storage_unit: true,
+        ..Config::default()
+    });
+    m.set_index_register(machine::IndexReg::A, 5);
+    m.write(0, Word::instruction(60, 2100, 2002));
+    m.write(105, Word::from_i64(7).unwrap());
+    m.write(7, Word::instruction(1, 0, 7)); // HLT
+    m.set_ar(0);
+    let out = Shared::default();
+    let mut ins = Inspector::new(
+        Settings::default(),
+        Symbols::new(),
+        Some(Box::new(out.clone())),
+    );
+    ins.start_run(&m);
+    let r = m.go_observed(10, u64::MAX, &mut ins);
+    assert_eq!(r.stop.kind, StopKind::Programmed);
+    let text = out.text();
+    let first = text.lines().next().unwrap();
+    // the word as stored, then D and I as developed, AR, and the upper holding the 7 read at 0105
+    assert!(
+        first.contains("  0000  6021002002+  RAU    RAU   0105  0007  0007  0000000007+"),
+        "{first}"
+    );
+    assert!(
+        text.lines().nth(1).unwrap().contains("  0007  0100000007+"),
+        "{text}"
+    );
+}
