@@ -188,3 +188,99 @@ fn trajectory_traces_with_the_statements_of_trajectory_mac() {
         &text[..text.len().min(3000)]
     );
 }
+
+/// A scratch folder holding the kit's `run_soap.ini` and what it reads, for `ibm650 simh`.
+fn soap_script_folder(tag: &str) -> Option<Scratch> {
+    let script = kit::software_file("sw/run_soap.ini")?;
+    let soap = kit::software_file("sw/soap")?;
+    let dir = Scratch::new(tag);
+    std::fs::copy(&script, dir.join("run_soap.ini")).unwrap();
+    std::fs::create_dir_all(dir.join("soap")).unwrap();
+    for f in ["soapII.dck", "soap_example_1_src.txt"] {
+        std::fs::copy(soap.join(f), dir.join("soap").join(f)).unwrap();
+    }
+    Some(dir)
+}
+
+fn simh_soap(dir: &Scratch, extra: &[&dyn AsRef<std::ffi::OsStr>]) -> std::process::Output {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_ibm650"));
+    c.args([
+        "simh",
+        "--batch",
+        "run_soap.ini",
+        "soap/soap_example_1_src.txt",
+        "1000",
+    ]);
+    for a in extra {
+        c.arg(a);
+    }
+    c.current_dir(&dir.path).output().unwrap()
+}
+
+/// `ibm650 simh` takes the same options: the kit's own script traced writes the same trace as
+/// the job that stands for it, and the same files and console output as untraced; a breakpoint
+/// ends the script there (exit code 1) with the registers.
+#[test]
+fn simh_traces_the_kit_script_as_run_traces_the_job() {
+    kit::require!("soap2_example1/expected_steps.json");
+    let Some(plain) = soap_script_folder("simh-plain") else {
+        return;
+    };
+    let Some(traced) = soap_script_folder("simh-traced") else {
+        return;
+    };
+    let traces = Scratch::new("simh-traces");
+    let (by_script, by_job) = (traces.join("simh.txt"), traces.join("run.txt"));
+    let o1 = simh_soap(&plain, &[]);
+    assert!(o1.status.success(), "{}", stderr(&o1));
+    let o2 = simh_soap(&traced, &[&"--trace", &by_script]);
+    assert!(o2.status.success(), "{}", stderr(&o2));
+    assert_eq!(
+        stdout(&o1),
+        stdout(&o2),
+        "the console output with the trace on"
+    );
+    for f in ["deck_out.dck", "print.txt", "deck_out_run.dck"] {
+        assert!(
+            std::fs::read(plain.join(f)).unwrap() == std::fs::read(traced.join(f)).unwrap(),
+            "{f} differs with the trace on"
+        );
+    }
+    let out = Scratch::new("simh-job-out");
+    let o3 = ibm650(&[
+        &"run",
+        &job("soap2_example1.toml"),
+        &"--out",
+        &out.path,
+        &"--trace",
+        &by_job,
+    ]);
+    assert!(o3.status.success(), "{}", stderr(&o3));
+    let (a, b) = (
+        std::fs::read_to_string(&by_script).unwrap(),
+        std::fs::read_to_string(&by_job).unwrap(),
+    );
+    assert!(a.lines().count() > 15_000, "{}", a.lines().count());
+    assert!(a == b, "the script's trace differs from the job's");
+    // a breakpoint on SOAP II's HLT at 1951 (the end of the load) ends the script there
+    let stopped = soap_script_folder("simh-break").unwrap();
+    let o = simh_soap(&stopped, &[&"--break-op", &"HLT"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("stopped by op-code breakpoint 01 (HLT) at 1951"),
+        "{}",
+        stdout(&o)
+    );
+    assert!(stdout(&o).contains("AR 1951"), "{}", stdout(&o));
+    assert!(
+        stderr(&o).contains(
+            "run_soap.ini:25:1: `go`: stopped by a breakpoint; the rest of the script was not run"
+        ),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        !stopped.join("deck_out.dck").exists(),
+        "the assembly did not run"
+    );
+}

@@ -1,7 +1,9 @@
 //! `ibm650 simh SCRIPT.ini [ARGS…] [--batch] [--no-timing] [--max-instructions N]
-//! [--max-cards N] [--timeout SECONDS] [--quiet]`:
-//! run one of the kit's SIMH scripts unchanged, in the script's folder (`jobs::simh`,
-//! docs/simh.md).
+//! [--max-cards N] [--timeout SECONDS] [--quiet] [--trace FILE ...] [--break ADDR ...]
+//! [--watch ADDR ...]`: run one of the kit's SIMH scripts unchanged, in the script's folder
+//! (`jobs::simh`, docs/simh.md); the trace and breakpoint options are those of every way of
+//! running (docs/inspect.md): a breakpoint or watchpoint ends the script where it stopped
+//! (exit code 1).
 //!
 //! What the script shows (`echo`, `ex`, stop messages, echoed punch lines, deck listings) goes
 //! to standard output; notes on ignored settings and the messages of failed commands to
@@ -37,10 +39,27 @@ pub struct SimhArgs {
     /// Show nothing on standard output (notes and failed commands still go to standard error).
     #[arg(long, short)]
     pub quiet: bool,
+    /// Trace and breakpoints (docs/inspect.md); a breakpoint or watchpoint ends the script.
+    #[command(flatten)]
+    pub inspect: super::inspect_args::InspectArgs,
 }
 
 /// Run the script; returns the exit code.
 pub fn run(args: &SimhArgs) -> i32 {
+    let observe = args
+        .inspect
+        .symbols(inspect::Symbols::new())
+        .and_then(|symbols| {
+            let settings = args.inspect.settings(&symbols)?;
+            Ok((symbols, settings))
+        });
+    let (symbols, settings) = match observe {
+        Ok(x) => x,
+        Err(e) => {
+            super::report_error(&e);
+            return e.exit_code();
+        }
+    };
     let options = jobs::simh::ScriptOptions {
         batch: args.batch,
         timing: !args.no_timing,
@@ -53,6 +72,9 @@ pub fn run(args: &SimhArgs) -> i32 {
         },
         notes: jobs::Console::stderr(),
         answers: None,
+        trace: args.inspect.trace.clone(),
+        inspect: settings,
+        symbols,
     };
     match jobs::simh::run_script(&args.script, &args.args, options) {
         Ok(outcome) => {

@@ -194,22 +194,9 @@ fn run_steps(path: &Path, options: &RunOptions, report: &mut JobReport) -> Resul
         .map(|w| w.to_string())
         .collect();
     let mut session = session::Session::new(&job, options);
-    let mut trace = match options.observed() {
-        true => Some(trace::TraceFile::open(options.trace.as_deref())?),
-        false => None,
-    };
-    if let Some(t) = &mut trace {
-        session.observe(inspect::Inspector::new(
-            options.inspect.clone(),
-            options.symbols.clone(),
-            t.writer(),
-        ));
-    }
+    let trace = trace::observe(&mut session, options)?;
     let result = run_session(&src, &mut paths, &job, &mut session, report);
-    let finished = match (session.take_inspector(), trace) {
-        (Some(mut ins), Some(t)) => t.finish(&mut ins),
-        _ => Ok(()),
-    };
+    let finished = trace::finish(&mut session, trace);
     result?;
     finished?;
     if let Some(dump_path) = &options.dump_drum {

@@ -76,3 +76,29 @@ impl TraceFile {
         }
     }
 }
+
+/// Observe the runs of `session` as `options` asks (a trace, breakpoints, watchpoints): the
+/// trace file opened and the inspector attached. `None` when nothing is observed.
+pub fn observe(
+    session: &mut crate::Session,
+    options: &crate::RunOptions,
+) -> Result<Option<TraceFile>, JobError> {
+    if !options.observed() {
+        return Ok(None);
+    }
+    let mut trace = TraceFile::open(options.trace.as_deref())?;
+    session.observe(inspect::Inspector::new(
+        options.inspect.clone(),
+        options.symbols.clone(),
+        trace.writer(),
+    ));
+    Ok(Some(trace))
+}
+
+/// Stop observing `session`: the inspector taken back and the trace written whole.
+pub fn finish(session: &mut crate::Session, trace: Option<TraceFile>) -> Result<(), JobError> {
+    match (session.take_inspector(), trace) {
+        (Some(mut ins), Some(t)) => t.finish(&mut ins),
+        _ => Ok(()),
+    }
+}

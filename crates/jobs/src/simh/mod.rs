@@ -52,6 +52,12 @@ pub struct ScriptOptions {
     pub notes: Console,
     /// Answers to prompts, one a line (None: standard input).
     pub answers: Option<Box<dyn BufRead + Send>>,
+    /// Trace every instruction into this file (`-` = standard error), as `ibm650 run --trace`.
+    pub trace: Option<PathBuf>,
+    /// What to trace, where to stop: a breakpoint or watchpoint ends the script there.
+    pub inspect: inspect::Settings,
+    /// Names and source cards for the trace and the stops (`--symbols LISTING`).
+    pub symbols: inspect::Symbols,
 }
 
 impl Default for ScriptOptions {
@@ -65,6 +71,9 @@ impl Default for ScriptOptions {
             console: Console::none(),
             notes: Console::none(),
             answers: None,
+            trace: None,
+            inspect: inspect::Settings::default(),
+            symbols: inspect::Symbols::default(),
         }
     }
 }
@@ -110,12 +119,27 @@ pub fn run_script(
     let name = script
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let observing = RunOptions {
+        trace: options.trace.clone(),
+        inspect: options.inspect.clone(),
+        symbols: options.symbols.clone(),
+        ..RunOptions::default()
+    };
     let mut interp = Interp::new(dir, options);
+    let trace_error = |e: crate::JobError| ScriptError {
+        at: Location::file(script),
+        command: "--trace".into(),
+        message: e.to_string(),
+    };
+    let trace = crate::trace::observe(&mut interp.session, &observing).map_err(trace_error)?;
     let mut frame_args = vec![name];
     frame_args.extend(args.iter().cloned());
     let mut frame = Frame::new(Rc::new(loaded), frame_args);
     interp.depth = 1;
-    let flow = interp.run_frame(&mut frame)?;
+    let flow = interp.run_frame(&mut frame);
+    let finished = crate::trace::finish(&mut interp.session, trace);
+    let flow = flow?;
+    finished.map_err(trace_error)?;
     Ok(Outcome {
         exit_code: match flow {
             Flow::Exit(c) => c,
@@ -231,6 +255,9 @@ enum Failed {
     Fatal(String),
     /// A nested script (`do`, or an `if` action) stopped.
     Script(Box<ScriptError>),
+    /// A breakpoint or watchpoint of the command line (`--break`, `--watch`) stopped a run:
+    /// what it saw; the script ends there.
+    Break(String),
 }
 
 impl From<crate::JobError> for Failed {
@@ -349,6 +376,23 @@ impl Interp {
         match result {
             Ok(flow) => Ok(flow),
             Err(Failed::Script(e)) => Err(*e),
+            Err(Failed::Break(what)) => {
+                let m = self.session.machine();
+                self.console.line("");
+                self.console.line(&format!("stopped by {what}"));
+                self.console.line(&format!(
+                    "AR {:04}  DIST {}  ACCUP {}  ACCLO {}",
+                    m.ar(),
+                    m.distributor(),
+                    m.upper(),
+                    m.lower()
+                ));
+                self.notes.line(&format!(
+                    "{}: `{line}`: stopped by a breakpoint; the rest of the script was not run",
+                    frame.location()
+                ));
+                Ok(Flow::Exit(1))
+            }
             Err(Failed::Fatal(message)) => Err(ScriptError {
                 at: frame.location(),
                 command: line.to_string(),
@@ -415,6 +459,7 @@ impl Interp {
                     Status::Runtime,
                     format!("Run time limit exhausted ({executed} instructions)"),
                 ),
+                crate::JobError::Break { what, .. } => Failed::Break(what),
                 e => e.into(),
             })
     }
