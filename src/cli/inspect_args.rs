@@ -1,5 +1,4 @@
-//! The options every way of running shares (`run`, `mac --run`, `trajectory`, and `simh` through
-//! the job runner): `--trace FILE` (`-` = standard error), `--trace-from N`, `--trace-count N`,
+//! The options every way of running shares (`run`, `mac --run`, `trajectory`, `simh`): `--trace FILE` (`-` = standard error), `--trace-from N`, `--trace-count N`,
 //! `--trace-format text|jsonl`, `--symbols LISTING`, `--break ADDR` (several), `--break-op OP`
 //! (several), `--watch ADDR` (several). See docs/inspect.md.
 
@@ -83,6 +82,14 @@ impl InspectArgs {
             known.merge(&s);
         }
         Ok(known)
+    }
+
+    /// The symbols of `--symbols` alone and the settings resolved with them (for runs of
+    /// programs we did not assemble: `run`, `simh`).
+    pub fn resolve(&self) -> Result<(inspect::Symbols, inspect::Settings), Error> {
+        let symbols = self.symbols(inspect::Symbols::new())?;
+        let settings = self.settings(&symbols)?;
+        Ok((symbols, settings))
     }
 
     /// The settings, addresses resolved with `symbols`.

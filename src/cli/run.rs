@@ -56,14 +56,7 @@ pub fn run(args: &RunArgs) -> i32 {
         super::report_error(&hint);
         return 2;
     }
-    let inspected = args
-        .inspect
-        .symbols(inspect::Symbols::new())
-        .and_then(|symbols| {
-            let settings = args.inspect.settings(&symbols)?;
-            Ok((symbols, settings))
-        });
-    let (symbols, settings) = match inspected {
+    let (symbols, settings) = match args.inspect.resolve() {
         Ok(x) => x,
         Err(e) => {
             super::report_error(&e);

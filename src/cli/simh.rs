@@ -46,14 +46,7 @@ pub struct SimhArgs {
 
 /// Run the script; returns the exit code.
 pub fn run(args: &SimhArgs) -> i32 {
-    let observe = args
-        .inspect
-        .symbols(inspect::Symbols::new())
-        .and_then(|symbols| {
-            let settings = args.inspect.settings(&symbols)?;
-            Ok((symbols, settings))
-        });
-    let (symbols, settings) = match observe {
+    let (symbols, settings) = match args.inspect.resolve() {
         Ok(x) => x,
         Err(e) => {
             super::report_error(&e);
