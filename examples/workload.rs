@@ -5,6 +5,7 @@
 //! ```sh
 //! cargo run --release --example workload -- list
 //! cargo run --release --example workload -- run countdown [RUNS]   # min CPU of RUNS (5)
+//! cargo run --release --example workload -- run float 1 10000      # 10,000 passes (callgrind)
 //! cargo run --release --example workload -- simh countdown [--realtime] > countdown.ini
 //! cargo run --release --example workload -- card-job DIR CARDS      # job + SIMH script + decks
 //! cargo run --release --example workload -- trajectory [RUNS]         # CPU per case A–D
@@ -30,6 +31,17 @@ fn find(name: &str) -> Option<Workload> {
     workloads::loops().into_iter().find(|w| w.name == name)
 }
 
+/// The loop `name` with `passes` passes (a short run for a profiler such as callgrind).
+fn find_sized(name: &str, passes: Option<u64>) -> Option<Workload> {
+    match (name, passes) {
+        (_, None) => find(name),
+        ("countdown", Some(n)) => Some(workloads::countdown(n)),
+        ("mpy-div", Some(n)) => Some(workloads::mpy_div(n)),
+        ("float", Some(n)) => Some(workloads::float(n)),
+        _ => None,
+    }
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let arg = |i: usize| args.get(i).map(String::as_str);
@@ -41,7 +53,8 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         (Some("run"), Some(name)) => {
-            let Some(w) = find(name) else {
+            let passes = arg(3).and_then(|s| s.parse().ok());
+            let Some(w) = find_sized(name, passes) else {
                 eprintln!("workload: no program {name:?} (see `list`)");
                 return ExitCode::from(2);
             };
@@ -116,7 +129,7 @@ fn main() -> ExitCode {
         }
         _ => {
             eprintln!(
-                "usage: workload list | run NAME [RUNS] | simh NAME [--realtime] | \
+                "usage: workload list | run NAME [RUNS [PASSES]] | simh NAME [--realtime] | \
                  card-job DIR [CARDS] | trajectory [RUNS]"
             );
             ExitCode::from(2)

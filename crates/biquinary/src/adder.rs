@@ -298,19 +298,22 @@ fn ranks(x: u64, ones: u64) -> u64 {
     ((x << 5) & (ones * 0x40)) | ((x >> 2) & (ones * 0x1F))
 }
 
-/// Compare the 11-digit numbers `a11:a` and `b11:b` (valid codes), high order first.
+/// The comparator's key of the 11-digit number `top:a` (valid codes): keys order as the
+/// numbers do (see [`ranks`]); a number compared many times keeps its key.
 #[inline]
-pub(crate) fn compare11(a11: Digit, a: &Digits, b11: Digit, b: &Digits) -> std::cmp::Ordering {
+pub(crate) fn key11(top: Digit, a: &Digits) -> (u64, u64) {
     const ONES: u64 = 0x0101_0101_0101_0101;
-    let (alo, ahi) = pack(a);
-    let (blo, bhi) = pack(b);
-    let key = |top: Digit, hi: u16, lo: u64| {
-        (
-            ranks(((top.code() as u64) << 16) | hi as u64, 0x01_0101),
-            ranks(lo, ONES),
-        )
-    };
-    key(a11, ahi, alo).cmp(&key(b11, bhi, blo))
+    let (lo, hi) = pack(a);
+    (
+        ranks(((top.code() as u64) << 16) | hi as u64, 0x01_0101),
+        ranks(lo, ONES),
+    )
+}
+
+/// Compare the 11-digit numbers `a11:a` and `b11:b` (valid codes), high order first.
+#[cfg(test)]
+pub(crate) fn compare11(a11: Digit, a: &Digits, b11: Digit, b: &Digits) -> std::cmp::Ordering {
+    key11(a11, a).cmp(&key11(b11, b))
 }
 
 #[cfg(test)]

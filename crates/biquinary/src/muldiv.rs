@@ -4,8 +4,8 @@
 //! Multiply: ten times, shift the 20-digit accumulator left one place; the digit that leaves the
 //! top of the upper half is the next multiplier digit d, and the 650 adds the multiplicand into
 //! the lower half (carrying into the upper) d times. Here the d additions are one: the partial
-//! product d × multiplicand is formed from the bi-quinary digit-product table ([`Multiples`]) and
-//! added once, and `additions` is still counted up by d (the timing depends on it). Adding d × m
+//! product d × multiplicand (one of the multiplicand's multiples, [`Multiples`], each formed
+//! once by one addition of two smaller ones) is added once, and `additions` is still counted up by d (the timing depends on it). Adding d × m
 //! once is the same as adding m d times unless the accumulator overflows on the way, which is
 //! only possible with a non-zero original lower; then that digit's additions are redone one by
 //! one, so that the multiply stops at exactly the addition that overflowed, as SIMH's does.
@@ -18,12 +18,10 @@
 
 use crate::accumulator::check_operand;
 use crate::adder::{
-    add10, add10_wide, compare11, increment10, is_zero10, pred_digit, sub10, succ_digit, Digits,
-    ZEROS,
+    add10, add10_wide, add_digit, increment10, is_zero10, key11, pred_digit, sub10, succ_digit,
+    Digits, ZEROS,
 };
-use crate::lines::PRODUCT;
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
-use std::cmp::Ordering;
 
 /// The number of times a digit says to add (the 650's digit counter counts the code down).
 #[inline]
@@ -32,13 +30,16 @@ fn count_of(d: Digit) -> u32 {
 }
 
 /// k × `base` for k = 1..=9 as 11-digit numbers (ten low digits and the 11th), each formed once,
-/// when first needed, from the digit-product table: the units digits of the ten digit products
-/// plus their tens digits one place up.
+/// when first needed, by one addition of two smaller multiples.
 pub(crate) struct Multiples {
     base: Digits,
     made: u16,
     low: [Digits; 10],
     top: [Digit; 10],
+    /// The comparator keys of the multiples formed (`key11`), for the quotient digit search.
+    keys: [(u64, u64); 10],
+    /// The key of 10 × base, once formed (`made` bit 10).
+    ten: (u64, u64),
 }
 
 impl Multiples {
@@ -49,6 +50,8 @@ impl Multiples {
             made: 0,
             low: [ZEROS; 10],
             top: [Digit::ZERO; 10],
+            keys: [(0, 0); 10],
+            ten: (0, 0),
         }
     }
 
@@ -62,25 +65,30 @@ impl Multiples {
         (&self.low[k], self.top[k])
     }
 
+    /// Form k × base from two multiples already formed (or formed first): 1 × base is the base,
+    /// 2j × base = j × base + j × base, (2j + 1) × base = 2j × base + base; one ten-digit
+    /// addition each, the 11th digits added on the lines with the carry.
     #[inline(never)]
     fn make(&mut self, k: usize) {
-        let kc = Digit::from_value(k as u8).code() as usize;
-        let mut units = ZEROS;
-        let mut tens = ZEROS;
-        let mut top = Digit::ZERO;
-        for (i, d) in self.base.iter().enumerate() {
-            let e = PRODUCT[(d.code() as usize) << 7 | kc];
-            units[i] = Digit::from_code(e as u8 & 0x7F);
-            let t = Digit::from_code((e >> 7) as u8 & 0x7F);
-            if i < 9 {
-                tens[i + 1] = t;
+        if k == 1 {
+            self.low[1] = self.base;
+            self.top[1] = Digit::ZERO;
+        } else {
+            let (i, j) = if k.is_multiple_of(2) {
+                (k / 2, k / 2)
             } else {
-                top = t;
+                (k - 1, 1)
+            };
+            for m in [i, j] {
+                if self.made & (1 << m) == 0 {
+                    self.make(m);
+                }
             }
+            let (low, carry) = add10_wide(&self.low[i], &self.low[j], false);
+            self.low[k] = low;
+            self.top[k] = add_digit(self.top[i], self.top[j], carry).0;
         }
-        let (low, carry) = add10_wide(&units, &tens, false);
-        self.low[k] = low;
-        self.top[k] = if carry { succ_digit(top) } else { top };
+        self.keys[k] = key11(self.top[k], &self.low[k]);
         self.made |= 1 << k;
     }
 
@@ -88,17 +96,24 @@ impl Multiples {
     /// number is 10 × base or more (more than nine subtractions would go).
     #[inline]
     pub(crate) fn quotient_digit(&mut self, eleventh: Digit, upper: &Digits) -> Option<u32> {
-        // 10 × base: the base one place up.
-        let mut ten = ZEROS;
-        ten[1..].copy_from_slice(&self.base[..9]);
-        if compare11(eleventh, upper, self.base[9], &ten) != Ordering::Less {
+        if self.made & (1 << 10) == 0 {
+            // 10 × base: the base one place up.
+            let mut ten = ZEROS;
+            ten[1..].copy_from_slice(&self.base[..9]);
+            self.ten = key11(self.base[9], &ten);
+            self.made |= 1 << 10;
+        }
+        let n = key11(eleventh, upper);
+        if n >= self.ten {
             return None;
         }
         let (mut lo, mut hi) = (0u32, 9u32);
         while lo < hi {
             let mid = (lo + hi).div_ceil(2);
-            let (low, top) = self.get(mid);
-            if compare11(eleventh, upper, top, low) == Ordering::Less {
+            if self.made & (1 << mid) == 0 {
+                self.make(mid as usize);
+            }
+            if n < self.keys[mid as usize] {
                 hi = mid - 1;
             } else {
                 lo = mid;
@@ -295,6 +310,7 @@ mod tests {
 
     #[test]
     fn the_line_comparator_orders_like_the_numbers() {
+        use crate::adder::compare11;
         let vals = [
             0u64,
             1,
