@@ -19,30 +19,55 @@ const EXECUTABLE: AddrClass =
     AddrClass(AddrClass::REGISTER.0 | AddrClass::INDEX.0 | AddrClass::IAS.0);
 
 /// The op codes this machine executes: the table rows whose option is enabled (and which are
-/// implemented), indexed by op code; rebuilt when the configuration changes.
+/// implemented), indexed by op code, with what the cycle asks of every execution worked out
+/// once; rebuilt when the configuration changes.
 #[derive(Clone, Copy, PartialEq)]
-pub(crate) struct OpTable(pub(crate) [Option<&'static OpInfo>; 100]);
+pub(crate) struct OpTable(pub(crate) [Option<OpEntry>; 100]);
+
+/// One executable op code: its table row and, derived from it, the device it waits for and
+/// whether the arithmetic core validity-checks its operand.
+#[derive(Clone, Copy, PartialEq, Debug)]
+pub(crate) struct OpEntry {
+    pub(crate) info: &'static OpInfo,
+    /// `devices::device_of(info.family)`.
+    pub(crate) device: Option<devices::DeviceId>,
+    /// Reads an operand that the core checks (`checked_by_core`).
+    pub(crate) core_checks: bool,
+}
 
 impl OpTable {
     pub(crate) fn new(config: &crate::Config) -> OpTable {
         let mut t = [None; 100];
         for (code, slot) in t.iter_mut().enumerate() {
-            *slot = isa::op(code as u8).filter(|info| {
-                info.implemented
-                    && match info.option {
-                        OptionNeeded::Basic => true,
-                        OptionNeeded::StorageUnit => config.storage_unit,
-                        OptionNeeded::TableLookupEqual => config.table_lookup_equal,
-                        // Without the 653 the RAMAC ops decode but their DA 9000 does not
-                        // exist: Address Error, as in SIMH.
-                        OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => {
-                            config.control_unit
+            *slot = isa::op(code as u8)
+                .filter(|info| {
+                    info.implemented
+                        && match info.option {
+                            OptionNeeded::Basic => true,
+                            OptionNeeded::StorageUnit => config.storage_unit,
+                            OptionNeeded::TableLookupEqual => config.table_lookup_equal,
+                            // Without the 653 the RAMAC ops decode but their DA 9000 does not
+                            // exist: Address Error, as in SIMH.
+                            OptionNeeded::ControlUnit | OptionNeeded::ControlAndStorage => {
+                                config.control_unit
+                            }
                         }
-                    }
-            });
+                })
+                .map(|info| OpEntry {
+                    info,
+                    device: devices::device_of(info.family),
+                    core_checks: info.reads && checked_by_core(info.family),
+                });
         }
         OpTable(t)
     }
+}
+
+/// True when `addr` may carry an index tag under the 1K/2K rule (2000–7999, 9200–9799); an
+/// instruction with neither address so is untagged, without working out the tags.
+#[inline(always)]
+fn may_be_tagged(addr: u16) -> bool {
+    (2000..8000).contains(&addr) || (9200..9800).contains(&addr)
 }
 
 impl std::fmt::Debug for OpTable {
@@ -337,14 +362,16 @@ impl Machine {
         let word = f;
         self.prop = f.op;
         self.pr = f;
-        let info = match self.ops.0[f.op as usize] {
-            Some(info) => info,
+        let entry = match self.ops.0[f.op as usize] {
+            Some(entry) => entry,
             None => return Err(self.stop_at(fetch_t, StopKind::UnknownOpcode, Some(word))),
         };
+        let info = entry.info;
         let (mut da, mut ia, mut e0) = (f.da, f.ia, fetch_t);
         let mut tags = 0;
-        if self.config.storage_unit {
-            if let Some(tag) = isa::index_tag(da, ia, self.config.drum == crate::DrumSize::K4) {
+        let four_k = self.config.drum == crate::DrumSize::K4;
+        if self.config.storage_unit && (four_k || may_be_tagged(da) || may_be_tagged(ia)) {
+            if let Some(tag) = isa::index_tag(da, ia, four_k) {
                 da = self.index.developed(tag.da, tag.da_reg);
                 ia = self.index.developed(tag.ia, tag.ia_reg);
                 tags = tag.count() as u8;
@@ -360,7 +387,7 @@ impl Machine {
         }
         let timing = self.config.timing;
         let tagged = e0;
-        if let Some(device) = devices::device_of(info.family) {
+        if let Some(device) = entry.device {
             e0 = self.io_wait(device, info.family, da, e0);
         }
         let mut t = e0;
@@ -369,7 +396,7 @@ impl Machine {
             t = self.ias_ready(t, info.reads && timing);
         }
         let mut operand = Word::ZERO;
-        let core_checks = info.reads && checked_by_core(info.family);
+        let core_checks = entry.core_checks;
         let (saved_dist, saved_ring) = (self.dist, self.ias.ring);
         if info.reads {
             if (da as usize) < self.drum.len() && timing {

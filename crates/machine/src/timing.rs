@@ -53,7 +53,9 @@ impl Timing {
     #[inline]
     pub(crate) fn align(&self, t: u64, pos: u32) -> u64 {
         let p = self.position(t);
-        t + ((pos + 50 - p) % 50) as u64
+        // pos and p are both below 50: one conditional subtraction instead of a second `%`.
+        let wait = pos + 50 - p;
+        t + if wait >= 50 { wait - 50 } else { wait } as u64
     }
 }
 
