@@ -119,6 +119,36 @@ pub(crate) static SUCC: [u8; 128] = {
     t
 };
 
+/// `PRODUCT[a << 7 | b]`: one position of a × b: bits 0–6 the code of the product's units
+/// digit, bits 7–13 that of its tens digit. Generated from the line adder: `a` added to itself
+/// `b` times, the carries counted in the tens digit (so the table holds nothing the lines do not
+/// give).
+pub(crate) static PRODUCT: [u16; 1 << 14] = {
+    let mut t = [0u16; 1 << 14];
+    let mut a = 0;
+    while a < 128 {
+        let mut b = 0;
+        while b < 128 {
+            if is_valid_code(a as u8) && is_valid_code(b as u8) {
+                let (mut units, mut tens) = (CODES[0], CODES[0]);
+                let mut k = 0;
+                while k < VALUE_OF_CODE[b] {
+                    let (s, c) = add_lines(units, a as u8, 0);
+                    units = s;
+                    if c != 0 {
+                        tens = add_lines(tens, CODES[0], 1).0;
+                    }
+                    k += 1;
+                }
+                t[a << 7 | b] = units as u16 | (tens as u16) << 7;
+            }
+            b += 1;
+        }
+        a += 1;
+    }
+    t
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;

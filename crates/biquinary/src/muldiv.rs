@@ -21,6 +21,7 @@ use crate::adder::{
     add10, add10_wide, add_digit, increment10, is_zero10, key11, pred_digit, sub10, succ_digit,
     Digits, ZEROS,
 };
+use crate::lines::PRODUCT;
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
 
 /// The number of times a digit says to add (the 650's digit counter counts the code down).
@@ -30,7 +31,7 @@ fn count_of(d: Digit) -> u32 {
 }
 
 /// k × `base` for k = 1..=9 as 11-digit numbers (ten low digits and the 11th), each formed once,
-/// when first needed, by one addition of two smaller multiples.
+/// when first needed, by one addition (see `make`).
 pub(crate) struct Multiples {
     base: Digits,
     made: u16,
@@ -65,30 +66,49 @@ impl Multiples {
         (&self.low[k], self.top[k])
     }
 
-    /// Form k × base from two multiples already formed (or formed first): 1 × base is the base,
-    /// 2j × base = j × base + j × base, (2j + 1) × base = 2j × base + base; one ten-digit
-    /// addition each, the 11th digits added on the lines with the carry.
+    /// Form k × base with one ten-digit addition: from a multiple already formed when one
+    /// serves ((k − 1) × base + base, or j × base + j × base for k = 2j), otherwise from the
+    /// digit-product table (the units digits of the ten digit products plus their tens digits
+    /// one place up). The 11th digits are added on the lines with the carry.
     #[inline(never)]
     fn make(&mut self, k: usize) {
-        if k == 1 {
-            self.low[1] = self.base;
-            self.top[1] = Digit::ZERO;
-        } else {
-            let (i, j) = if k.is_multiple_of(2) {
-                (k / 2, k / 2)
-            } else {
+        let made = |m: usize| m >= 1 && self.made & (1 << m) != 0;
+        let (low, top) = if k == 1 {
+            (self.base, Digit::ZERO)
+        } else if made(k - 1) || (k.is_multiple_of(2) && made(k / 2)) {
+            let (i, j) = if made(k - 1) {
                 (k - 1, 1)
+            } else {
+                (k / 2, k / 2)
             };
-            for m in [i, j] {
-                if self.made & (1 << m) == 0 {
-                    self.make(m);
+            let (a, b) = if j == 1 {
+                ((&self.low[i], self.top[i]), (&self.base, Digit::ZERO))
+            } else {
+                ((&self.low[i], self.top[i]), (&self.low[j], self.top[j]))
+            };
+            let (low, carry) = add10_wide(a.0, b.0, false);
+            (low, add_digit(a.1, b.1, carry).0)
+        } else {
+            let kc = Digit::from_value(k as u8).code() as usize;
+            let mut units = ZEROS;
+            let mut tens = ZEROS;
+            let mut top = Digit::ZERO;
+            for (i, d) in self.base.iter().enumerate() {
+                let e = PRODUCT[(d.code() as usize) << 7 | kc];
+                units[i] = Digit::from_code(e as u8 & 0x7F);
+                let t = Digit::from_code((e >> 7) as u8 & 0x7F);
+                if i < 9 {
+                    tens[i + 1] = t;
+                } else {
+                    top = t;
                 }
             }
-            let (low, carry) = add10_wide(&self.low[i], &self.low[j], false);
-            self.low[k] = low;
-            self.top[k] = add_digit(self.top[i], self.top[j], carry).0;
-        }
-        self.keys[k] = key11(self.top[k], &self.low[k]);
+            let (low, carry) = add10_wide(&units, &tens, false);
+            (low, if carry { succ_digit(top) } else { top })
+        };
+        self.low[k] = low;
+        self.top[k] = top;
+        self.keys[k] = key11(top, &low);
         self.made |= 1 << k;
     }
 
@@ -283,12 +303,21 @@ mod tests {
     ];
 
     #[test]
-    fn multiples_from_the_digit_products_are_exact() {
+    fn multiples_are_exact_in_any_order_of_forming() {
+        // ascending: each from the one below; descending: from the digit products; odd ones
+        // first, then the even ones from their halves
+        let orders: [[u32; 9]; 3] = [
+            [1, 2, 3, 4, 5, 6, 7, 8, 9],
+            [9, 8, 7, 6, 5, 4, 3, 2, 1],
+            [1, 3, 5, 7, 9, 2, 4, 6, 8],
+        ];
         for b in BASES {
-            let mut m = Multiples::new(&digits(b));
-            for k in 1..=9u32 {
-                let (low, top) = m.get(k);
-                assert_eq!(value(top, low), b * k as u64, "{b} × {k}");
+            for order in orders {
+                let mut m = Multiples::new(&digits(b));
+                for k in order {
+                    let (low, top) = m.get(k);
+                    assert_eq!(value(top, low), b * k as u64, "{b} × {k}");
+                }
             }
         }
     }
