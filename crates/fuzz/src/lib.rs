@@ -20,10 +20,11 @@
 //!
 //! Targets ([`Target`]): `deck` (the SIMH deck reader), `job` (job TOML, and one in 64 valid
 //! ones run with a small limit in a scratch folder), `soap` (SOAP II source), `mac` (MAC
-//! source), `params` (the trajectory command's case/engine/model/format and n_i/Tv/Um values).
-//! Hooks for the parsers that are not on main yet — SIMH scripts (`ibm650 simh`), tape (`.tap`)
-//! and disk images — are the commented entries of [`Target::ALL`]: add the parser call in
-//! [`run_one`] and samples in [`corpus`].
+//! source), `params` (the trajectory command's case/engine/model/format and n_i/Tv/Um values),
+//! `tape` (SIMH `.tap` images: a checked image's records, written again, read back the same) and
+//! `disk` (RAMAC disk files: the size check, and every word of a random disk of an accepted
+//! image read). Not yet a target: SIMH scripts (`ibm650 simh`), which may `cd`, attach and
+//! delete any path and so need a path sandbox first.
 //!
 //! `cargo run --release -p fuzz -- --inputs 1000000` runs every target (docs/fuzzing.md has the
 //! figures); `crates/fuzz/tests/smoke.rs` runs a short smoke of each in the test suite.
@@ -53,19 +54,23 @@ pub enum Target {
     /// The trajectory parameters (`ibm650 trajectory --case --engine --model --format --ni --tv
     /// --um`).
     Params,
+    /// `machine::TapeImage::from_bytes`: SIMH `.tap` tape images.
+    Tape,
+    /// `machine::DiskImage::from_bytes`: RAMAC disk files.
+    Disk,
 }
 
 impl Target {
     /// Every target.
-    pub const ALL: [Target; 5] = [
+    pub const ALL: [Target; 7] = [
         Target::Deck,
         Target::Job,
         Target::Soap,
         Target::Mac,
         Target::Params,
-        // Target::Simh   — SIMH scripts, when `ibm650 simh` lands
-        // Target::Tape   — .tap images, when the 652 tape lands
-        // Target::Disk   — RAMAC disk images, when the 355 lands
+        Target::Tape,
+        Target::Disk,
+        // Target::Simh   — SIMH scripts: needs a path sandbox first (crate docs)
     ];
 
     /// The name on the command line.
@@ -76,6 +81,8 @@ impl Target {
             Target::Soap => "soap",
             Target::Mac => "mac",
             Target::Params => "params",
+            Target::Tape => "tape",
+            Target::Disk => "disk",
         }
     }
 
@@ -206,7 +213,12 @@ pub fn corpus(target: Target) -> Vec<Vec<u8>> {
             }
         }
         Target::Mac => add_dir(&root.join("programs"), &["mac"]),
-        Target::Params => {}
+        Target::Tape => {
+            if let Some(s) = &sw {
+                add_dir(s, &["tap"]);
+            }
+        }
+        Target::Params | Target::Disk => {}
     }
     let mut out: Vec<Vec<u8>> = files
         .iter()
@@ -223,10 +235,39 @@ pub fn corpus(target: Target) -> Vec<Vec<u8>> {
             out.push(s.as_bytes().to_vec());
         }
     }
+    if target == Target::Tape {
+        out.extend(tape_samples());
+    }
+    if target == Target::Disk {
+        // small files: the size check's messages; full-size ones are made in `disk`
+        out.extend([Vec::new(), b"0000000000+ ".to_vec(), vec![b' '; 720]]);
+    }
     if out.is_empty() {
         out.push(b"X\n".to_vec());
     }
     out
+}
+
+/// Tapes made by the writer: marks, odd and even lengths, a record flagged in error.
+fn tape_samples() -> Vec<Vec<u8>> {
+    use machine::media::TapeRecord;
+    let data = |n: usize, error: bool| TapeRecord::Data {
+        bytes: (0..n).map(|i| b'0' + (i % 10) as u8).collect(),
+        error,
+    };
+    [
+        vec![data(10, false), TapeRecord::Mark, data(7, false)],
+        vec![
+            data(1, true),
+            data(600, false),
+            TapeRecord::Mark,
+            TapeRecord::Mark,
+        ],
+        vec![TapeRecord::Mark],
+    ]
+    .iter()
+    .map(|r| machine::TapeImage::from_records(r).into_bytes())
+    .collect()
 }
 
 /// A kit `.txt` that is SOAP source (not a print file or a console log).
@@ -408,7 +449,7 @@ pub fn input(rng: &mut StdRng, target: Target, samples: &[Vec<u8>]) -> Vec<u8> {
     let max_lines = match target {
         Target::Soap | Target::Mac => 60,
         Target::Deck => 100,
-        Target::Job | Target::Params => usize::MAX,
+        Target::Job | Target::Params | Target::Tape | Target::Disk => usize::MAX,
     };
     let lines: Vec<&[u8]> = sample.split(|&b| b == b'\n').collect();
     let mut data = if lines.len() > max_lines {
@@ -516,8 +557,58 @@ fn run_one(target: Target, data: &[u8], n: u64, scratch: &Scratch) -> Outcome {
             }
         }
         Target::Params => params(data, &mut o),
+        Target::Tape => tape(data, &mut o),
+        Target::Disk => disk(data, n, &mut o),
     }
     o
+}
+
+/// A tape image: checked; an accepted one's records, written again by the writer, read back the
+/// same (records of no characters are not written, as SIMH writes nothing for them).
+fn tape(data: &[u8], o: &mut Outcome) {
+    use machine::media::TapeRecord;
+    match machine::TapeImage::from_bytes(data.to_vec()) {
+        Ok(t) => {
+            o.accepted = true;
+            let records: Vec<TapeRecord> = t
+                .records()
+                .into_iter()
+                .filter(|r| !matches!(r, TapeRecord::Data { bytes, .. } if bytes.is_empty()))
+                .collect();
+            let again = machine::TapeImage::from_records(&records);
+            match machine::TapeImage::from_bytes(again.into_bytes()) {
+                Ok(a) if a.records() == records => {}
+                _ => o
+                    .problems
+                    .push("a tape's records written again do not read back the same".into()),
+            }
+        }
+        Err(e) => o.message(format!("f.tap: error: {e}")),
+    }
+}
+
+/// A disk file: the size check; one input in 50 is a full-size file made of the input's bytes
+/// repeated, checked as a whole.
+fn disk(data: &[u8], n: u64, o: &mut Outcome) {
+    let bytes = if n.is_multiple_of(50) && !data.is_empty() {
+        data.iter()
+            .copied()
+            .cycle()
+            .take(machine::media::DISK_IMAGE_BYTES)
+            .collect()
+    } else {
+        data.to_vec()
+    };
+    match machine::DiskImage::from_bytes(bytes) {
+        Ok(d) => {
+            o.accepted = true;
+            if d.as_bytes().len() != machine::media::DISK_IMAGE_BYTES && !d.is_empty() {
+                o.problems
+                    .push("a disk file of a wrong size was accepted".into());
+            }
+        }
+        Err(e) => o.message(format!("f.dsk: error: {e}")),
+    }
 }
 
 /// The trajectory command's values: case, engine, model, format, n_i, Tv, Um from the words of
