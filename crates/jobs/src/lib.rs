@@ -120,7 +120,38 @@ pub fn parse_job(path: &Path, bytes: Vec<u8>) -> Result<(Source, JobFile), JobEr
         let message = explain(&src.text, offset, &message.join(": "));
         JobError::job_at(path, &src.text, offset, diag::clean(&message, 300))
     })?;
+    needs_control_unit(path, &src.text, &job)?;
     Ok((src, job))
+}
+
+/// Tapes and RAMAC units hang on the 652 control unit: a step that mounts one in a job whose
+/// `[machine] options` lack `"652"` is refused before anything runs (without it the tape and
+/// disk operations do not decode; SIMH, likewise, refuses to attach a disabled unit).
+fn needs_control_unit(path: &Path, text: &str, job: &JobFile) -> Result<(), JobError> {
+    if job
+        .machine
+        .options
+        .contains(&schema::MachineOption::ControlUnit)
+    {
+        return Ok(());
+    }
+    for step in job.steps.iter().map(|s| s.get_ref()) {
+        let mounted = [
+            step.tape
+                .as_ref()
+                .map(|t| (&t.file, "a tape unit (MT0-MT5)")),
+            step.ramac.as_ref().map(|r| (&r.file, "a RAMAC unit")),
+        ];
+        if let Some((file, what)) = mounted.into_iter().flatten().next() {
+            return Err(JobError::job_at(
+                path,
+                text,
+                file.span().start,
+                format!("{what} needs the 652 control unit: add options = [\"652\"] to [machine]"),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// A TOML error message that always says what was expected, and what was found when it is a
@@ -325,6 +356,27 @@ fn note_outputs(all: &mut Vec<String>, new: &[String]) {
     for o in new {
         if !all.contains(o) {
             all.push(o.clone());
+        }
+    }
+}
+
+#[cfg(test)]
+mod control_unit_tests {
+    use std::path::Path;
+
+    #[test]
+    fn a_tape_or_ramac_without_the_652_is_refused_naming_its_file() {
+        for (field, what) in [
+            ("tape = { unit = 0, file = \"t.tap\" }", "a tape unit"),
+            ("ramac = { unit = 0, file = \"d.dsk\" }", "a RAMAC unit"),
+        ] {
+            let text = format!("[machine]\noptions = [\"653\"]\n\n[[step]]\n{field}\n");
+            let e = super::parse_job(Path::new("j.toml"), text.into_bytes()).expect_err("refused");
+            let m = e.to_string();
+            assert!(m.starts_with("j.toml:5:"), "{m}");
+            assert!(m.contains(what) && m.contains("options = [\"652\"]"), "{m}");
+            let with = format!("[machine]\noptions = [\"652\"]\n\n[[step]]\n{field}\n");
+            assert!(super::parse_job(Path::new("j.toml"), with.into_bytes()).is_ok());
         }
     }
 }
