@@ -79,21 +79,7 @@ pub fn job(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// Copy a folder tree; copies are writable (the kit is read-only), so jobs may overwrite the
-/// files they rebuild, as the scripts do.
+/// Copy a folder tree, writable (`kit::copy_writable`).
 pub fn copy_tree(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        let target = to.join(e.file_name());
-        if e.file_type().unwrap().is_dir() {
-            copy_tree(&e.path(), &target);
-        } else {
-            std::fs::copy(e.path(), &target).unwrap();
-            let mut perm = std::fs::metadata(&target).unwrap().permissions();
-            #[allow(clippy::permissions_set_readonly_false)]
-            perm.set_readonly(false);
-            std::fs::set_permissions(&target, perm).unwrap();
-        }
-    }
+    kit::copy_writable(from, to).expect("scratch copy of the kit");
 }

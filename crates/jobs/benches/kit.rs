@@ -32,21 +32,9 @@ impl Drop for Scratch {
     }
 }
 
+/// Copy a folder tree, writable (`kit::copy_writable`).
 fn copy_tree(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.file_type().unwrap().is_dir() {
-            copy_tree(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), &target).unwrap();
-            let mut perm = std::fs::metadata(&target).unwrap().permissions();
-            #[allow(clippy::permissions_set_readonly_false)]
-            perm.set_readonly(false);
-            std::fs::set_permissions(&target, perm).unwrap();
-        }
-    }
+    kit::copy_writable(from, to).expect("scratch copy of the kit");
 }
 
 fn scratch(kit: &Path, job: &str) -> Scratch {

@@ -133,3 +133,23 @@ macro_rules! require {
         }
     };
 }
+
+/// Copy a folder tree (the kit's `sw/`, say) into `to`, every copied file writable: the kit is
+/// read-only, and its jobs overwrite the files they rebuild, as the scripts do in `sw/` itself.
+pub fn copy_writable(from: &Path, to: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for entry in std::fs::read_dir(from)? {
+        let entry = entry?;
+        let target = to.join(entry.file_name());
+        if entry.file_type()?.is_dir() {
+            copy_writable(&entry.path(), &target)?;
+        } else {
+            std::fs::copy(entry.path(), &target)?;
+            let mut perm = std::fs::metadata(&target)?.permissions();
+            #[allow(clippy::permissions_set_readonly_false)]
+            perm.set_readonly(false);
+            std::fs::set_permissions(&target, perm)?;
+        }
+    }
+    Ok(())
+}
