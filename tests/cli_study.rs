@@ -86,8 +86,8 @@ fn table_v_points_of_the_burnout_table_equal_ibm650_trajectory() {
         }
         assert_eq!(f(&row[col("tilt_end_t_s")]), f(star[0]), "case {case} star");
         let digits = f(&row[col("digits_native")]);
-        // relative, worst value of the trajectory (2 units of the 8th digit: harness tests/study.rs)
-        assert!(digits >= 6.0, "case {case}: {digits} digits");
+        // every punched value identical to the native engine's (harness tests/study.rs)
+        assert_eq!(digits, 8.0, "case {case}: {digits} digits");
     }
     let html = std::fs::read_to_string(out_dir.join("index.html")).unwrap();
     assert_eq!(html.matches("<figure").count(), 27);

@@ -31,15 +31,13 @@
 //! Modules: [`options`] (what to run), [`engine`] (the engines and the data card), [`emulator`]
 //! (build and run the 650 program), [`deck`] (card formats), [`agree`] (trajectory vs
 //! trajectory), [`report`] (rendering, the docs section), [`limits`] (the acceptance
-//! thresholds), `libarith` (the library's own functions for the native model, a diagnostic;
-//! feature `emulator`).
+//! thresholds), [`study`] (the thesis's whole study: grid, burnout table, figures).
 
 pub mod agree;
 pub mod deck;
 pub mod emulator;
 pub mod engine;
 #[cfg(feature = "emulator")]
-pub mod libarith;
 pub mod limits;
 pub mod options;
 pub mod report;

@@ -678,21 +678,24 @@ const PROGRAM_NOTES: &str = "### The 650 program and the engines
   intervals).
 - Engines: `native-f64` and `native` are the same model code, `reference::run` — the program
   written once, statement for statement — in f64 and in the 653's floating point
-  (`reference::Decimal653`: the arithmetic core's FAD/FMP/FDV, the emulator's own routines, with
-  the elementary functions as f64 rounded to 8 digits); `emulator` is the program itself.
+  (`reference::Decimal653`: the arithmetic core's FAD/FMP/FDV, the emulator's own routines, and
+  the runtime library's SIN, COS and EXP written natively, `reference::library`; SQRT, correctly
+  rounded in the library, as f64 rounded to 8 digits); `emulator` is the program itself.
 
 ";
 
-/// What limits the emulator vs native-decimal agreement (measured with `examples/libdiff.rs`).
+/// Why the emulator and the native decimal engine agree to the last digit.
 const DIGITS_NOTE: &str = "
 Digits reached: the emulator and the native decimal model punch the same 8 digits for every
-value of cases A, B and C. In case D one value differs by one unit of the 8th digit from T = 96
-on (V, then E, ...; 1.7e-7 at most). The cause is the library's SIN, not the arithmetic or the
-order of operations: over the four trajectories it rounds three arguments whose exact sine lies
-just below a half unit (e.g. sin 1.0800941 = 0.88200215498: library 0.88200216, native
-0.88200215), i.e. errors of 0.50–0.52 units, within its documented 0.58. With the library's own
-SIN, COS, EXP and SQRT called on the emulator (`cargo run -p harness --example libdiff`) the
-model reproduces the emulator's cards digit for digit in all four cases.
+value of every case. They run the same program in the same arithmetic: the 653's FAD/FMP/FDV
+(the arithmetic core's own operations) and the runtime library's own SIN, COS and EXP written
+natively (`reference::library`, the routines' fixed-point steps; checked against the library on
+the emulator for 300,000 arguments by `crates/harness/tests/library_port.rs`). The library is
+not correctly rounded: for about one argument in a hundred its last digit differs from the
+nearest 8-digit value (e.g. sin 1.0800941 = 0.88200215498: library 0.88200216), which is why
+the native engine uses its routines and not f64 rounded to 8 digits; with the latter, case D
+differed by one unit of the 8th digit from T = 96 on, and trajectories tilted to Um = 90° by up
+to 14 units of γ where γ crosses zero.
 ";
 
 /// `doc` with the text between the markers replaced by `section` (markers appended if absent).

@@ -26,12 +26,14 @@ fn units_8th(a: f64, b: f64) -> f64 {
 
 #[test]
 fn every_emulator_study_trajectory_agrees_with_the_native_8_digit_model() {
+    // The native 8-digit engine runs the program with the library's own SIN, COS and EXP
+    // (`reference::library`), so the two should agree to the last digit; the acceptance bound
+    // is 2 units of the 8th significant digit on every punched value, Um = 90° included.
     let grid = coarse();
     let mut worst = (0.0, String::new());
-    // Um = 90 deg (tilted to the horizontal): gamma differs by a few units (see docs/study.md)
-    let mut worst90 = (0.0, String::new());
     let mut values = 0;
     let mut within_2 = 0;
+    let mut identical = 0;
     for i in grid.points() {
         let emu = harness::engine::compute(Engine::Emulator, &[i], Model::Reconstructed)
             .unwrap_or_else(|e| panic!("{i:?}: {e}"))
@@ -41,6 +43,9 @@ fn every_emulator_study_trajectory_agrees_with_the_native_8_digit_model() {
         assert_eq!(e.outcome, n.outcome, "{i:?}");
         assert_eq!(e.rows.len(), n.rows.len(), "{i:?}: interval count");
         assert_eq!(e.tilt_end_t(), n.tilt_end_t(), "{i:?}: the star");
+        let same_gamma_b = e.gamma_burnout == n.gamma_burnout
+            || (e.gamma_burnout.is_nan() && n.gamma_burnout.is_nan());
+        identical += usize::from(e.rows == n.rows && e.n_l_max == n.n_l_max && same_gamma_b);
         for (a, b) in e.rows.iter().zip(&n.rows) {
             assert_eq!(a.t, b.t);
             for k in 0..harness::agree::QUANTITIES.len() {
@@ -49,41 +54,38 @@ fn every_emulator_study_trajectory_agrees_with_the_native_8_digit_model() {
                     harness::agree::quantity(b, k),
                 );
                 let u = units_8th(x, y);
-                let at = format!(
-                    "{i:?} T = {} {}: {x} vs {y}",
-                    a.t,
-                    harness::agree::QUANTITIES[k]
-                );
-                if i.um_deg == 90.0 && k == 3 {
-                    if u > worst90.0 {
-                        worst90 = (u, at);
-                    }
-                    continue;
-                }
                 values += 1;
                 within_2 += usize::from(u <= 2.0);
                 if u > worst.0 {
-                    worst = (u, at);
+                    worst = (
+                        u,
+                        format!(
+                            "{i:?} T = {} {}: {x} vs {y}",
+                            a.t,
+                            harness::agree::QUANTITIES[k]
+                        ),
+                    );
                 }
             }
         }
     }
+    let points = grid.points().len();
     eprintln!(
-        "{within_2} of {values} values within 2 units of the 8th digit; worst {:.1} units at {}; \
-         gamma at Um = 90: worst {:.1} units at {}",
-        worst.0, worst.1, worst90.0, worst90.1
+        "{within_2} of {values} values within 2 units of the 8th digit; worst {:.1} units {}; \
+         {identical} of {points} trajectories identical",
+        worst.0, worst.1
     );
     assert!(values > 1000);
+    assert!(grid.um_deg.contains(&90.0));
     assert_eq!(
         within_2, values,
         "worst {:.1} units at {}",
         worst.0, worst.1
     );
-    assert!(
-        worst90.0 <= 16.0,
-        "Um = 90: worst {:.1} units at {}",
-        worst90.0,
-        worst90.1
+    // Stronger than the bound, and what the port is for: every trajectory digit for digit.
+    assert_eq!(
+        identical, points,
+        "trajectories not identical to the last digit"
     );
 }
 

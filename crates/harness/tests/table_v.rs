@@ -154,13 +154,16 @@ mod emulator {
     }
 
     #[test]
-    fn mirror_with_the_library_functions_is_the_emulator_to_the_last_digit() {
-        // the compiled order of operations is mirrored exactly: with the library's own SQRT,
-        // SIN, COS and EXP the native program punches the emulator's digits, every value
-        use harness::libarith::Lib653;
+    fn native_decimal_model_is_the_emulator_to_the_last_digit() {
+        // the compiled order of operations is mirrored exactly, and the native decimal engine
+        // has the library's own SIN, COS and EXP (`reference::library`): the native program
+        // punches the emulator's digits, every value
         let r = report(Engine::Emulator);
         for run in &r.runs {
-            let m = reference::run::<Lib653>(&run.inputs.params(), reference::Model::Reconstructed);
+            let m = reference::run::<reference::Decimal653>(
+                &run.inputs.params(),
+                reference::Model::Reconstructed,
+            );
             let cards = |t: &reference::Trajectory| -> Vec<[f64; 9]> {
                 t.rows
                     .iter()

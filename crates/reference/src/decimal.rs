@@ -9,10 +9,13 @@
 //! A value is a floating word: 8-digit mantissa 0.m (digits 10–3) and characteristic c
 //! (digits 2–1), value ±0.m × 10^(c−50). Conversions from `f64` (constants, inputs, and the
 //! results of the elementary functions) are [`Float8::from_f64`], the workspace's one
-//! conversion: the nearest 8-digit mantissa, exact halves away from zero. The elementary
-//! functions (sin, cos, atan2, exp, sqrt) are computed in f64 and rounded to 8 digits: the MAC
-//! library's algorithms are not known, so this is the 8-digit *correctly rounded* version of
-//! each function, not a reconstruction of the 1961 subroutines.
+//! conversion: the nearest 8-digit mantissa, exact halves away from zero. SIN, COS and EXP are
+//! the project's runtime library's own routines written natively ([`crate::library`]: the same
+//! fixed-point steps, so the same last digit as on the emulated 650, which is not always the
+//! correctly rounded one); SQRT is computed in f64 and rounded to 8 digits, which is what the
+//! library's SQRT returns (it is correctly rounded); atan2, which the trajectory program does
+//! not call (its SUBROUTINE GAMMA is model code), likewise. None of this reconstructs the 1961
+//! MIT subroutines, whose algorithms are not known.
 //!
 //! Overflow of the characteristic is not expected in a valid trajectory; if it happens the word
 //! the 653 leaves is kept (as the machine would) and [`overflow_count`] counts it, so that the
@@ -27,6 +30,7 @@ use biquinary::float::{self, AddKind, FloatOutcome};
 use biquinary::{Accumulator, Float8, FloatError, Word};
 
 use crate::arith::Arith;
+use crate::library;
 
 thread_local! {
     static OVERFLOWS: Cell<u64> = const { Cell::new(0) };
@@ -171,6 +175,18 @@ impl Neg for Decimal653 {
 }
 
 impl Decimal653 {
+    /// A library routine ([`library`]); where the 650 would stop (an argument out of the
+    /// routine's range, or an invalid word), the overflow is counted and the largest word kept.
+    fn via_library(self, f: fn(Float8) -> Option<Float8>) -> Decimal653 {
+        match Float8::from_word(self.0).ok().and_then(f) {
+            Some(v) => Decimal653(v.word()),
+            None => {
+                note(true);
+                Decimal653(Word::from_magnitude(false, 9_999_999_999).unwrap_or(Word::ZERO))
+            }
+        }
+    }
+
     fn via_f64(self, f: impl Fn(f64) -> f64) -> Decimal653 {
         Decimal653(Decimal653::encode(f(Decimal653::decode(self.0))))
     }
@@ -184,17 +200,17 @@ impl Arith for Decimal653 {
         Decimal653::decode(self.0)
     }
     fn sin(self) -> Self {
-        self.via_f64(f64::sin)
+        self.via_library(library::sin)
     }
     fn cos(self) -> Self {
-        self.via_f64(f64::cos)
+        self.via_library(library::cos)
     }
     fn atan2(self, x: Self) -> Self {
         let xf = x.to_f64();
         self.via_f64(|y| y.atan2(xf))
     }
     fn exp(self) -> Self {
-        self.via_f64(f64::exp)
+        self.via_library(library::exp)
     }
     fn sqrt(self) -> Self {
         self.via_f64(f64::sqrt)

@@ -21,6 +21,7 @@ pub mod compare;
 pub mod decimal;
 pub mod gill;
 pub mod golden;
+pub mod library;
 pub mod params;
 pub mod trajectory;
 

@@ -252,7 +252,7 @@ impl BurnoutRow {
             row.instructions = Some(s.instructions);
         }
         if let Some(n) = native {
-            row.digits_native = Some(agreement(t, &n.trajectory, "native").min_digits().min(16.0));
+            row.digits_native = Some(agreement(t, &n.trajectory, "native").min_digits().min(8.0));
         }
         if let Some(b) = t.burnout() {
             row.v_b = Some(b.v);
@@ -418,7 +418,9 @@ impl Study {
             .iter()
             .filter_map(|r| r.digits_native)
             .fold(f64::INFINITY, f64::min);
-        let agree = if worst.is_finite() {
+        let agree = if worst >= 8.0 && worst.is_finite() {
+            "; emulator = native to the last digit".to_string()
+        } else if worst.is_finite() {
             format!("; emulator vs native: {worst:.1} digits at worst")
         } else {
             String::new()
