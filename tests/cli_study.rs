@@ -121,3 +121,64 @@ fn a_bad_grid_is_a_usage_error_naming_the_file() {
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("/nonexistent/grid.toml"), "{err}");
 }
+
+/// `ibm650 study` at a terminal (tmux): the progress bar shows the count, the rate and the ETA;
+/// Ctrl-C during the runs ends the study with 130 and leaves the output folder as it was (an
+/// earlier burnout.csv untouched, no temporaries, no new files).
+#[test]
+fn at_a_terminal_the_progress_bar_shows_and_ctrl_c_leaves_the_outputs_as_they_were() {
+    let s = common::Scratch::new("study-tty");
+    let out_dir = s.join("out");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    std::fs::write(out_dir.join("burnout.csv"), "an earlier study\n").unwrap();
+    // one thread, the whole thesis grid on the emulator: seconds of runs, time to interrupt
+    let cmd = format!(
+        "trap true INT; {} study --jobs 1 --out {}; echo EXIT=$?; sleep 60",
+        env!("CARGO_BIN_EXE_ibm650"),
+        out_dir.display()
+    );
+    let Some(t) = common::tmux::Tmux::start(&cmd) else {
+        return;
+    };
+    let bar = t.wait(|s| {
+        s.contains("/756 trajectories, ") && s.contains("/s, ETA ") && !s.contains(" 0/756")
+    });
+    assert!(
+        bar.contains("/756 trajectories, ") && bar.contains("/s, ETA "),
+        "no progress bar: {bar}"
+    );
+    t.keys(&["C-c"]);
+    let end = t.wait(|s| s.contains("EXIT="));
+    assert!(end.contains("EXIT=130"), "{end}");
+    assert!(end.contains("interrupted"), "{end}");
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("burnout.csv")).unwrap(),
+        "an earlier study\n"
+    );
+    assert_eq!(s.files_in("out"), ["burnout.csv"]);
+}
+
+/// At a terminal a study that completes clears its bar and prints the summary line.
+#[test]
+fn at_a_terminal_a_finished_study_prints_its_summary() {
+    let s = common::Scratch::new("study-tty-done");
+    let grid = s.write("g.toml", "n_i = [2.0, 3.0]\ntv = [1]\num = [10, 90]\n");
+    let out_dir = s.join("out");
+    let cmd = format!(
+        "{} study --grid {} --out {}; echo EXIT=$?; sleep 60",
+        env!("CARGO_BIN_EXE_ibm650"),
+        grid.display(),
+        out_dir.display()
+    );
+    let Some(t) = common::tmux::Tmux::start(&cmd) else {
+        return;
+    };
+    let end = t.wait(|s| s.contains("EXIT="));
+    assert!(end.contains("EXIT=0"), "{end}");
+    assert!(
+        end.contains("4 trajectories (") && end.contains(") with emulator in "),
+        "{end}"
+    );
+    assert!(!end.contains("ETA"), "the bar was not cleared: {end}");
+    assert!(s.files_in("out").contains(&"burnout.csv".to_string()));
+}

@@ -3,89 +3,11 @@
 //! The deck is the kit's SOAP II deck: the console starts at the bootstrap (RD 1951 at 8000).
 //! A second test feeds the console from a pipe over the kit's SOAP II job.
 
+mod common;
+
 use std::process::Command;
-use std::time::{Duration, Instant};
 
-struct Tmux {
-    name: String,
-}
-
-impl Tmux {
-    fn start(cmd: &str) -> Option<Tmux> {
-        if Command::new("tmux").arg("-V").output().is_err() {
-            assert!(
-                std::env::var("CI").is_err(),
-                "tmux is needed for the console test (.ci/run installs it)"
-            );
-            eprintln!("console test skipped: tmux is not installed");
-            return None;
-        }
-        let name = format!("ibm650-console-{}", std::process::id());
-        let ok = Command::new("tmux")
-            .args(["new-session", "-d", "-s", &name, "-x", "100", "-y", "50"])
-            .arg(cmd)
-            .env("TERM", "xterm")
-            .status()
-            .unwrap()
-            .success();
-        assert!(ok, "tmux new-session");
-        Some(Tmux { name })
-    }
-
-    fn screen(&self) -> String {
-        let o = Command::new("tmux")
-            .args(["capture-pane", "-p", "-t", &self.name])
-            .output()
-            .unwrap();
-        let text = String::from_utf8_lossy(&o.stdout).to_string();
-        let lines: Vec<&str> = text.lines().map(str::trim_end).collect();
-        let mut s = lines.join("\n");
-        while s.ends_with('\n') {
-            s.pop();
-        }
-        s
-    }
-
-    /// Wait (up to a generous bound; nothing is timed) until `done` holds for the screen.
-    fn wait(&self, done: impl Fn(&str) -> bool) -> String {
-        let until = Instant::now() + Duration::from_secs(60);
-        loop {
-            let s = self.screen();
-            if done(&s) || Instant::now() > until {
-                return s;
-            }
-            std::thread::sleep(Duration::from_millis(50));
-        }
-    }
-
-    fn keys(&self, keys: &[&str]) {
-        let ok = Command::new("tmux")
-            .args(["send-keys", "-t", &self.name])
-            .args(keys)
-            .status()
-            .unwrap()
-            .success();
-        assert!(ok, "tmux send-keys");
-    }
-
-    /// Clear the screen, type `cmd`, and return the screen once the console prompts again.
-    fn command(&self, cmd: &str) -> String {
-        self.keys(&["C-l"]);
-        self.wait(|s| s.trim() == "650>");
-        self.keys(&[cmd, "Enter"]);
-        let echo = format!("650> {cmd}");
-        self.wait(|s| s.contains(&echo) && s.trim_end().ends_with("650>"))
-    }
-}
-
-impl Drop for Tmux {
-    fn drop(&mut self) {
-        // the console may have quit already and the tmux server with it: output is not checked
-        let _ = Command::new("tmux")
-            .args(["kill-session", "-t", &self.name])
-            .output();
-    }
-}
+use common::tmux::Tmux;
 
 #[test]
 fn console_steps_the_soap_ii_bootstrap_under_tmux() {
