@@ -90,18 +90,50 @@ pub enum Error {
     /// A card could not be made or read.
     #[error("cards: {0}")]
     Deck(#[from] deck::DeckError),
-    /// The trajectory ended before burnout (back below the ground, or the interval bound).
-    #[error("no burnout: {0}")]
-    NoBurnout(String),
+    /// The vehicle came back below Y = 0 before burnout.
+    #[error("no burnout: n_i = {n_i}, Tv = {tv} s, Um = {um_deg} deg: the vehicle falls back below Y = 0 at T = {t} s, before burnout at 0.9*Tu = {tb} s")]
+    FellBack {
+        /// Initial thrust-to-weight ratio.
+        n_i: f64,
+        /// Vertical flight time, s.
+        tv: f64,
+        /// Maximum tilt angle, degrees.
+        um_deg: f64,
+        /// Time of the last interval, s.
+        t: f64,
+        /// Burnout time 0.9·Tu, s.
+        tb: f64,
+    },
+    /// The trajectory reached the interval bound of every engine before burnout.
+    #[error("no burnout: the trajectory stopped after {intervals} intervals (T = {t} s), the bound of every engine")]
+    IntervalLimit {
+        /// The bound (`reference::MAX_INTERVALS`).
+        intervals: usize,
+        /// Time of the last interval, s.
+        t: f64,
+    },
     /// A study grid file that cannot be read, or a grid point without meaning.
     #[error("grid: {0}")]
-    Grid(String),
+    Grid(#[from] study::GridError),
+    /// The study's output folder cannot be made.
+    #[error("--out {}: {source}", dir.display())]
+    OutDir {
+        /// The folder.
+        dir: std::path::PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
     /// The study's burnout table could not be made.
     #[error("burnout table: {0}")]
     Table(#[from] csv::Error),
-    /// The combination of options is not supported.
-    #[error("{0}")]
-    Unsupported(String),
+    /// The study's thread pool could not be started.
+    #[error("cannot start {jobs} threads: {source}")]
+    Threads {
+        /// Threads asked for (0 = every core).
+        jobs: usize,
+        /// Why.
+        source: rayon::ThreadPoolBuildError,
+    },
     /// The emulator engine ran past `--timeout`.
     #[error("emulator: stopped after {seconds} s of wall-clock time (--timeout), {instructions} instructions into the trajectory")]
     Timeout {
@@ -151,18 +183,17 @@ pub fn check_outcome(i: &Inputs, t: &reference::Trajectory) -> Result<(), Error>
     let last = t.rows.last().map_or(0.0, |r| r.t);
     match t.outcome {
         reference::Outcome::Burnout => Ok(()),
-        reference::Outcome::Ground => Err(Error::NoBurnout(format!(
-            "n_i = {}, Tv = {} s, Um = {} deg: the vehicle falls back below Y = 0 at T = {last} s, \
-             before burnout at 0.9*Tu = {} s",
-            i.n_i,
-            i.tv,
-            i.um_deg,
-            i.params().tb()
-        ))),
-        reference::Outcome::IntervalLimit => Err(Error::NoBurnout(format!(
-            "the trajectory stopped after {} intervals (T = {last} s), the bound of every engine",
-            reference::MAX_INTERVALS
-        ))),
+        reference::Outcome::Ground => Err(Error::FellBack {
+            n_i: i.n_i,
+            tv: i.tv,
+            um_deg: i.um_deg,
+            t: last,
+            tb: i.params().tb(),
+        }),
+        reference::Outcome::IntervalLimit => Err(Error::IntervalLimit {
+            intervals: reference::MAX_INTERVALS,
+            t: last,
+        }),
     }
 }
 

@@ -70,7 +70,7 @@ fn a_vehicle_that_returns_to_the_ground_is_a_clear_error() {
     // the thesis: n_i = 1.5, Tv = 1 s "passes through the horizontal and heads back towards the
     // earth before reaching burnout"
     let e = custom(1.5, 1.0, 30.0, Engine::NativeF64).unwrap_err();
-    assert!(matches!(e, Error::NoBurnout(_)), "{e}");
+    assert!(matches!(e, Error::FellBack { .. }), "{e}");
     assert!(e.to_string().contains("falls back below Y = 0"), "{e}");
     let c = harness::engine::native(&inputs(1.5, 1.0, 30.0), Model::Reconstructed, true).unwrap();
     assert_eq!(c.trajectory.outcome, Outcome::Ground);

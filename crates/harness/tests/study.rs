@@ -166,6 +166,33 @@ fn grid_files_and_their_errors() {
         .validate()
         .unwrap_err();
     assert!(e.to_string().contains("n_i = 1"), "{e}");
+    assert!(
+        matches!(
+            e,
+            harness::Error::Grid(study::GridError::Point { n_i, .. }) if n_i == 1.0
+        ),
+        "{e:?}"
+    );
+    let e = Grid::from_toml("n_i = [2.0]\ntv = [8]\num = []\n", "g.toml").unwrap_err();
+    assert!(
+        matches!(
+            e,
+            harness::Error::Grid(study::GridError::Empty { key: "um", .. })
+        ),
+        "{e:?}"
+    );
+    let e = Grid::from_toml("n_i = [2.0\n", "g.toml").unwrap_err();
+    assert!(
+        matches!(e, harness::Error::Grid(study::GridError::Syntax { .. })),
+        "{e:?}"
+    );
+    assert!(e.to_string().starts_with("grid: g.toml: "), "{e}");
+    let e = Grid::load(std::path::Path::new("/nonexistent/g.toml")).unwrap_err();
+    assert!(
+        matches!(e, harness::Error::Grid(study::GridError::Read { .. })),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("/nonexistent/g.toml"), "{e}");
     assert_eq!(Grid::thesis().points().len(), 756);
 }
 

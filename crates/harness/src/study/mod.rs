@@ -64,8 +64,10 @@ impl Grid {
             tv: Vec<f64>,
             um: Vec<f64>,
         }
-        let f: File = toml::from_str(text)
-            .map_err(|e| Error::Grid(format!("{name}: {}", e.to_string().trim_end())))?;
+        let f: File = toml::from_str(text).map_err(|source| GridError::Syntax {
+            file: name.to_string(),
+            source,
+        })?;
         let g = Grid {
             n_i: f.n_i,
             tv: f.tv,
@@ -73,7 +75,11 @@ impl Grid {
         };
         for (key, v) in [("n_i", &g.n_i), ("tv", &g.tv), ("um", &g.um_deg)] {
             if v.is_empty() {
-                return Err(Error::Grid(format!("{name}: `{key}` lists no value")));
+                return Err(GridError::Empty {
+                    file: name.to_string(),
+                    key,
+                }
+                .into());
             }
         }
         Ok(g)
@@ -81,8 +87,10 @@ impl Grid {
 
     /// Read a grid file.
     pub fn load(path: &Path) -> Result<Grid, Error> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::Grid(format!("{}: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|source| GridError::Read {
+            file: path.to_path_buf(),
+            source,
+        })?;
         Grid::from_toml(&text, &path.display().to_string())
     }
 
@@ -108,15 +116,56 @@ impl Grid {
     /// that names it and says why.
     pub fn validate(&self) -> Result<(), Error> {
         for i in self.points() {
-            i.params().validate().map_err(|e| {
-                Error::Grid(format!(
-                    "the point n_i = {}, Tv = {} s, Um = {} deg: {e}",
-                    i.n_i, i.tv, i.um_deg
-                ))
+            i.params().validate().map_err(|source| GridError::Point {
+                n_i: i.n_i,
+                tv: i.tv,
+                um_deg: i.um_deg,
+                source,
             })?;
         }
         Ok(())
     }
+}
+
+/// Why a grid cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum GridError {
+    /// The grid file cannot be read.
+    #[error("{}: {source}", file.display())]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The file is not TOML with the three lists.
+    #[error("{file}: {}", source.to_string().trim_end())]
+    Syntax {
+        /// The file, as named in messages.
+        file: String,
+        /// The TOML reader's error (line and column included).
+        source: toml::de::Error,
+    },
+    /// A list is empty.
+    #[error("{file}: `{key}` lists no value")]
+    Empty {
+        /// The file, as named in messages.
+        file: String,
+        /// The list.
+        key: &'static str,
+    },
+    /// A point without meaning.
+    #[error("the point n_i = {n_i}, Tv = {tv} s, Um = {um_deg} deg: {source}")]
+    Point {
+        /// Initial thrust-to-weight ratio.
+        n_i: f64,
+        /// Vertical flight time, s.
+        tv: f64,
+        /// Maximum tilt angle, degrees.
+        um_deg: f64,
+        /// Why.
+        source: reference::ParamsError,
+    },
 }
 
 /// How one study trajectory ended, as the table writes it.
@@ -289,7 +338,7 @@ pub fn run(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| Error::Unsupported(format!("cannot start {jobs} threads: {e}")))?;
+        .map_err(|source| Error::Threads { jobs, source })?;
     let started = std::time::Instant::now();
     let rows = pool.install(|| {
         points
@@ -456,8 +505,10 @@ impl Study {
             dir.join("index.html"),
             html::index(self, &figs).into_bytes(),
         ));
-        std::fs::create_dir_all(dir)
-            .map_err(|e| Error::Grid(format!("--out {}: {e}", dir.display())))?;
+        std::fs::create_dir_all(dir).map_err(|source| Error::OutDir {
+            dir: dir.to_path_buf(),
+            source,
+        })?;
         let mut commit = outputs::Commit::new();
         for (path, bytes) in &files {
             commit.replace(outputs::stage(path, bytes)?);
