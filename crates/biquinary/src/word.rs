@@ -59,6 +59,8 @@ pub enum ParseWordError {
 ///
 /// Laid out as 16 bytes aligned to 8 (digits at offset 0) so that a copy is two 8-byte moves and
 /// the arithmetic's 8- and 2-byte reads of the digits are served straight from those stores.
+/// The five bytes after the sign are an explicit, always-zero filler: with implicit padding the
+/// compiler copies a word field by field (five moves) instead.
 #[derive(Clone, Copy, PartialEq, Eq, Hash)]
 #[repr(C, align(8))]
 pub struct Word {
@@ -66,6 +68,8 @@ pub struct Word {
     digits: [Digit; 10],
     /// [`SIGN_PLUS`] or [`SIGN_MINUS`] (anything else is a fault).
     sign: u8,
+    /// Always zero (see above).
+    fill: [u8; 5],
 }
 
 /// 10^10, the modulus of a word's magnitude.
@@ -82,11 +86,13 @@ impl Word {
     pub const ZERO: Word = Word {
         digits: [Digit::ZERO; 10],
         sign: SIGN_PLUS,
+        fill: [0; 5],
     };
     /// -0.
     pub const MINUS_ZERO: Word = Word {
         digits: [Digit::ZERO; 10],
         sign: SIGN_MINUS,
+        fill: [0; 5],
     };
 
     /// A word from its digits, high order first (`hi[0]` is position 10).
@@ -96,6 +102,7 @@ impl Word {
         Word {
             digits,
             sign: sign_code(negative),
+            fill: [0; 5],
         }
     }
 
@@ -105,6 +112,7 @@ impl Word {
         Word {
             digits: lo,
             sign: sign_code(negative),
+            fill: [0; 5],
         }
     }
 
@@ -129,6 +137,7 @@ impl Word {
         Some(Word {
             digits,
             sign: sign_code(negative),
+            fill: [0; 5],
         })
     }
 

@@ -15,7 +15,7 @@ use biquinary::Word;
 use isa::{AddrClass, Family, OpInfo, OptionNeeded};
 
 /// Non-drum addresses an instruction can be fetched from (8000–8003, 8005–8007, IAS).
-const EXECUTABLE: AddrClass =
+pub(crate) const EXECUTABLE: AddrClass =
     AddrClass(AddrClass::REGISTER.0 | AddrClass::INDEX.0 | AddrClass::IAS.0);
 
 /// The op codes this machine executes: the table rows whose option is enabled (and which are
@@ -66,7 +66,7 @@ impl OpTable {
 /// True when `addr` may carry an index tag under the 1K/2K rule (2000–7999, 9200–9799); an
 /// instruction with neither address so is untagged, without working out the tags.
 #[inline(always)]
-fn may_be_tagged(addr: u16) -> bool {
+pub(crate) fn may_be_tagged(addr: u16) -> bool {
     (2000..8000).contains(&addr) || (9200..9800).contains(&addr)
 }
 
@@ -244,7 +244,7 @@ impl Machine {
 
     /// Make a stop value at iteration `t`.
     #[inline]
-    fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Decoded>) -> Stop {
+    pub(crate) fn stop_at(&mut self, t: u64, kind: StopKind, word: Option<Decoded>) -> Stop {
         self.timing.now = t;
         Stop {
             kind,
@@ -288,7 +288,12 @@ impl Machine {
             if O::ACTIVE && obs.before_fetch(self).is_break() {
                 break self.stop_before_fetch(StopKind::Break);
             }
-            if let Err(stop) = self.step(obs) {
+            let step = if O::ACTIVE {
+                self.step(obs)
+            } else {
+                self.step_unobserved()
+            };
+            if let Err(stop) = step {
                 break stop;
             }
         };
@@ -315,6 +320,30 @@ impl Machine {
             ar: self.ar,
             instruction: None,
         }
+    }
+
+    /// The stop raised by the op of instruction `x` (general step and fast cycle alike), and
+    /// whether the instruction counts as executed. An operand that failed the core's check as
+    /// it left storage executed nothing: the distributor and the IAS ring get back `saved`.
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn execution_stop(
+        &mut self,
+        kind: StopKind,
+        core_checks: bool,
+        x: &Instr,
+        saved: (Word, u8),
+        word: Decoded,
+    ) -> (Stop, bool) {
+        if core_checks && matches!(kind, StopKind::Validity { address, .. } if address == x.da) {
+            (self.dist, self.ias.ring) = saved;
+            return (self.stop_at(x.t, kind, Some(word)), false);
+        }
+        self.counters.instructions += 1;
+        if kind == StopKind::Programmed {
+            self.resume = Some((self.ar, x.ia));
+        }
+        (self.stop_at(x.t, kind, Some(word)), true)
     }
 
     /// Fetch the instruction at AR: the iteration of the fetch and the word's checked fields
@@ -356,7 +385,7 @@ impl Machine {
 
     /// One instruction.
     #[inline]
-    fn step<O: Observer>(&mut self, obs: &mut O) -> Result<(), Stop> {
+    pub(crate) fn step<O: Observer>(&mut self, obs: &mut O) -> Result<(), Stop> {
         let ready = self.timing.ready;
         let (fetch_t, f) = self.fetch()?;
         let word = f;
@@ -454,21 +483,9 @@ impl Machine {
         let done = match self.execute(&x) {
             Ok(done) => done,
             Err(kind) => {
-                if core_checks
-                    && matches!(kind, StopKind::Validity { address, .. } if address == da)
-                {
-                    // The operand failed the check as it left storage: no instruction was
-                    // executed, the distributor was not loaded, the IAS ring did not move.
-                    self.dist = saved_dist;
-                    self.ias.ring = saved_ring;
-                    return Err(self.stop_at(t, kind, Some(word)));
-                }
-                self.counters.instructions += 1;
-                if kind == StopKind::Programmed {
-                    self.resume = Some((self.ar, ia));
-                }
-                let stop = self.stop_at(t, kind, Some(word));
-                if O::ACTIVE {
+                let (stop, executed) =
+                    self.execution_stop(kind, core_checks, &x, (saved_dist, saved_ring), word);
+                if O::ACTIVE && executed {
                     let _ = obs.executed(self, &event(self, t, 0, false, Some(kind)));
                 }
                 return Err(stop);

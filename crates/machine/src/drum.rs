@@ -6,21 +6,32 @@
 //! it is and found by the validity check when it is read. Beside the words the drum keeps a
 //! [`Decoded`] cache per address: the instruction fields of the word, filled at its first fetch
 //! after a write (each write clears it), so that a loop does not re-check and re-decode its
-//! instructions on every pass.
+//! instructions on every pass. With it the cache keeps the word's [`Route`] through the
+//! instruction cycle (worked out by `cycle` from the decoded fields and the configuration, at
+//! the first fetch; cleared by a write and by a change of configuration) and the drum positions
+//! the fast cycle waits for.
+//!
+//! The cache is not part of the machine's state: it is a function of the words and the
+//! configuration, so equality ignores it (two machines with the same words are equal whatever
+//! they have fetched) and a clone copies it (a cloned loaded machine starts warm).
 
 use crate::DrumSize;
 use biquinary::Word;
 
 /// The validity-checked instruction fields of a storage word (which determine a valid word
 /// completely: op, DA and IA are its ten digits), or "not decoded".
+///
+/// Eight bytes without implicit padding (`fill` is always 0), so that a copy is one move.
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+#[repr(C)]
 pub(crate) struct Decoded {
-    /// The word passed the validity check and the fields below are its op, DA, IA and sign.
-    pub(crate) valid: bool,
-    pub(crate) negative: bool,
-    pub(crate) op: u8,
     pub(crate) da: u16,
     pub(crate) ia: u16,
+    pub(crate) op: u8,
+    /// The word passed the validity check and the fields are its op, DA, IA and sign.
+    pub(crate) valid: bool,
+    pub(crate) negative: bool,
+    pub(crate) fill: u8,
 }
 
 impl Decoded {
@@ -31,6 +42,7 @@ impl Decoded {
         op: 0,
         da: 0,
         ia: 0,
+        fill: 0,
     };
 
     /// Check and decode a word; `None` if a digit or the sign is invalid (the sign of an
@@ -51,15 +63,77 @@ impl Decoded {
             op: f.0 as u8,
             da: f.1 as u16,
             ia: f.2 as u16,
+            fill: 0,
         })
     }
+}
+
+/// How an instruction word goes through the cycle on this configuration (`cycle`).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) enum Route {
+    /// Not worked out since the last write or change of configuration.
+    #[default]
+    Unknown,
+    /// The general step (`control`): an invalid word, an op code this machine does not have,
+    /// an index tag, a device op, an IAS data address, an address error.
+    General,
+    /// The fast cycle (`cycle`): untagged, a legal data address on the drum or in the
+    /// registers, no device.
+    Fast,
+}
+
+/// One drum address's cache: the decoded fields, the route, and for a fast word the drum
+/// positions and the fixed execution time of drum-timed runs (16 bytes).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) struct Cached {
+    /// The decoded word (`valid` false: not decoded since the last write).
+    pub(crate) decoded: Decoded,
+    /// The route through the cycle (meaningful when `decoded.valid`).
+    pub(crate) route: Route,
+    /// The fast word's timing (below) is worked out.
+    pub(crate) fast: FastTiming,
+}
+
+/// What the fast cycle needs of a fast word beyond its fields: where it waits on the drum, and
+/// the fixed part of its execution time with drum timing on (where the drum position at the
+/// execution is known from the word alone).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) struct FastTiming {
+    /// The DA is a drum address.
+    pub(crate) da_drum: bool,
+    /// The word's own drum position (address mod 50: where its fetch waits).
+    pub(crate) at_pos: u8,
+    /// The DA's drum position (DA mod 50; for a drum DA).
+    pub(crate) da_pos: u8,
+    /// The drum position at the execution (the DA's for an op that reads the drum, else the
+    /// word's own).
+    pub(crate) exec_pos: u8,
+    /// Word times from the fetch to the execution (the wait for the operand).
+    pub(crate) exec_wait: u8,
+    /// The op table's fixed part of the execution time at `exec_pos`.
+    pub(crate) s0: u16,
+}
+
+impl Cached {
+    const NONE: Cached = Cached {
+        decoded: Decoded::NONE,
+        route: Route::Unknown,
+        fast: FastTiming {
+            da_drum: false,
+            at_pos: 0,
+            da_pos: 0,
+            exec_pos: 0,
+            exec_wait: 0,
+            s0: 0,
+        },
+    };
 }
 
 /// The drum.
 #[derive(Clone, Debug)]
 pub(crate) struct Drum {
     pub(crate) words: Vec<Word>,
-    decoded: Vec<Decoded>,
+    cache: Vec<Cached>,
 }
 
 impl PartialEq for Drum {
@@ -74,7 +148,7 @@ impl Drum {
         let n = size.words() as usize;
         Drum {
             words: vec![Word::ZERO; n],
-            decoded: vec![Decoded::NONE; n],
+            cache: vec![Cached::NONE; n],
         }
     }
 
@@ -88,7 +162,7 @@ impl Drum {
     pub(crate) fn resize(&mut self, size: DrumSize) {
         let n = size.words() as usize;
         self.words.resize(n, Word::ZERO);
-        self.decoded.resize(n, Decoded::NONE);
+        self.cache.resize(n, Cached::NONE);
     }
 
     /// The word at `addr` (must be on the drum), as stored (not checked).
@@ -101,19 +175,40 @@ impl Drum {
     #[inline]
     pub(crate) fn set(&mut self, addr: u16, w: Word) {
         self.words[addr as usize] = w;
-        self.decoded[addr as usize] = Decoded::NONE;
+        self.cache[addr as usize] = Cached::NONE;
+    }
+
+    /// Forget every word's route (the configuration changed); the decoded fields stay.
+    pub(crate) fn forget_routes(&mut self) {
+        for c in &mut self.cache {
+            c.route = Route::Unknown;
+        }
+    }
+
+    /// The cache entry of `addr` (must be on the drum).
+    #[inline(always)]
+    pub(crate) fn cached(&self, addr: u16) -> Cached {
+        self.cache[addr as usize]
+    }
+
+    /// Record the route worked out for the (decoded) word at `addr`.
+    #[inline]
+    pub(crate) fn set_route(&mut self, addr: u16, route: Route, fast: FastTiming) {
+        let c = &mut self.cache[addr as usize];
+        c.route = route;
+        c.fast = fast;
     }
 
     /// The decoded instruction at `addr`, checking and decoding the word at its first fetch;
     /// `None` for a word with an invalid digit.
     #[inline]
     pub(crate) fn decoded(&mut self, addr: u16) -> Option<Decoded> {
-        let d = self.decoded[addr as usize];
+        let d = self.cache[addr as usize].decoded;
         if d.valid {
             return Some(d);
         }
         let d = Decoded::of(&self.words[addr as usize])?;
-        self.decoded[addr as usize] = d;
+        self.cache[addr as usize].decoded = d;
         Some(d)
     }
 }

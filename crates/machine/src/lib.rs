@@ -18,7 +18,8 @@
 //! the `biquinary` crate's digit-serial routines. An invalid code stops the machine with a
 //! validity check naming the address (or register) and digit position. Instruction fields are
 //! decoded to numbers (as the hardware decodes addresses), once per stored word: the drum and IAS
-//! keep a decode cache that every write clears. The index registers are held as signed binary
+//! keep a decode cache that every write clears (the drum's also holds each word's route through
+//! the cycle, cleared by a write and by a change of configuration; see `cycle`). The index registers are held as signed binary
 //! numbers (four digits and a sign; see `index`).
 //!
 //! Running: [`Machine::go`] is SIMH's GO; [`Machine::resume`] continues without GO's drum reset
@@ -26,7 +27,8 @@
 //! ([`observer`]: traces, breakpoints, watchpoints), at no cost to the unobserved loop.
 //!
 //! Layout: one module per hardware unit (`drum`, `accumulator`, `console`, `ias`, `index`,
-//! `timing`, `control` — the program/address registers and the instruction cycle — and `stop`),
+//! `timing`, `control` — the program/address registers and the instruction cycle; `cycle`, its
+//! fast path for the common unobserved instruction — and `stop`),
 //! one module per op-code family under `ops`, and the peripheral devices behind one seam under
 //! `devices` (the 533 read-punch, the 407's print lines; how to add a device is documented
 //! there).
@@ -34,6 +36,7 @@
 mod accumulator;
 mod console;
 mod control;
+mod cycle;
 mod devices;
 mod drum;
 mod ias;
@@ -226,6 +229,7 @@ impl Machine {
         }
         self.config = config;
         self.ops = control::OpTable::new(&config);
+        self.drum.forget_routes();
     }
 
     /// SIMH `RESET`: clears the distributor, accumulator, program and address registers,
