@@ -6,8 +6,15 @@
 //! with a carry-lookahead on two bit masks, as a parallel adder would; the carry into each
 //! position selects the sum or its successor. Callers validity-check digits first.
 
-use crate::digit::{digits_from_lanes, Digit, CODES};
+use crate::digit::{digits_from_lanes, Digit};
 use crate::lines::{ADD, GENERATE, PROPAGATE, SUB, SUCC};
+
+/// The index of the code pair (a, b) in a 2^14-entry position table. Codes are 7-bit, so the
+/// mask changes nothing; it lets the compiler drop the bounds check of every lookup.
+#[inline(always)]
+pub(crate) fn pair(a: Digit, b: Digit) -> usize {
+    (((a.code() as usize) << 7) | b.code() as usize) & 0x3FFF
+}
 
 /// Ten digits, units first.
 pub(crate) type Digits = [Digit; 10];
@@ -64,7 +71,7 @@ fn serial(
     let mut entries = [0u16; 10];
     let (mut generate, mut propagate) = (0u32, 0u32);
     for i in 0..n {
-        let e = table[((a[i].code() as usize) << 7) | b[i].code() as usize];
+        let e = table[pair(a[i], b[i])];
         entries[i] = e;
         generate |= ((e >> 14) as u32 & 1) << i;
         propagate |= ((e >> 15) as u32) << i;
@@ -84,7 +91,7 @@ fn serial(
     let mut carry = carries >> n & 1 != 0;
     let mut i = n;
     while i < 10 && carry != neutral {
-        let e = table[((a[i].code() as usize) << 7) | CODES[0] as usize];
+        let e = table[pair(a[i], Digit::ZERO)];
         put(&mut lo, &mut hi, i, (e >> (7 * carry as u16)) as u8 & 0x7F);
         carry = e & GENERATE != 0 || (carry && e & PROPAGATE != 0);
         i += 1;
@@ -120,7 +127,7 @@ fn serial_full(table: &[u16; 1 << 14], a: &Digits, b: &Digits, carry_in: bool) -
     let mut entries = [0u16; 10];
     let (mut generate, mut propagate) = (0u32, 0u32);
     for i in 0..10 {
-        let e = table[((a[i].code() as usize) << 7) | b[i].code() as usize];
+        let e = table[pair(a[i], b[i])];
         entries[i] = e;
         generate |= ((e >> 14) as u32 & 1) << i;
         propagate |= ((e >> 15) as u32) << i;
@@ -226,7 +233,7 @@ pub(crate) fn increment10(a: &Digits, carry: bool) -> (Digits, bool) {
 /// One position: a + b + carry on the lines, (sum, carry out).
 #[inline]
 pub(crate) fn add_digit(a: Digit, b: Digit, carry: bool) -> (Digit, bool) {
-    let e = ADD[((a.code() as usize) << 7) | b.code() as usize];
+    let e = ADD[pair(a, b)];
     let s = (e >> (7 * carry as u16)) as u8 & 0x7F;
     let out = e & GENERATE != 0 || (carry && e & PROPAGATE != 0);
     (Digit::from_code(s), out)
@@ -319,6 +326,7 @@ pub(crate) fn compare11(a11: Digit, a: &Digits, b11: Digit, b: &Digits) -> std::
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::digit::CODES;
     use crate::lines::complement_lines;
 
     #[test]

@@ -17,7 +17,8 @@
 //!   round exactly like an emulated program.
 //!
 //! The digit adder (private modules `lines` and `adder`) is a table generated at compile time
-//! from the line logic of bi-quinary addition, with a carry-lookahead over the ten positions.
+//! from the line logic of bi-quinary addition, with a carry-lookahead over the ten positions;
+//! a multiply with a zero lower half forms its product by columns of digit products (`product`).
 //! An SU of a small operand costs about 190 machine instructions (≈ 15 ns on the shared
 //! development machine); see `benches/alu.rs`.
 
@@ -28,6 +29,7 @@ mod float_add;
 mod float_muldiv;
 mod lines;
 mod muldiv;
+mod product;
 mod shift;
 pub mod word;
 

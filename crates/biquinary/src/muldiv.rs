@@ -1,7 +1,10 @@
 //! Multiply (MPY 19) and divide (DIV 14, DVR 64) by digit, in SIMH's order of steps
 //! (MACHINE.md §2.2, §2.3), with the counts of the 650's repeated additions and subtractions.
 //!
-//! Multiply: ten times, shift the 20-digit accumulator left one place; the digit that leaves the
+//! Multiply with a zero lower half (MPY after a reset-add, FMP): the product by columns
+//! ([`crate::product`]), the same result as the loop below, the additions counted the same.
+//!
+//! Multiply otherwise: ten times, shift the 20-digit accumulator left one place; the digit that leaves the
 //! top of the upper half is the next multiplier digit d, and the 650 adds the multiplicand into
 //! the lower half (carrying into the upper) d times. Here the d additions are one: the partial
 //! product d × multiplicand (one of the multiplicand's multiples, [`Multiples`], each formed
@@ -18,10 +21,11 @@
 
 use crate::accumulator::check_operand;
 use crate::adder::{
-    add10, add10_wide, add_digit, increment10, is_zero10, key11, pred_digit, sub10, succ_digit,
-    Digits, ZEROS,
+    add10, add10_wide, add_digit, increment10, is_zero10, key11, pair, pred_digit, sub10,
+    succ_digit, Digits, ZEROS,
 };
 use crate::lines::PRODUCT;
+use crate::product::product;
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
 
 /// The number of times a digit says to add (the 650's digit counter counts the code down).
@@ -89,12 +93,11 @@ impl Multiples {
             let (low, carry) = add10_wide(a.0, b.0, false);
             (low, add_digit(a.1, b.1, carry).0)
         } else {
-            let kc = Digit::from_value(k as u8).code() as usize;
             let mut units = ZEROS;
             let mut tens = ZEROS;
             let mut top = Digit::ZERO;
             for (i, d) in self.base.iter().enumerate() {
-                let e = PRODUCT[(d.code() as usize) << 7 | kc];
+                let e = PRODUCT[pair(*d, Digit::from_value(k as u8))];
                 units[i] = Digit::from_code(e as u8 & 0x7F);
                 let t = Digit::from_code((e >> 7) as u8 & 0x7F);
                 if i < 9 {
@@ -171,6 +174,13 @@ impl Accumulator {
     /// per multiplier digit.
     pub(crate) fn multiply_magnitudes(&mut self, m: &[Digit; 10]) -> MulOutcome {
         let mut outcome = MulOutcome::default();
+        if is_zero10(&self.lower) {
+            // Nothing can overflow or carry into a waiting multiplier digit: the product by
+            // columns, the additions the 650 makes counted (the multiplier's digit sum).
+            outcome.additions = self.upper.iter().map(|&d| count_of(d)).sum();
+            (self.upper, self.lower) = product(&self.upper, m);
+            return outcome;
+        }
         let mut multiples = Multiples::new(m);
         for _ in 0..10 {
             let digit = self.shift_left_digits(1);
