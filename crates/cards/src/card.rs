@@ -50,6 +50,12 @@ impl Card {
     /// [`Card::from_bytes`], and what it had to change: each byte that is no 026 character
     /// (read as a blank column, as SIMH does) and, once, a non-blank column past 80 (dropped).
     pub fn from_bytes_checked(line: &[u8]) -> (Card, Vec<ColumnIssue>) {
+        (Card::from_bytes(line), Card::column_issues(line))
+    }
+
+    /// What [`Card::from_bytes`] would have to change in `line` (see
+    /// [`Card::from_bytes_checked`]), without making the card.
+    pub fn column_issues(line: &[u8]) -> Vec<ColumnIssue> {
         let mut issues = Vec::new();
         let mut col = 0usize;
         let mut past_80 = false;
@@ -72,7 +78,7 @@ impl Card {
                 }
             }
         }
-        (Card::from_bytes(line), issues)
+        issues
     }
 
     /// [`Card::from_text`] on raw bytes (one byte = one column, as SIMH reads).
@@ -100,11 +106,12 @@ impl Card {
     /// (`sim_punch_card` in `sim_card.c`) stops before removing the first column, so the kit's
     /// joined decks hold `" "` lines for blank cards; both forms read back as a blank card.
     pub fn to_text(&self) -> String {
-        let chars: Option<String> = self
+        let mut text = String::with_capacity(80);
+        let chars = self
             .columns
             .iter()
-            .map(|&h| code026::hol_to_ascii(h))
-            .collect();
+            .try_for_each(|&h| code026::hol_to_ascii(h).map(|c| text.push(c)))
+            .map(|()| text);
         // a card whose text would read back as the end-of-file card (`~` and blanks) or as a
         // `~raw` line is written in the `~raw` form, so that it reads back as itself
         let chars = chars.filter(|s| {
@@ -112,13 +119,12 @@ impl Card {
             !matches!(rest, Some(r) if r.is_empty() || r.starts_with("raw"))
         });
         match chars {
-            Some(s) => {
-                let t = s.trim_end_matches(' ');
-                if t.is_empty() {
-                    " ".to_string()
-                } else {
-                    t.to_string()
+            Some(mut s) => {
+                s.truncate(s.trim_end_matches(' ').len());
+                if s.is_empty() {
+                    s.push(' ');
                 }
+                s
             }
             None => self.to_raw_text(),
         }

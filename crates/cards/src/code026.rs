@@ -28,7 +28,7 @@ pub const fn digit_row(n: u8) -> u16 {
 }
 
 /// The punch of one special (non-alphanumeric) ASCII character, if it has one.
-fn special_punch(b: u8) -> Option<u16> {
+const fn special_punch(b: u8) -> Option<u16> {
     let h = match b {
         b' ' => 0x000,
         b'!' => ROW_11 | ROW_0,
@@ -69,7 +69,33 @@ fn special_punch(b: u8) -> Option<u16> {
 }
 
 /// The 026 punch of an ASCII byte; `None` for control characters and bytes above 0x7E.
+#[inline]
 pub fn ascii_to_hol(b: u8) -> Option<u16> {
+    match ASCII_TO_HOL[b as usize] {
+        NO_PUNCH => None,
+        h => Some(h),
+    }
+}
+
+/// [`ascii_to_hol`]'s table entry of a byte without a punch (no 12-row code has bit 15).
+const NO_PUNCH: u16 = 0x8000;
+
+/// [`ascii_to_hol`] for every byte, worked out once at compile time (a deck file is read a
+/// byte per column).
+static ASCII_TO_HOL: [u16; 256] = {
+    let mut table = [NO_PUNCH; 256];
+    let mut b = 0;
+    while b < 256 {
+        if let Some(h) = punch_of(b as u8) {
+            table[b] = h;
+        }
+        b += 1;
+    }
+    table
+};
+
+/// The rule of [`ascii_to_hol`].
+const fn punch_of(b: u8) -> Option<u16> {
     match b {
         b'0'..=b'9' => Some(digit_row(b - b'0')),
         b'A'..=b'I' => Some(ROW_12 | digit_row(b - b'A' + 1)),
@@ -142,6 +168,16 @@ fn reverse_table() -> &'static [Option<u8>; 4096] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_table_is_the_rule() {
+        for b in 0..=255u8 {
+            assert_eq!(ascii_to_hol(b), punch_of(b), "byte {b:#04x}");
+        }
+        assert_eq!(ascii_to_hol(b'A'), Some(ROW_12 | digit_row(1)));
+        assert_eq!(ascii_to_hol(0x1b), None);
+        assert_eq!(ascii_to_hol(0xff), None);
+    }
 
     #[test]
     fn digits_and_letters() {

@@ -74,42 +74,7 @@ impl Deck {
             return Ok((deck, warnings));
         }
         for (i, line) in split_lines(bytes).enumerate().take(deck.cards.len()) {
-            // `~raw` lines are checked by the parser (the end-of-file card ended the deck)
-            if line.starts_with(b"~raw") {
-                continue;
-            }
-            let (_, issues) = Card::from_bytes_checked(line);
-            let mut skip_until = 0;
-            for issue in issues {
-                let message = match issue {
-                    crate::card::ColumnIssue::Unknown { byte, column } => {
-                        if byte < skip_until {
-                            continue;
-                        }
-                        // the rest of a multi-byte character: one warning
-                        skip_until = byte + 1;
-                        while skip_until < line.len() && line[skip_until] & 0xC0 == 0x80 {
-                            skip_until += 1;
-                        }
-                        (
-                            byte,
-                            format!(
-                                "{} is not a card character; read as a blank column {column}",
-                                shown_at(line, byte)
-                            ),
-                        )
-                    }
-                    crate::card::ColumnIssue::PastColumn80 { byte } => (
-                        byte,
-                        "characters past column 80 are not on the card (dropped)".to_string(),
-                    ),
-                };
-                warnings.push(DeckWarning {
-                    line: i + 1,
-                    column: char_column(line, message.0),
-                    message: message.1,
-                });
-            }
+            warnings.extend(line_warnings(line, i + 1));
         }
         Ok((deck, warnings))
     }
@@ -119,14 +84,14 @@ impl Deck {
     pub fn parse(bytes: &[u8]) -> Result<Deck, DeckError> {
         if is_column_binary(bytes) {
             return Ok(Deck {
-                cards: bytes.chunks(160).map(binary_card).collect(),
+                cards: bytes.chunks(160).map(column_binary_card).collect(),
             });
         }
         let mut cards = Vec::new();
         for (i, line) in split_lines(bytes).enumerate() {
-            match parse_line(line, i + 1)? {
-                Line::Card(c) => cards.push(c),
-                Line::EndOfFile => break,
+            match parse_text_line(line, i + 1)? {
+                DeckLine::Card(c) => cards.push(c),
+                DeckLine::EndOfFile => break,
             }
         }
         Ok(Deck { cards })
@@ -179,15 +144,57 @@ impl Deck {
 /// Column binary: a non-empty whole number of 160-byte cards, every even byte with a zero low
 /// nibble.
 fn is_column_binary(bytes: &[u8]) -> bool {
-    !bytes.is_empty()
-        && bytes.len().checked_rem(160) == Some(0)
-        && bytes.iter().step_by(2).all(|b| b & 0x0F == 0)
+    let mut test = ColumnBinaryTest::default();
+    test.feed(bytes);
+    test.is_column_binary()
 }
 
-fn binary_card(chunk: &[u8]) -> Card {
+/// The test of [`Deck::parse`] for a column-binary file, fed the file piece by piece (so a
+/// caller reading a file as a stream decides as the whole-file parse does): a non-empty whole
+/// number of 160-byte cards, every even byte with a zero low nibble.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub struct ColumnBinaryTest {
+    len: u64,
+    even_bytes_fit: bool,
+}
+
+impl Default for ColumnBinaryTest {
+    fn default() -> Self {
+        ColumnBinaryTest {
+            len: 0,
+            even_bytes_fit: true,
+        }
+    }
+}
+
+impl ColumnBinaryTest {
+    /// The next bytes of the file.
+    pub fn feed(&mut self, bytes: &[u8]) {
+        if self.even_bytes_fit {
+            let first = (self.len % 2) as usize;
+            self.even_bytes_fit = bytes.iter().skip(first).step_by(2).all(|b| b & 0x0F == 0);
+        }
+        self.len += bytes.len() as u64;
+    }
+
+    /// False once a byte has shown the file is text: the rest need not be read.
+    pub fn may_be_binary(&self) -> bool {
+        self.even_bytes_fit
+    }
+
+    /// The answer for the bytes fed so far (the whole file).
+    pub fn is_column_binary(&self) -> bool {
+        self.even_bytes_fit && self.len > 0 && self.len.is_multiple_of(160)
+    }
+}
+
+/// One 160-byte card of a column-binary file (two bytes per column: rows 12–3 and 4–9 packed
+/// as SIMH writes them); a shorter chunk leaves the missing columns blank.
+pub fn column_binary_card(chunk: &[u8]) -> Card {
     let mut card = Card::BLANK;
-    for (col, pair) in chunk.chunks(2).enumerate() {
-        card.columns[col] = ((pair[0] >> 4) as u16) | ((pair[1] as u16) << 4);
+    for (col, pair) in chunk.chunks(2).enumerate().take(80) {
+        let hi = pair.get(1).copied().unwrap_or(0);
+        card.columns[col] = ((pair[0] >> 4) as u16) | ((hi as u16) << 4);
     }
     card
 }
@@ -199,23 +206,84 @@ fn split_lines(bytes: &[u8]) -> impl Iterator<Item = &[u8]> {
     body.split(|&b| b == b'\n').filter(move |_| !empty)
 }
 
-enum Line {
+/// One line of a text deck file, read.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum DeckLine {
+    /// A card (a text line or a `~raw` line).
     Card(Card),
+    /// The end-of-file card (`~` and blanks): the reader reads nothing after it.
     EndOfFile,
 }
 
-fn parse_line(line: &[u8], number: usize) -> Result<Line, DeckError> {
-    let content: Vec<u8> = line.iter().copied().filter(|&b| b != b'\r').collect();
+/// Parse one line of a text deck file (without its LF; CRs anywhere are dropped), the
+/// `number`th (1-based, for errors): [`Deck::parse`] is this for every line until the
+/// end-of-file card. A caller reading the file as a stream (one line at a time, e.g. with
+/// `BufRead::read_until`) gets the same cards and errors.
+pub fn parse_text_line(line: &[u8], number: usize) -> Result<DeckLine, DeckError> {
+    let content: std::borrow::Cow<[u8]> = if line.contains(&b'\r') {
+        line.iter().copied().filter(|&b| b != b'\r').collect()
+    } else {
+        line.into()
+    };
     if content.first() == Some(&b'~') {
         let rest = &content[1..];
         if rest.iter().all(|&b| b == b' ' || b == b'\t') {
-            return Ok(Line::EndOfFile);
+            return Ok(DeckLine::EndOfFile);
         }
         if rest.starts_with(b"raw") {
-            return parse_raw(&content, number).map(Line::Card);
+            return parse_raw(&content, number).map(DeckLine::Card);
         }
     }
-    Ok(Line::Card(Card::from_bytes(&content)))
+    Ok(DeckLine::Card(Card::from_bytes(&content)))
+}
+
+/// True when [`parse_text_line`] may find an error in this line or read it as the end-of-file
+/// card: its first byte other than CR is `~`. Every other line is a card, whatever it holds.
+pub fn is_tilde_line(line: &[u8]) -> bool {
+    line.iter().find(|&&b| b != b'\r') == Some(&b'~')
+}
+
+/// The reader's warnings about one card line of a text deck file, the `number`th (1-based):
+/// [`Deck::parse_checked`] is this for every line read as a card. `~raw` lines are checked by
+/// [`parse_text_line`] instead (an error, not a warning).
+pub fn line_warnings(line: &[u8], number: usize) -> Vec<DeckWarning> {
+    let mut warnings = Vec::new();
+    if line.starts_with(b"~raw") {
+        return warnings;
+    }
+    let issues = Card::column_issues(line);
+    let mut skip_until = 0;
+    for issue in issues {
+        let message = match issue {
+            crate::card::ColumnIssue::Unknown { byte, column } => {
+                if byte < skip_until {
+                    continue;
+                }
+                // the rest of a multi-byte character: one warning
+                skip_until = byte + 1;
+                while skip_until < line.len() && line[skip_until] & 0xC0 == 0x80 {
+                    skip_until += 1;
+                }
+                (
+                    byte,
+                    format!(
+                        "{} is not a card character; read as a blank column {column}",
+                        shown_at(line, byte)
+                    ),
+                )
+            }
+            crate::card::ColumnIssue::PastColumn80 { byte } => (
+                byte,
+                "characters past column 80 are not on the card (dropped)".to_string(),
+            ),
+        };
+        warnings.push(DeckWarning {
+            line: number,
+            column: char_column(line, message.0),
+            message: message.1,
+        });
+    }
+    warnings
 }
 
 /// `~raw` followed by 4 octal digits per column (at most 80 columns; trailing blanks allowed).
@@ -326,6 +394,24 @@ mod tests {
         assert_eq!(bin.len(), 320);
         assert_eq!(&bin[..2], &[0xC0, 0xAB]);
         assert_eq!(Deck::parse(&bin).unwrap(), deck);
+        // decided the same when fed in pieces of any length
+        for piece in [1, 3, 7, 160, 161] {
+            let mut test = ColumnBinaryTest::default();
+            for chunk in bin.chunks(piece) {
+                test.feed(chunk);
+            }
+            assert!(test.is_column_binary(), "pieces of {piece}");
+            test.feed(b"\x01");
+            assert!(!test.may_be_binary() || !test.is_column_binary());
+        }
+        let mut odd = bin.clone();
+        odd[2] |= 1;
+        let mut test = ColumnBinaryTest::default();
+        test.feed(&odd[..1]);
+        test.feed(&odd[1..]);
+        assert!(!test.may_be_binary() && !test.is_column_binary());
+        assert!(!ColumnBinaryTest::default().is_column_binary(), "empty");
+        assert_eq!(column_binary_card(&bin[..160]), deck.cards[0]);
     }
 
     #[test]
@@ -363,6 +449,73 @@ mod tests {
         let (d, w) = Deck::parse_checked(b"~\xff\n").unwrap();
         assert_eq!(d.cards.len(), 1);
         assert_eq!((w.len(), w[0].line, w[0].column), (1, 1, 2), "{w:?}");
+    }
+
+    /// The bytes deck files are made of, `~raw` lines and end-of-file cards among them.
+    fn deck_bytes() -> impl proptest::strategy::Strategy<Value = Vec<u8>> {
+        use proptest::prelude::*;
+        let pieces = prop_oneof![
+            Just(b"~".to_vec()),
+            Just(b"~raw".to_vec()),
+            Just(b"0001".to_vec()),
+            Just(b"\r".to_vec()),
+            Just(b"\n".to_vec()),
+            Just(b" ".to_vec()),
+            Just(b"\t".to_vec()),
+            Just(vec![0x10]),
+            Just(vec![0x00]),
+            any::<u8>().prop_map(|b| vec![b]),
+            "[0-9A-Z]{1,90}".prop_map(String::into_bytes),
+        ];
+        proptest::collection::vec(pieces, 0..40).prop_map(|v| v.concat())
+    }
+
+    proptest::proptest! {
+        /// Line by line (as `BufRead::read_until` gives them) and whole, the same cards and
+        /// errors; a line that does not start with `~` is always a card; the column-binary test
+        /// fed in any pieces decides as on the whole file.
+        #[test]
+        fn a_deck_read_line_by_line_is_the_deck_read_whole(
+            bytes in deck_bytes(),
+            cut in 0usize..400,
+        ) {
+            let whole = Deck::parse(&bytes);
+            let mut streamed = Vec::new();
+            let mut error = None;
+            let mut rest = &bytes[..];
+            let mut number = 0;
+            while !rest.is_empty() && !is_column_binary(&bytes) {
+                let end = rest.iter().position(|&b| b == b'\n').map_or(rest.len(), |p| p + 1);
+                let line = rest[..end].strip_suffix(b"\n").unwrap_or(&rest[..end]);
+                rest = &rest[end..];
+                number += 1;
+                let parsed = parse_text_line(line, number);
+                if !is_tilde_line(line) {
+                    proptest::prop_assert!(matches!(parsed, Ok(DeckLine::Card(_))));
+                }
+                match parsed {
+                    Ok(DeckLine::Card(c)) => streamed.push(c),
+                    Ok(DeckLine::EndOfFile) => break,
+                    Err(e) => {
+                        error = Some(e);
+                        break;
+                    }
+                }
+            }
+            match (whole, error) {
+                (Err(w), Some(e)) => proptest::prop_assert_eq!(w, e),
+                (Ok(w), None) if !is_column_binary(&bytes) => {
+                    proptest::prop_assert_eq!(w.cards, streamed)
+                }
+                (Ok(_), None) => {}
+                (w, e) => proptest::prop_assert!(false, "whole {:?}, streamed {:?}", w, e),
+            }
+            let mut test = ColumnBinaryTest::default();
+            let cut = cut.min(bytes.len());
+            test.feed(&bytes[..cut]);
+            test.feed(&bytes[cut..]);
+            proptest::prop_assert_eq!(test.is_column_binary(), is_column_binary(&bytes));
+        }
     }
 
     #[test]

@@ -31,7 +31,9 @@ pub use code650::{char_to_code, code_to_char};
 pub use deck::{Deck, DeckError, DeckWarning};
 pub use describe::{describe_card, describe_card_with, float_text, words_carried};
 pub use ops::{join, load_card_for_word, print_card, split_5cd, split_count, split_pat};
-pub use wiring::{punch_card, read_card, ParseWiringError, PunchOut, ReadOut, Wiring};
+pub use wiring::{
+    punch_card, punch_card_only, read_card, ParseWiringError, PunchOut, ReadOut, Wiring,
+};
 
 /// The value of digit `pos` (1..=10) of a word; an invalid bi-quinary code counts as 0 (cards
 /// and print lines only show digits).

@@ -19,6 +19,7 @@ pub mod console;
 pub mod deckops;
 pub mod dump;
 pub mod error;
+pub mod feed;
 pub mod files;
 pub mod paths;
 pub mod plan;
@@ -310,7 +311,7 @@ pub fn job_up_to(
         }
         None => "no steps".into(),
     };
-    Ok((session.into_machine(), n, name))
+    Ok((session.into_machine()?, n, name))
 }
 
 /// The outputs named on the command line: `--dump-drum`, `--trace` (not `-`).

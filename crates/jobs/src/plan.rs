@@ -119,7 +119,7 @@ pub fn preflight(
             let f = File::new(path, format!("{what} of step {number}"), src.at(t.span()));
             if !produced.contains(&f.id) {
                 let path = paths.input(src, t)?;
-                let (_, w) = crate::files::read_deck_checked(&path, &src.at(t.span()), strict)?;
+                let w = crate::feed::check_deck(&path, &src.at(t.span()), strict)?;
                 warnings.extend(w);
                 originals.push(f.clone());
             }

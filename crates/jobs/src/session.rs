@@ -25,6 +25,7 @@
 use crate::console::Console;
 use crate::deckops::{self, Kind};
 use crate::error::JobError;
+use crate::feed::Feed;
 use crate::files;
 use crate::paths::{Paths, Source};
 use crate::report::{self, Registers, StepReport, StopReport};
@@ -32,7 +33,7 @@ use crate::schema::{
     Expect, JobFile, MachineOption, MnemonicsName, PathText, Step, Unit, WordValue,
 };
 use crate::RunOptions;
-use cards::{Deck, Wiring};
+use cards::Wiring;
 use machine::{Config, DiskImage, DrumSize, Machine, Mnemonics, RunReport, TapeImage};
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -94,6 +95,12 @@ struct Files {
 }
 
 impl Files {
+    /// True when the punched cards' print lines go somewhere (the printer file with `print =
+    /// true`, the console with `echo = true`): otherwise the machine need not build them.
+    fn wants_lines(&self) -> bool {
+        self.punch_echo || (self.punch_print && self.printer.is_some())
+    }
+
     /// Move punched cards and print lines from the machine to the attached files (at most
     /// `--max-cards` cards in the whole job).
     fn drain(&mut self, machine: &mut Machine) -> Result<(), JobError> {
@@ -191,6 +198,8 @@ pub struct Session {
     disks: [Option<MediumFile>; 4],
     reader_wiring: Wiring,
     punch_wiring: Wiring,
+    /// The reader's decks not yet in the hopper (read as the machine reads cards).
+    feed: Feed,
     files: Files,
     max_instructions: u64,
     executed: u64,
@@ -272,6 +281,7 @@ impl Session {
             disks: Default::default(),
             reader_wiring: Wiring::EightWord,
             punch_wiring: Wiring::EightWord,
+            feed: Feed::default(),
             files: Files {
                 punch: None,
                 printer: None,
@@ -310,9 +320,11 @@ impl Session {
         &self.machine
     }
 
-    /// The machine, taken over by the operator's console.
-    pub fn into_machine(self) -> Machine {
-        self.machine
+    /// The machine, taken over by the operator's console: the reader's decks go into its
+    /// hopper whole (the console reads its own cards from there).
+    pub fn into_machine(mut self) -> Result<Machine, JobError> {
+        self.feed.empty_into(&mut self.machine)?;
+        Ok(self.machine)
     }
 
     /// Do the settings of a run step without pressing START (for the console, which takes
@@ -398,6 +410,7 @@ impl Session {
         for u in units {
             let all = *u == Unit::All;
             if all || *u == Unit::Reader {
+                self.feed = Feed::default();
                 self.machine.load_reader(Vec::new(), self.reader_wiring);
             }
             if all || *u == Unit::Punch {
@@ -454,12 +467,13 @@ impl Session {
                 self.machine.set_reader_wiring(w.0);
             }
             if let Some(decks) = &reader.decks {
-                let decks = decks
+                let named = decks
                     .iter()
-                    .map(|t| deckops::read_input(src, paths, t))
-                    .collect::<Result<Vec<Deck>, _>>()?;
-                self.machine
-                    .load_reader(cards::join(&decks).cards, self.reader_wiring);
+                    .map(|t| Ok((paths.input(src, t)?, src.at(t.span()))))
+                    .collect::<Result<Vec<_>, JobError>>()?;
+                self.feed = Feed::open(&named)?;
+                self.machine.load_reader(Vec::new(), self.reader_wiring);
+                self.feed.top_up(&mut self.machine, PIECE as usize)?;
             }
         }
         if let Some(punch) = &step.punch {
@@ -519,7 +533,11 @@ impl Session {
     /// attached files, and the card limit and the timeout are checked.
     fn go(&mut self) -> Result<Run, JobError> {
         let left = self.max_instructions.saturating_sub(self.executed);
-        let (files, deadline) = (&mut self.files, self.deadline);
+        // the hopper holds at least a piece's cards before every piece (one card at most per
+        // instruction): the feed never runs the machine short of cards the decks still have
+        self.feed.top_up(&mut self.machine, PIECE as usize)?;
+        self.machine.set_print_lines(self.files.wants_lines());
+        let (files, feed, deadline) = (&mut self.files, &mut self.feed, self.deadline);
         let mut failure = None;
         let mut ended = Ended::Machine;
         // at most one card per instruction: pieces no longer than the cards still allowed plus
@@ -541,6 +559,10 @@ impl Session {
                 ended = Ended::Timeout;
                 return ControlFlow::Break(());
             }
+            if let Err(e) = feed.top_up(m, PIECE as usize) {
+                failure = Some(e);
+                return ControlFlow::Break(());
+            }
             ControlFlow::Continue(())
         };
         let (report, _) = match &mut self.inspector {
@@ -553,6 +575,7 @@ impl Session {
                 .go_in_sized_pieces(left, piece, &mut machine::NoObserver, between),
         };
         self.executed += report.instructions;
+        self.machine.set_print_lines(true);
         if let Some(e) = failure {
             return Err(e);
         }

@@ -418,6 +418,11 @@ impl Machine {
     pub fn take_print_lines(&mut self) -> Vec<String> {
         self.io.printer.take()
     }
+    /// Whether punching builds the 407 print lines (on when made). Off, for a caller whose
+    /// lines would go nowhere: no lines are built or queued; the cards punched are the same.
+    pub fn set_print_lines(&mut self, on: bool) {
+        self.io.printer.off = !on;
+    }
 
     // ---- the 652: 727 tapes and 355 RAMAC disks ----
 

@@ -628,6 +628,22 @@ fn card_read_and_punch() {
         format!("1234567890000000000N{}", "0".repeat(60))
     );
     assert_eq!(m.take_print_lines().len(), 1);
+    // with the 407's listing off, the same card and word times, no print line
+    let mut quiet = m.clone();
+    quiet.set_print_lines(false);
+    m.set_ar(1);
+    quiet.set_ar(1);
+    let (a, b) = (m.go(100), quiet.go(100));
+    assert_eq!((a.stop, a.word_times), (b.stop, b.word_times));
+    assert_eq!(m.take_punched(), quiet.take_punched());
+    assert_eq!(
+        (m.take_print_lines().len(), quiet.take_print_lines().len()),
+        (1, 0)
+    );
+    quiet.set_print_lines(true);
+    quiet.set_ar(1);
+    quiet.go(100);
+    assert_eq!(quiet.take_print_lines().len(), 1);
     // RC1 reads like RD1 (653)
     let mut m = Machine::new(full());
     m.write(1, ins(72, 360, 2));

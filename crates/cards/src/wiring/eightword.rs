@@ -130,20 +130,61 @@ pub fn print_word(w: &Word) -> String {
 /// The 8WORD punch: words 1–8 in columns 1–80, 11-punch over the units of negative words;
 /// printed as `NN NNNN NNNN` + sign + blank for each.
 pub fn punch(words: &[Word; 10]) -> PunchOut {
+    PunchOut::printed(punch_card(words), print_line(words))
+}
+
+/// The card of the 8WORD punch without its print line.
+pub fn punch_card(words: &[Word; 10]) -> Card {
     let mut card = Card::BLANK;
-    let mut line = String::with_capacity(112);
     for (k, w) in words.iter().take(8).enumerate() {
-        card.put_text(10 * k + 1, &word_text(w, sign_zone(w)));
+        // `word_text(w, sign_zone(w))` put in columns 10k+1..10k+10, without the string
+        for (i, p) in (2..=10u8).rev().enumerate() {
+            card.columns[10 * k + i] = digit_punch(b'0' + crate::digit(w, p));
+        }
+        let units = zoned_digit(crate::digit(w, 1), sign_zone(w));
+        card.columns[10 * k + 9] = digit_punch(units as u8);
+    }
+    card
+}
+
+/// The 026 punch of a digit character (plain or zoned).
+fn digit_punch(c: u8) -> u16 {
+    crate::code026::ascii_to_hol(c).unwrap_or(0)
+}
+
+/// The print line of the 8WORD punch.
+fn print_line(words: &[Word; 10]) -> String {
+    let mut line = String::with_capacity(112);
+    for w in words.iter().take(8) {
         line.push_str(&print_word(w));
         line.push(if w.is_negative() { '-' } else { ' ' });
         line.push(' ');
     }
-    PunchOut::printed(card, line)
+    line
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    proptest::proptest! {
+        /// The card is the 026 text of `word_text` in each word's ten columns.
+        #[test]
+        fn the_punched_card_is_the_words_text(
+            words in proptest::collection::vec((0u64..10_000_000_000, proptest::bool::ANY), 10)
+        ) {
+            let mut ws = [Word::ZERO; 10];
+            for (w, (m, neg)) in ws.iter_mut().zip(&words) {
+                *w = crate::word(*neg, *m);
+            }
+            ws[3] = Word::ZERO.with_sign(true); // -0 too
+            let mut text = Card::BLANK;
+            for (k, w) in ws.iter().take(8).enumerate() {
+                text.put_text(10 * k + 1, &word_text(w, sign_zone(w)));
+            }
+            proptest::prop_assert_eq!(punch_card(&ws), text);
+        }
+    }
 
     fn w(s: &str) -> Word {
         s.parse().unwrap()

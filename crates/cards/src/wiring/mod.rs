@@ -171,9 +171,38 @@ pub fn punch_card(wiring: Wiring, words: &[Word; 10]) -> PunchOut {
     }
 }
 
+/// The card [`punch_card`] punches, without building its 407 print line (for a punch whose
+/// lines go nowhere): the same card.
+pub fn punch_card_only(wiring: Wiring, words: &[Word; 10]) -> Option<Card> {
+    match wiring {
+        Wiring::EightWord | Wiring::Fds => Some(eightword::punch_card(words)),
+        _ => punch_card(wiring, words).card,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    proptest::proptest! {
+        /// Punching without the print line punches the same card, under every wiring.
+        #[test]
+        fn the_card_without_its_line_is_the_same_card(
+            digits in proptest::collection::vec((0u64..10_000_000_000, proptest::bool::ANY), 10)
+        ) {
+            let mut words = [Word::ZERO; 10];
+            for (w, (m, neg)) in words.iter_mut().zip(&digits) {
+                *w = crate::word(*neg, *m);
+            }
+            for wiring in Wiring::ALL {
+                proptest::prop_assert_eq!(
+                    punch_card_only(wiring, &words),
+                    punch_card(wiring, &words).card,
+                    "{}", wiring
+                );
+            }
+        }
+    }
 
     #[test]
     fn names() {

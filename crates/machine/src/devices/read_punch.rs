@@ -183,11 +183,16 @@ impl Machine {
         for (i, w) in words.iter_mut().take(n).enumerate() {
             *w = self.read_checked(start + i as u16)?;
         }
-        let out = cards::punch_card(wiring, &words);
-        if let Some(card) = out.card {
+        let (card, line) = if self.io.printer.off {
+            (cards::punch_card_only(wiring, &words), None)
+        } else {
+            let out = cards::punch_card(wiring, &words);
+            (out.card, out.print_line)
+        };
+        if let Some(card) = card {
             self.io.read_punch.stack(sync, card);
         }
-        if let Some(line) = out.print_line {
+        if let Some(line) = line {
             self.io.printer.print(line);
         }
         let lock = if sync == 1 {
