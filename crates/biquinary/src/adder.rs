@@ -65,8 +65,19 @@ fn serial(
     neutral: bool,
 ) -> (Digits, bool) {
     let n = significant(b);
-    if n >= 8 {
+    if n >= 6 {
         return serial_full_call(table, a, b, carry_in);
+    }
+    if n == 1 {
+        // One significant position (a counter's step, SU 1): when its carry is neutral the
+        // other nine digits are a's.
+        let e = table[pair(a[0], b[0])];
+        let carry = e & GENERATE != 0 || (carry_in && e & PROPAGATE != 0);
+        if carry == neutral {
+            let mut r = *a;
+            r[0] = Digit::from_code((e >> (7 * carry_in as u16)) as u8);
+            return (r, carry);
+        }
     }
     let mut entries = [0u16; 10];
     let (mut generate, mut propagate) = (0u32, 0u32);
@@ -122,24 +133,46 @@ fn serial_full_call(
 }
 
 /// All ten positions through the lookahead, in straight-line code (a wide operand).
+///
+/// The ten table entries are looked up independently; the bookkeeping on them is done four
+/// entries at a time in 64-bit lanes (one 16-bit entry per lane): the generate and propagate
+/// lines gathered into bit masks by one multiplication each, the lookahead on the masks, the
+/// carry into each position spread back to its lane to choose between the sum without and with
+/// carry, and the chosen codes packed into bytes.
 #[inline(always)]
 fn serial_full(table: &[u16; 1 << 14], a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
-    let mut entries = [0u16; 10];
-    let (mut generate, mut propagate) = (0u32, 0u32);
-    for i in 0..10 {
-        let e = table[pair(a[i], b[i])];
-        entries[i] = e;
-        generate |= ((e >> 14) as u32 & 1) << i;
-        propagate |= ((e >> 15) as u32) << i;
-    }
+    let e = |i: usize| table[pair(a[i], b[i])] as u64;
+    let lanes = [
+        e(0) | e(1) << 16 | e(2) << 32 | e(3) << 48,
+        e(4) | e(5) << 16 | e(6) << 32 | e(7) << 48,
+        e(8) | e(9) << 16,
+    ];
+    const LANE_BITS: u64 = 0x0001_0001_0001_0001;
+    // Bit 16 i of x (i = 0..3) to bit 48 + i, then down to bit i: the partial products of the
+    // multiplication land on distinct bits, so nothing carries into the four wanted ones.
+    let gather =
+        |x: u64| ((x & LANE_BITS).wrapping_mul(1 << 48 | 1 << 33 | 1 << 18 | 1 << 3) >> 48) as u32;
+    let masks = |shift: u32| {
+        gather(lanes[0] >> shift) | gather(lanes[1] >> shift) << 4 | gather(lanes[2] >> shift) << 8
+    };
+    let (generate, propagate) = (masks(14), masks(15));
     let either = generate | propagate;
     let carries = (either + generate + carry_in as u32) ^ either ^ generate;
-    let pick = |i: usize| ((entries[i] >> (7 * (carries >> i & 1))) & 0x7F) as u64;
-    let mut lo = 0u64;
-    for i in 0..8 {
-        lo |= pick(i) << (8 * i);
-    }
-    let hi = (pick(8) | pick(9) << 8) as u16;
+    // Bit i of c (i = 0..3) to bit 16 i (again distinct partial products), as a lane mask.
+    let spread = |c: u32| {
+        ((c as u64 & 0xF).wrapping_mul(1 | 1 << 15 | 1 << 30 | 1 << 45) & LANE_BITS) * 0x7F
+    };
+    const CODE_LANES: u64 = 0x007F_007F_007F_007F;
+    let pick = |x: u64, c: u32| {
+        let without = x & CODE_LANES;
+        let with = (x >> 7) & CODE_LANES;
+        let r = without ^ ((without ^ with) & spread(c));
+        // Four 16-bit lanes to four bytes.
+        let t = (r | r >> 8) & 0x0000_FFFF_0000_FFFF;
+        (t | t >> 16) & 0xFFFF_FFFF
+    };
+    let lo = pick(lanes[0], carries) | pick(lanes[1], carries >> 4) << 32;
+    let hi = pick(lanes[2], carries >> 8) as u16;
     (digits_from_lanes(lo, hi), carries >> 10 & 1 != 0)
 }
 
@@ -339,6 +372,39 @@ mod tests {
                 assert_eq!(c[pos].code(), complement_lines(CODES[v as usize]));
                 assert_eq!(c[(pos + 1) % 10].value(), Some(6));
             }
+        }
+    }
+
+    /// Position by position with the one-digit adder: the reference for the ten-digit forms.
+    fn ripple(a: &Digits, b: &Digits, carry_in: bool) -> (Digits, bool) {
+        let mut r = ZEROS;
+        let mut carry = carry_in;
+        for i in 0..10 {
+            (r[i], carry) = add_digit(a[i], b[i], carry);
+        }
+        (r, carry)
+    }
+
+    fn digits_of(v: &[u8; 10]) -> Digits {
+        v.map(Digit::from_value)
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn wide_addition_agrees_with_the_ripple(
+            a in proptest::array::uniform10(0u8..10),
+            b in proptest::array::uniform10(0u8..10),
+            nines in 0usize..=10,
+            carry_in: bool,
+        ) {
+            // Long carry chains: the low `nines` positions of a + b sum to 9.
+            let mut b = b;
+            for i in 0..nines {
+                b[i] = 9 - a[i];
+            }
+            let (a, b) = (digits_of(&a), digits_of(&b));
+            proptest::prop_assert_eq!(serial_full(&ADD, &a, &b, carry_in), ripple(&a, &b, carry_in));
+            proptest::prop_assert_eq!(add10(&a, &b, carry_in), ripple(&a, &b, carry_in));
         }
     }
 

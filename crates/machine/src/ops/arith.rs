@@ -69,6 +69,7 @@ impl Machine {
     }
 
     /// MPY: upper × operand, the original lower entering the product's upper half (§2.2).
+    #[inline(never)]
     pub(super) fn multiply(&mut self, x: &Instr) -> Exec {
         let op = x.operand;
         let out = match self.acc.apply(|a| a.multiply(op)) {
@@ -84,6 +85,7 @@ impl Machine {
 
     /// DIV / DVR: quotient to the lower half, remainder to the upper (§2.3); a zero divisor or
     /// |divisor| ≤ |upper| stops with overflow, the accumulator unchanged.
+    #[inline(never)]
     pub(super) fn divide(&mut self, x: &Instr, reset_upper: bool) -> Exec {
         let op = x.operand;
         match self.acc.apply(|a| a.divide(op, reset_upper)) {

@@ -11,6 +11,7 @@ use biquinary::float::{self, AddKind, FloatDivideError};
 
 impl Machine {
     /// FAD, FSB, FAM, FSM, UFA.
+    #[inline(never)]
     pub(super) fn float_add(&mut self, x: &Instr, kind: AddKind) -> Exec {
         let operand = self.dist;
         let mut dist = self.dist;
@@ -25,6 +26,7 @@ impl Machine {
     }
 
     /// FMP.
+    #[inline(never)]
     pub(super) fn float_multiply(&mut self, x: &Instr) -> Exec {
         let dist = self.dist;
         match self.acc.apply(|a| float::multiply(a, &dist)) {
@@ -37,6 +39,7 @@ impl Machine {
     }
 
     /// FDV; a zero divisor mantissa always stops with overflow.
+    #[inline(never)]
     pub(super) fn float_divide(&mut self, x: &Instr) -> Exec {
         let dist = self.dist;
         match self.acc.apply(|a| float::divide(a, &dist)) {

@@ -17,8 +17,9 @@ use crate::Machine;
 use isa::Family as F;
 
 impl Machine {
-    /// Execute one instruction (operand already read for R ops).
-    #[inline]
+    /// Execute one instruction (operand already read for R ops). Inlined into both cycles, so
+    /// that the instruction's fields stay in registers.
+    #[inline(always)]
     pub(crate) fn execute(&mut self, x: &Instr) -> Exec {
         match x.info.family {
             F::NoOperation => self.no_operation(x),
