@@ -80,10 +80,15 @@ pub(crate) enum Route {
     /// The fast cycle (`cycle`): untagged, a legal data address on the drum or in the
     /// registers, no device.
     Fast,
+    /// The fast cycle with the addresses developed and the waits worked out at every
+    /// execution: a word with the 653's index tags ([`Cached::tag`]) or an IAS data address;
+    /// no device. The developed DA is checked at every execution (an illegal one takes the
+    /// general step, which stops).
+    FastDeveloped,
 }
 
 /// One drum address's cache: the decoded fields, the route, and for a fast word the drum
-/// positions and the fixed execution time of drum-timed runs (16 bytes).
+/// positions and the fixed execution time of drum-timed runs, or its index tags (24 bytes).
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
 pub(crate) struct Cached {
     /// The decoded word (`valid` false: not decoded since the last write).
@@ -92,6 +97,18 @@ pub(crate) struct Cached {
     pub(crate) route: Route,
     /// The fast word's timing (below) is worked out.
     pub(crate) fast: FastTiming,
+    /// A tagged word's addresses without their tags, and the registers they name.
+    pub(crate) tag: Tag,
+}
+
+/// The untagged addresses of a [`Route::FastDeveloped`] word and their index registers (0:
+/// none, 1–3: A–C).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) struct Tag {
+    pub(crate) da: u16,
+    pub(crate) ia: u16,
+    pub(crate) da_reg: u8,
+    pub(crate) ia_reg: u8,
 }
 
 /// What the fast cycle needs of a fast word beyond its fields: where it waits on the drum, and
@@ -101,6 +118,8 @@ pub(crate) struct Cached {
 pub(crate) struct FastTiming {
     /// The DA is a drum address.
     pub(crate) da_drum: bool,
+    /// The DA is an IAS address (set at each execution of a [`Route::FastDeveloped`] word).
+    pub(crate) da_ias: bool,
     /// The word's own drum position (address mod 50: where its fetch waits).
     pub(crate) at_pos: u8,
     /// The DA's drum position (DA mod 50; for a drum DA).
@@ -120,11 +139,18 @@ impl Cached {
         route: Route::Unknown,
         fast: FastTiming {
             da_drum: false,
+            da_ias: false,
             at_pos: 0,
             da_pos: 0,
             exec_pos: 0,
             exec_wait: 0,
             s0: 0,
+        },
+        tag: Tag {
+            da: 0,
+            ia: 0,
+            da_reg: 0,
+            ia_reg: 0,
         },
     };
 }
@@ -193,10 +219,11 @@ impl Drum {
 
     /// Record the route worked out for the (decoded) word at `addr`.
     #[inline]
-    pub(crate) fn set_route(&mut self, addr: u16, route: Route, fast: FastTiming) {
+    pub(crate) fn set_route(&mut self, addr: u16, route: Route, fast: FastTiming, tag: Tag) {
         let c = &mut self.cache[addr as usize];
         c.route = route;
         c.fast = fast;
+        c.tag = tag;
     }
 
     /// The decoded instruction at `addr`, checking and decoding the word at its first fetch;

@@ -31,3 +31,15 @@ impl IndexRegisters {
         }
     }
 }
+
+impl IndexRegisters {
+    /// [`IndexRegisters::developed`] with the register as 0 (none) or 1–3 (A–C).
+    #[inline]
+    pub(crate) fn developed_by(&self, base: u16, reg: u8) -> u16 {
+        if reg == 0 {
+            base
+        } else {
+            (base as i32 + self.regs[(reg - 1) as usize] as i32).rem_euclid(10_000) as u16
+        }
+    }
+}
