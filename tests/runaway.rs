@@ -155,7 +155,7 @@ fn mac_run_says_why_it_stopped_on_stderr() {
 
 #[test]
 fn mac_run_bounds_a_program_punching_forever() {
-    // the cards of `mac --run` stay in memory until the end: --max-cards bounds them
+    // `mac --run` streams its cards; --max-cards still stops a program punching forever
     let s = Scratch::new("runaway-mac-cards");
     let src = s.write(
         "punch.mac",

@@ -6,7 +6,8 @@
 //! the console `RD 1951 9999` at 8000 and start at 0000), or only the program with
 //! `--no-library`. `--run` compiles, loads and runs the program on the emulator in one go and
 //! prints each punched card as the numbers its PUNCH (or PRINT) statement produced, in plain
-//! decimal; a stop other than the program's STOP names the source card and statement (for a
+//! decimal, as the machine punches it (the cards are not kept: `--punch` streams them to its
+//! temporary, committed at the end); a stop other than the program's STOP names the source card and statement (for a
 //! library domain error, the statement that called the routine). The listing gives each SOAP
 //! card's drum location and each statement's drum addresses. `--trace`, `--break`, `--watch`
 //! observe the run (docs/inspect.md), with the program's symbols and source cards.
@@ -20,6 +21,7 @@ use super::error::Error;
 use cards::{Card, Deck};
 use clap::Args;
 use jobs::{files, Location};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `ibm650 mac`.
@@ -179,25 +181,55 @@ fn run_on_emulator(
     let symbols = args.inspect.symbols(symbols)?;
     let mut all = symbols.clone();
     all.merge(&inspect::Symbols::from_assembly(&prepared.library).names_only());
+    // each punched card goes out as the machine punches it: its line of the report to
+    // standard output, its text to the --punch file's temporary (committed at the end)
+    let mut punch = match &args.punch {
+        Some(p) => Some(outputs::Stream::create(p)?),
+        None => None,
+    };
+    let mut report = std::io::BufWriter::new(std::io::stdout().lock());
+    let mut failure = None;
+    let mut k = 0u64;
+    let mut sink = |card: &Card, words: Option<runtime::PunchedWords>| {
+        k += 1;
+        // standard output closed (a pipe's reader gone): the run goes on, as print_stdout does
+        let _ = writeln!(report, "card {k:4}: {}", card_values(card, words));
+        if let Some(p) = &mut punch {
+            let mut line = card.to_text();
+            line.push('\n');
+            if let Err(e) = p.write(line.as_bytes()) {
+                failure = Some(e);
+                return std::ops::ControlFlow::Break(());
+            }
+        }
+        std::ops::ControlFlow::Continue(())
+    };
     let (out, hit) = if args.inspect.observed() {
         let settings = args.inspect.settings(&all)?;
         let mut trace = jobs::trace::TraceFile::open(args.inspect.trace.as_deref())?;
         let mut ins = inspect::Inspector::new(settings, all.clone(), trace.writer());
         ins.start_run(&prepared.machine);
-        let out = prepared.run(&limits, &mut ins);
+        let out = prepared.run_streamed(&limits, &mut ins, &mut sink);
         let hit = ins.hit().map(|h| h.describe(&all));
         trace.finish(&mut ins)?;
         (out, hit)
     } else {
-        (prepared.run(&limits, machine::NoObserver), None)
+        (
+            prepared.run_streamed(&limits, machine::NoObserver, &mut sink),
+            None,
+        )
     };
-    if let Some(p) = &args.punch {
-        let deck = Deck {
-            cards: out.punched.clone(),
-        };
-        outputs::write(p, deck.to_text().as_bytes())?;
+    if let Some(e) = failure {
+        return Err(e.into());
     }
-    super::print_stdout(&run_text(&out, &symbols, hit.as_deref()));
+    if let Some(p) = punch {
+        let mut commit = outputs::Commit::new();
+        commit.replace(p.finish()?);
+        commit.apply()?;
+    }
+    let _ = report.write_all(stop_text(&out, &symbols, hit.as_deref()).as_bytes());
+    let _ = report.flush();
+    drop(report);
     explain_stop(args, &out, hit.as_deref());
     Ok(if out.stopped_normally() { 0 } else { 1 })
 }
@@ -261,15 +293,9 @@ fn source_of(symbols: &inspect::Symbols, addr: u16) -> Option<String> {
     symbols.source(addr).map(|s| format!("{s} ({})", s.text))
 }
 
-fn run_text(out: &runtime::RunOutput, symbols: &inspect::Symbols, hit: Option<&str>) -> String {
+/// The report's lines after the cards: the stop, and why it was not the program's STOP.
+fn stop_text(out: &runtime::RunOutput, symbols: &inspect::Symbols, hit: Option<&str>) -> String {
     let mut text = String::new();
-    for (k, card) in out.punched.iter().enumerate() {
-        text.push_str(&format!(
-            "card {:4}: {}\n",
-            k + 1,
-            card_values(card, out.words.get(k).copied())
-        ));
-    }
     let kind = if out.card_limit {
         "card-limit"
     } else if out.timed_out {

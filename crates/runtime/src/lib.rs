@@ -628,15 +628,17 @@ pub fn prepare_program(
 /// Watches a program run: at every WR1 the library's punch pointer `pcp` says how many words
 /// of the card the PUNCH/PRINT statement filled, `pbase` whether it prints; and the last
 /// program instruction that entered the library area is the call of the routine running.
-struct PunchCounter<O> {
+struct PunchCounter<'a, O> {
     pcp: Option<u16>,
     pbase: Option<u16>,
-    counts: Vec<PunchedWords>,
+    /// The counts of the cards punched and not yet given to the sink (shared with the run's
+    /// between-pieces step, which takes them with the cards).
+    counts: &'a std::cell::RefCell<std::collections::VecDeque<PunchedWords>>,
     last_call: Option<u16>,
     inner: O,
 }
 
-impl<O: machine::Observer> machine::Observer for PunchCounter<O> {
+impl<O: machine::Observer> machine::Observer for PunchCounter<'_, O> {
     fn before_fetch(&mut self, m: &Machine) -> std::ops::ControlFlow<()> {
         self.inner.before_fetch(m)
     }
@@ -652,7 +654,7 @@ impl<O: machine::Observer> machine::Observer for PunchCounter<O> {
                     .unwrap_or(8)
             };
             let count = int(self.pcp).clamp(0, 8) as usize;
-            self.counts.push(PunchedWords {
+            self.counts.borrow_mut().push_back(PunchedWords {
                 count: if count == 0 { 8 } else { count },
                 print: self.pbase.is_some() && int(self.pbase) == 1,
             });
@@ -671,51 +673,94 @@ impl Prepared {
             .and_then(|s| u16::try_from(s.value).ok())
     }
 
-    /// Run to the stop, every instruction shown to `observer` (a trace, breakpoints).
+    /// Run to the stop, every instruction shown to `observer` (a trace, breakpoints); the
+    /// punched cards are kept in [`RunOutput::punched`] (with their values and word counts).
     pub fn run<O: machine::Observer>(self, limits: &Limits, observer: O) -> RunOutput {
+        let (mut punched, mut values, mut words) = (Vec::new(), Vec::new(), Vec::new());
+        let mut out = self.run_streamed(limits, observer, |card, count| {
+            punched.push(*card);
+            values.push(decode_card(card));
+            words.push(count);
+            std::ops::ControlFlow::Continue(())
+        });
+        // a card punched without a word count (none is: each WR1 that punches is counted)
+        // would end the counts here, as before
+        let counted = words.iter().take_while(|w| w.is_some()).count();
+        out.words = words.into_iter().take(counted).flatten().collect();
+        out.punched = punched;
+        out.values = values;
+        out
+    }
+
+    /// [`Prepared::run`], with each punched card given to `sink` as the machine punches it
+    /// (between pieces of [`PIECE`] instructions), with the word count of its PUNCH or PRINT
+    /// statement: nothing is kept, so memory is bounded by the machine whatever the program
+    /// punches. At most [`Limits::cards`] cards are given (the one after them ends the run
+    /// with [`RunOutput::card_limit`]); `sink` returning `Break` ends the run there (after the
+    /// piece in which that card was punched). The [`RunOutput`]'s `punched`, `values` and
+    /// `words` are empty.
+    pub fn run_streamed<O: machine::Observer>(
+        self,
+        limits: &Limits,
+        observer: O,
+        mut sink: impl FnMut(&Card, Option<PunchedWords>) -> std::ops::ControlFlow<()>,
+    ) -> RunOutput {
+        let counts = std::cell::RefCell::new(std::collections::VecDeque::new());
         let mut counter = PunchCounter {
             pcp: self.library_symbol("pcp"),
             pbase: self.library_symbol("pbase"),
-            counts: Vec::new(),
+            counts: &counts,
             last_call: None,
             inner: observer,
         };
         let mut m = self.machine;
+        // nobody takes the 407's print lines of a program run: none are built (they would
+        // pile up, some 120 bytes a card)
+        m.set_print_lines(false);
         let deadline = limits.timeout.map(|t| std::time::Instant::now() + t);
-        let (mut punched, mut timed_out, mut card_limit) = (Vec::new(), false, false);
+        let (given, sink_ended) = (std::cell::Cell::new(0u64), std::cell::Cell::new(false));
+        let (mut timed_out, mut card_limit) = (false, false);
+        // give the cards punched so far (at most `limits.cards` in all); true when the run
+        // must end (one card too many, or the sink said so)
+        let mut give = |m: &mut Machine, card_limit: &mut bool| {
+            let mut counts = counts.borrow_mut();
+            for card in m.take_punched() {
+                let count = counts.pop_front();
+                if given.get() == limits.cards {
+                    *card_limit = true;
+                    return true;
+                }
+                given.set(given.get() + 1);
+                if sink(&card, count).is_break() {
+                    sink_ended.set(true);
+                    return true;
+                }
+            }
+            false
+        };
         // at most one card per instruction: pieces no longer than the cards still allowed plus
         // one end the run at the very card that passes the limit
-        let room = std::cell::Cell::new(limits.cards.saturating_add(1));
-        let (r, _) = m.go_in_sized_pieces(
-            limits.instructions,
-            |_| PIECE.min(room.get()),
-            &mut counter,
-            |m| {
-                punched.extend(m.take_punched());
-                room.set((limits.cards + 1).saturating_sub(punched.len() as u64));
-                if punched.len() as u64 > limits.cards {
-                    card_limit = true;
-                    return std::ops::ControlFlow::Break(());
-                }
-                if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
-                    timed_out = true;
-                    return std::ops::ControlFlow::Break(());
-                }
-                std::ops::ControlFlow::Continue(())
-            },
-        );
-        punched.extend(m.take_punched());
-        if punched.len() as u64 > limits.cards {
-            card_limit = true;
-            timed_out = false;
-            punched.truncate(limits.cards as usize);
-            counter.counts.truncate(limits.cards as usize);
+        let room = |_: &Machine| PIECE.min(limits.cards.saturating_add(1) - given.get());
+        let (r, _) = m.go_in_sized_pieces(limits.instructions, room, &mut counter, |m| {
+            if give(m, &mut card_limit) {
+                return std::ops::ControlFlow::Break(());
+            }
+            if deadline.is_some_and(|d| std::time::Instant::now() >= d) {
+                timed_out = true;
+                return std::ops::ControlFlow::Break(());
+            }
+            std::ops::ControlFlow::Continue(())
+        });
+        if !card_limit && !sink_ended.get() {
+            give(&mut m, &mut card_limit);
         }
-        let values = punched.iter().map(decode_card).collect();
+        if card_limit {
+            timed_out = false;
+        }
         let mut out = RunOutput {
-            punched,
-            values,
-            words: counter.counts,
+            punched: Vec::new(),
+            values: Vec::new(),
+            words: Vec::new(),
             stop: r.stop,
             instructions: r.instructions,
             word_times: r.word_times,

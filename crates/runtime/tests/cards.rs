@@ -81,3 +81,62 @@ fn a_domain_error_ends_the_run_with_the_routine_code() {
     assert_eq!(out.domain_error(), Some(Routine::Sqrt), "{:?}", out.stop);
     assert!(out.punched.is_empty());
 }
+
+/// The cards a run streams to its sink are the cards it keeps, with the same word counts, the
+/// same stop and counts; a card limit gives exactly the first N cards; a sink that says
+/// `Break` ends the run in the piece of that card.
+#[test]
+fn a_streamed_run_gives_the_cards_a_kept_run_keeps() {
+    let forever = compile(
+        "      INTEGER I\n      I = 0\n    5 I = I + 1\n      PUNCH FLOAT(I)\n      PRINT FLOAT(I), 2.\n      GO TO 5\n      STOP\n",
+    );
+    let limits = Limits {
+        cards: 25_000,
+        ..Limits::default()
+    };
+    let prepared = || runtime::prepare_program(&forever, &[], &limits).unwrap();
+    let kept = prepared().run(&limits, machine::NoObserver);
+    let mut streamed = Vec::new();
+    let out = prepared().run_streamed(&limits, machine::NoObserver, |card, words| {
+        streamed.push((*card, words));
+        std::ops::ControlFlow::Continue(())
+    });
+    assert!(kept.card_limit && out.card_limit);
+    assert_eq!(streamed.len(), 25_000);
+    assert_eq!(kept.punched.len(), 25_000);
+    assert!(out.punched.is_empty() && out.values.is_empty() && out.words.is_empty());
+    for (k, (card, words)) in streamed.iter().enumerate() {
+        assert_eq!(*card, kept.punched[k], "card {k}");
+        assert_eq!(*words, Some(kept.words[k]), "card {k}");
+        assert_eq!(runtime::decode_card(card), kept.values[k]);
+    }
+    assert_eq!(
+        (kept.words[0].count, kept.words[0].print),
+        (1, false),
+        "PUNCH FLOAT(I)"
+    );
+    assert!(kept.words[1].print, "PRINT");
+    assert_eq!((out.stop, out.instructions), (kept.stop, kept.instructions));
+    // no card at all allowed: the first one ends the run
+    let none = Limits { cards: 0, ..limits };
+    let mut given = 0;
+    let out = runtime::prepare_program(&forever, &[], &none)
+        .unwrap()
+        .run_streamed(&none, machine::NoObserver, |_, _| {
+            given += 1;
+            std::ops::ControlFlow::Continue(())
+        });
+    assert!(out.card_limit && given == 0);
+    // the sink ends the run: no more cards after its Break
+    let mut given = 0;
+    let out = prepared().run_streamed(&limits, machine::NoObserver, |_, _| {
+        given += 1;
+        match given {
+            3 => std::ops::ControlFlow::Break(()),
+            _ => std::ops::ControlFlow::Continue(()),
+        }
+    });
+    assert_eq!(given, 3);
+    assert!(!out.card_limit && !out.timed_out);
+    assert!(out.instructions < kept.instructions);
+}
