@@ -192,12 +192,20 @@ fn simh_scripts_are_bounded_too() {
     let s = Scratch::new("runaway-simh");
     let punch = s.write(
         "punch.ini",
-        "set cpu 2k\nset cdp1 wiring=8word\natt cdp1 -n p.dck\nd csw 7100278000\nd ar 8000\ngo\n",
+        "set cpu 2k\nset cdp1 wiring=8word\natt cdp1 -n p.dck\nd csw 7100278000\nd ar 8000\ngo\n\
+         echo the script goes on\n",
     );
     let o = ibm650(&[&"simh", &punch, &"--max-cards", &"5"]);
     let err = stderr(&o);
     assert!(err.contains("punch.ini:6:1: `go`"), "{err}");
     assert!(err.contains("stopped after punching 5 cards"), "{err}");
+    // the script went on after the stopped `go`, as SIMH's does, but exits 1, not 0
+    assert!(stdout(&o).contains("the script goes on"), "{}", stdout(&o));
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("a run was stopped by --max-cards: exit status 1"),
+        "{err}"
+    );
     assert_eq!(
         std::fs::read_to_string(s.join("p.dck"))
             .unwrap()
@@ -218,6 +226,42 @@ fn simh_scripts_are_bounded_too() {
     assert!(err.contains("loop.ini:3:1: `go`"), "{err}");
     assert!(err.contains("loop.ini:4:1: `go`"), "{err}");
     assert!(err.contains("(--timeout)"), "{err}");
+    assert_eq!(o.status.code(), Some(1), "{err}");
+}
+
+#[test]
+fn simh_exit_status_after_a_command_line_limit() {
+    let s = Scratch::new("runaway-simh-status");
+    let run = |name: &str, text: &str, args: &[&str]| {
+        let script = s.write(name, text);
+        let mut all: Vec<&dyn AsRef<std::ffi::OsStr>> = vec![&"simh", &script];
+        all.extend(args.iter().map(|a| a as &dyn AsRef<std::ffi::OsStr>));
+        let o = ibm650(&all);
+        (o.status.code(), stderr(&o))
+    };
+    let loop_go = "d csw 0080008000\nd ar 8000\ngo\n";
+    // the script's own `exit N` wins over the 1
+    let (code, err) = run(
+        "exit3.ini",
+        &format!("{loop_go}exit 3\n"),
+        &["--max-instructions", "1000"],
+    );
+    assert_eq!(code, Some(3), "{err}");
+    // --max-instructions without a runlimit of the script: 1
+    let (code, err) = run("mi.ini", loop_go, &["--max-instructions", "1000"]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("stopped by --max-instructions"), "{err}");
+    // the script's own runlimit is SIMH's: the script decides (0 here)
+    let (code, err) = run("rl.ini", &format!("runlimit 1000\n{loop_go}"), &[]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("Run time limit exhausted"), "{err}");
+    // a script that loops without running the machine is stopped 1 s after --timeout
+    let (code, err) = run("goto.ini", ":top\ngoto top\n", &["--timeout", "0.1"]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(
+        err.contains("goto.ini:2:1: `goto top`: the script was still running 1 s after --timeout: stopped here"),
+        "{err}"
+    );
 }
 
 #[test]

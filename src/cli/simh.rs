@@ -1,14 +1,16 @@
 //! `ibm650 simh SCRIPT.ini [ARGS…] [--batch] [--no-timing] [--max-instructions N]
-//! [--max-cards N] [--timeout SECONDS] [--quiet] [--trace FILE ...] [--break ADDR ...]
-//! [--watch ADDR ...]`: run one of the kit's SIMH scripts unchanged, in the script's folder
+//! [--max-cards N] [--timeout SECONDS] [--sandbox DIR] [--quiet] [--trace FILE ...]
+//! [--break ADDR ...] [--watch ADDR ...]`: run one of the kit's SIMH scripts unchanged, in the script's folder
 //! (`jobs::simh`, docs/simh.md); the trace and breakpoint options are those of every way of
 //! running (docs/inspect.md): a breakpoint or watchpoint ends the script where it stopped
 //! (exit code 1).
 //!
 //! What the script shows (`echo`, `ex`, stop messages, echoed punch lines, deck listings) goes
 //! to standard output; notes on ignored settings and the messages of failed commands to
-//! standard error. Exit code: the script's `exit N` (0 when it runs to its end); 2 when a command
-//! is outside the subset or the script cannot be read.
+//! standard error. Exit code: the script's `exit N` (0 when it runs to its end), except that a
+//! run stopped by `--max-cards`, `--timeout` or `--max-instructions` (without a `runlimit` of
+//! the script) makes a 0 a 1 (the script still goes on after that `go`, as SIMH's does); 2 when
+//! a command is outside the subset, the script cannot be read or is outside `--sandbox`.
 
 use clap::Args;
 use std::path::PathBuf;
@@ -36,6 +38,10 @@ pub struct SimhArgs {
     /// Stop the runs after this many seconds of wall-clock time (e.g. 2.5).
     #[arg(long, value_name = "SECONDS", value_parser = super::parse_seconds)]
     pub timeout: Option<std::time::Duration>,
+    /// Refuse every file and folder the script names outside DIR (cd, attach, do, del,
+    /// carddeck, if -f): for a script one does not trust to stay in its folder.
+    #[arg(long, value_name = "DIR")]
+    pub sandbox: Option<PathBuf>,
     /// Show nothing on standard output (notes and failed commands still go to standard error).
     #[arg(long, short)]
     pub quiet: bool,
@@ -68,6 +74,7 @@ pub fn run(args: &SimhArgs) -> i32 {
         trace: args.inspect.trace.clone(),
         inspect: settings,
         symbols,
+        sandbox: args.sandbox.clone(),
     };
     match jobs::simh::run_script(&args.script, &args.args, options) {
         Ok(outcome) => {
@@ -77,7 +84,10 @@ pub fn run(args: &SimhArgs) -> i32 {
                     diag::count(outcome.failed_commands as u64, "command", "commands")
                 );
             }
-            outcome.exit_code
+            if let (Some(limit), 0) = (outcome.limited, outcome.exit_code) {
+                eprintln!("ibm650 simh: a run was stopped by {limit}: exit status 1");
+            }
+            outcome.status()
         }
         Err(e) => {
             super::report_error(&e);

@@ -538,3 +538,149 @@ det all
         assert!(e.message.contains("not in the subset"), "{bad}: {e}");
     }
 }
+
+/// `--sandbox`: every way a script names a file or folder is refused outside the sandbox (the
+/// command fails, reported with its line; the script goes on), and works inside it.
+#[test]
+fn a_sandbox_refuses_every_path_outside_it() {
+    let dir = scratch("sandbox");
+    let sandbox = dir.join("box");
+    std::fs::create_dir_all(sandbox.join("sub")).unwrap();
+    std::fs::write(dir.join("outside.dck"), "1\n").unwrap();
+    std::fs::write(dir.join("other.ini"), "echo other\n").unwrap();
+    std::fs::write(sandbox.join("prog.dck"), PROGRAM).unwrap();
+    let escapes = [
+        "cd ..",
+        "cd /",
+        "att cdr1 ../outside.dck",
+        "att cdr1 prog.dck,../outside.dck",
+        "att cdp1 -n ../p.dck",
+        "att cdp1 ../outside.dck",
+        "att cdp0 ../pr.txt",
+        "att cdp0 -n sub/../../pr.txt",
+        "del ../outside.dck",
+        "do ../other.ini",
+        "carddeck join prog.dck as ../j.dck",
+        "carddeck join ../outside.dck as j.dck",
+        "carddeck split 1 prog.dck a.dck ../b.dck",
+        "carddeck split 1 ../outside.dck a.dck b.dck",
+        "carddeck print ../outside.dck",
+        "if exist ../outside.dck echo yes",
+        "if -f \"../outside.dck\" == \"prog.dck\" echo yes",
+        "att mt0 ../t.tap",
+        "att dsk0 ../d.dsk",
+        "att cdr1 kit:soap/soapII.dck",
+    ];
+    let mut script = String::from("set cpu 2k, 653, cntrlunit\n");
+    for e in escapes {
+        script.push_str(e);
+        script.push('\n');
+    }
+    // inside: a folder, a deck, a punch file named through `..` that stays inside
+    script.push_str(
+        "cd sub\natt cdr1 ../prog.dck\natt cdp1 -n ../p.dck\nd csw 7019519999\nd ar 8000\ngo\n\
+         det cdp1\ncd ..\ncarddeck join p.dck as j.dck\ndel p.dck\necho done\n",
+    );
+    std::fs::write(sandbox.join("main.ini"), &script).unwrap();
+    let (shown, notes) = (Captured::new(), Captured::new());
+    let options = ScriptOptions {
+        console: shown.console(),
+        notes: notes.console(),
+        sandbox: Some(sandbox.clone()),
+        ..ScriptOptions::default()
+    };
+    let o = run_script(&sandbox.join("main.ini"), &[], options)
+        .unwrap_or_else(|e| panic!("{e}\n{}", notes.text()));
+    let notes = notes.text();
+    assert_eq!(o.failed_commands, escapes.len(), "{notes}");
+    for (i, e) in escapes.iter().enumerate() {
+        let line = i + 2;
+        let note = notes
+            .lines()
+            .find(|l| l.contains(&format!("main.ini:{line}:")))
+            .unwrap_or_else(|| panic!("`{e}`: no message\n{notes}"));
+        assert!(
+            note.contains("outside the sandbox") && note.contains("refused"),
+            "`{e}`: {note}"
+        );
+    }
+    assert!(shown.text().ends_with("done\n"), "{}", shown.text());
+    assert!(!shown.text().contains("yes") && !shown.text().contains("other"));
+    // nothing outside was written or removed; inside, the run's deck was joined
+    let mut outside: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    outside.sort();
+    assert_eq!(outside, ["box", "other.ini", "outside.dck"]);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("outside.dck")).unwrap(),
+        "1\n"
+    );
+    assert!(sandbox.join("j.dck").exists() && !sandbox.join("p.dck").exists());
+    // a script outside the sandbox is not run
+    let e = run_script(
+        &dir.join("other.ini"),
+        &[],
+        ScriptOptions {
+            sandbox: Some(sandbox.clone()),
+            ..ScriptOptions::default()
+        },
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("outside the sandbox"), "{e}");
+    let e = run_script(
+        &sandbox.join("main.ini"),
+        &[],
+        ScriptOptions {
+            sandbox: Some(dir.join("no such folder")),
+            ..ScriptOptions::default()
+        },
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("the sandbox"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A script is read as bytes: a comment line may hold any bytes (Latin-1 here), a command
+/// with a byte that is not UTF-8 is an error naming the byte by value and its place (never a
+/// U+FFFD read in its stead); in a `do` file the `do` fails with that message.
+#[test]
+fn a_byte_that_is_not_utf8_in_a_command_is_named_by_value_and_place() {
+    let dir = scratch("bytes");
+    let write = |name: &str, bytes: &[u8]| std::fs::write(dir.join(name), bytes).unwrap();
+    write(
+        "ok.ini",
+        b"; caf\xe9 (Latin-1 in a comment)\n  # \xff\xfe\necho caf\xc3\xa9\n",
+    );
+    write("bad.ini", b"; fine\necho ok\necho caf\xe9\n");
+    write("outer.ini", b"do bad.ini\necho after\n");
+    let (shown, notes) = (Captured::new(), Captured::new());
+    let options = || ScriptOptions {
+        console: shown.console(),
+        notes: notes.console(),
+        ..ScriptOptions::default()
+    };
+    let o = run_script(&dir.join("ok.ini"), &[], options()).unwrap();
+    assert_eq!((o.exit_code, o.failed_commands), (0, 0));
+    assert_eq!(shown.text(), "café\n");
+    let e = run_script(&dir.join("bad.ini"), &[], options()).unwrap_err();
+    let text = e.to_string();
+    assert!(
+        text.starts_with(&format!("{}:3:9: ", dir.join("bad.ini").display())),
+        "{text}"
+    );
+    assert!(text.contains("byte \\xe9 is not UTF-8 text"), "{text}");
+    assert!(!text.contains('\u{fffd}'), "{text}");
+    assert!(!shown.text().contains("ok\n"), "nothing of it was done");
+    let o = run_script(&dir.join("outer.ini"), &[], options()).unwrap();
+    assert_eq!(o.failed_commands, 1);
+    let notes = notes.text();
+    assert!(notes.contains("outer.ini:1:1: `do bad.ini`: "), "{notes}");
+    assert!(
+        notes.contains("bad.ini:3:9: byte \\xe9 is not UTF-8 text"),
+        "{notes}"
+    );
+    assert!(shown.text().ends_with("after\n"), "{}", shown.text());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -359,7 +359,7 @@ impl Interp {
                 let decks = file
                     .split(',')
                     .map(|f| self.path_text(frame, f.trim()))
-                    .collect();
+                    .collect::<Result<_, _>>()?;
                 self.step(
                     frame,
                     Step {
@@ -377,7 +377,7 @@ impl Interp {
                     frame,
                     Step {
                         punch: Some(PunchSpec {
-                            file: Some(self.path_text(frame, &file)),
+                            file: Some(self.path_text(frame, &file)?),
                             wiring: None,
                             print: None,
                             echo: None,
@@ -392,12 +392,12 @@ impl Interp {
             "CDP0" => {
                 let before = match new {
                     true => None,
-                    false => std::fs::read(self.file(&file)).ok(),
+                    false => std::fs::read(self.file(&file)?).ok(),
                 };
                 self.step(
                     frame,
                     Step {
-                        printer: Some(self.path_text(frame, &file)),
+                        printer: Some(self.path_text(frame, &file)?),
                         ..Step::default()
                     },
                 )?;
@@ -418,7 +418,7 @@ impl Interp {
             Some(Medium::Tape(n)) => Step {
                 tape: Some(TapeSpec {
                     unit: TapeUnitNumber(n),
-                    file: self.path_text(frame, file),
+                    file: self.path_text(frame, file)?,
                     new,
                     protect: false,
                 }),
@@ -427,7 +427,7 @@ impl Interp {
             Some(Medium::Disk(n)) => Step {
                 ramac: Some(RamacSpec {
                     unit: RamacUnitNumber(n),
-                    file: self.path_text(frame, file),
+                    file: self.path_text(frame, file)?,
                 }),
                 ..Step::default()
             },
@@ -439,7 +439,7 @@ impl Interp {
 
     /// The cards already in a punch file attached without `-n` (SIMH punches after them).
     fn kept_cards(&self, file: &str, new: bool) -> Result<Option<Vec<cards::Card>>, Failed> {
-        let path = self.file(file);
+        let path = self.file(file)?;
         if new || !path.exists() {
             return Ok(None);
         }
@@ -590,8 +590,12 @@ impl Interp {
                 if inputs.is_empty() {
                     return Err(fail("carddeck join: no file to join"));
                 }
-                let join = inputs.iter().map(|f| self.path_text(frame, f)).collect();
-                let into = Spanned::new(frame.span_of(dest), IntoFiles::One(dest.clone()));
+                let join = inputs
+                    .iter()
+                    .map(|f| self.path_text(frame, f))
+                    .collect::<Result<_, _>>()?;
+                let dest = self.path_text(frame, dest)?;
+                let into = Spanned::new(dest.span(), IntoFiles::One(dest.into_inner()));
                 self.deck_step(
                     frame,
                     DeckOp {
@@ -619,12 +623,12 @@ impl Interp {
                     }
                 }
                 let source = self.split_source(frame, source)?;
-                op.split = Some(Spanned::new(frame.span(), source));
+                op.split = Some(self.path_text(frame, &source)?);
                 op.into = Some(Spanned::new(
                     frame.span(),
                     IntoFiles::Many(vec![
-                        self.path_text(frame, first),
-                        self.path_text(frame, second),
+                        self.path_text(frame, first)?,
+                        self.path_text(frame, second)?,
                     ]),
                 ));
                 self.deck_step(frame, op)
@@ -633,7 +637,7 @@ impl Interp {
                 let [file] = &words[..] else {
                     return Err(fail("carddeck print FILE"));
                 };
-                let print = self.path_text(frame, file);
+                let print = self.path_text(frame, file)?;
                 self.deck_step(
                     frame,
                     DeckOp {
@@ -704,8 +708,27 @@ impl Interp {
     }
 
     /// A file name as a path value of a step, placed at the word in the script line.
-    fn path_text(&self, frame: &Frame, word: &str) -> PathText {
-        Spanned::new(frame.span_of(word), word.to_string())
+    /// In a sandbox, the name is the real path it resolves to, refused outside the sandbox
+    /// (and a `kit:` name, the kit being outside).
+    fn path_text(&self, frame: &Frame, word: &str) -> Result<PathText, Failed> {
+        let span = frame.span_of(word);
+        if self.sandbox.is_none() {
+            return Ok(Spanned::new(span, word.to_string()));
+        }
+        if word.starts_with(crate::paths::KIT_PREFIX) {
+            return Err(fail(format!(
+                "{}: kit: files are outside the sandbox (--sandbox): refused",
+                diag::shown(word)
+            )));
+        }
+        let real = self.file(word)?;
+        let text = real.to_str().ok_or_else(|| {
+            fail(format!(
+                "{}: the sandbox's path of it is not UTF-8 text",
+                diag::shown(word)
+            ))
+        })?;
+        Ok(Spanned::new(span, text.to_string()))
     }
 
     // ---- files and folders ----
@@ -717,7 +740,7 @@ impl Interp {
         if file.is_empty() {
             return Err(fail("delete which file?"));
         }
-        let path = self.file(file);
+        let path = self.file(file)?;
         match std::fs::remove_file(&path) {
             Ok(()) => Ok(Flow::Next),
             Err(_) if sw.contains('Q') => Ok(Flow::Next),
@@ -727,7 +750,7 @@ impl Interp {
 
     fn cd(&mut self, rest: &str) -> Done {
         let dir = unquote(rest.trim());
-        let target = self.file(dir);
+        let target = self.file(dir)?;
         if !target.is_dir() {
             return Err(fail(format!("{}: no such folder", target.display())));
         }
@@ -777,11 +800,18 @@ impl Interp {
                 "do {name}: nested too deep ({MAX_DO_DEPTH} levels)"
             )));
         }
-        let mut path = self.file(&name);
-        if !path.exists() && self.file(&format!("{name}.sim")).exists() {
-            path = self.file(&format!("{name}.sim"));
+        let mut path = self.file(&name)?;
+        if !path.exists() {
+            if let Ok(sim) = self.file(&format!("{name}.sim")) {
+                if sim.exists() {
+                    path = sim;
+                }
+            }
         }
-        let script = Script::load(&path).map_err(|e| fail(format!("{}: {e}", path.display())))?;
+        let script = Script::load(&path).map_err(|(at, e)| match at.line {
+            0 => fail(format!("{}: {e}", path.display())),
+            _ => fail(format!("{at}: {e}")),
+        })?;
         let mut inner = Frame::new(Rc::new(script), args);
         self.depth += 1;
         let flow = self.run_frame(&mut inner);

@@ -20,8 +20,9 @@ pub trait Context {
     fn memory(&self, address: u16) -> Option<i64>;
     /// An environment variable.
     fn variable(&self, name: &str) -> Option<String>;
-    /// A file's bytes (for `-f`), or None when it cannot be read.
-    fn file(&self, name: &str) -> Option<Vec<u8>>;
+    /// A file's bytes (for `-f` and `exist`), `None` when it cannot be read; an error when the
+    /// name may not be looked at (outside a sandbox).
+    fn file(&self, name: &str) -> Result<Option<Vec<u8>>, String>;
 }
 
 /// Evaluate the condition at the start of `text` (after `if` and its switches `switches`);
@@ -41,7 +42,7 @@ pub fn evaluate<'a>(
     let (w, rest) = next_word(text);
     if w.eq_ignore_ascii_case("EXIST") {
         let (name, rest) = next_word(rest);
-        let found = ctx.file(unquote(&name)).is_some();
+        let found = ctx.file(unquote(&name))?.is_some();
         return Ok((found != not, rest));
     }
     let (value, rest) = if text.starts_with('"') || text.starts_with('\'') {
@@ -69,7 +70,7 @@ fn compare_strings<'a>(
         return Err(format!("{b:?}: the second string must be quoted"));
     }
     let ordering = if switches.contains('F') {
-        let (fa, fb) = (ctx.file(unquote(&a)), ctx.file(unquote(&b)));
+        let (fa, fb) = (ctx.file(unquote(&a))?, ctx.file(unquote(&b))?);
         match (fa, fb) {
             (None, None) => std::cmp::Ordering::Equal,
             (None, Some(_)) => std::cmp::Ordering::Less,
@@ -451,8 +452,11 @@ mod tests {
         fn variable(&self, name: &str) -> Option<String> {
             (name == "X").then(|| "7".to_string())
         }
-        fn file(&self, name: &str) -> Option<Vec<u8>> {
-            self.files.get(name).map(|b| b.to_vec())
+        fn file(&self, name: &str) -> Result<Option<Vec<u8>>, String> {
+            if name.starts_with("../") {
+                return Err(format!("{name} is outside the sandbox"));
+            }
+            Ok(self.files.get(name).map(|b| b.to_vec()))
         }
     }
 
@@ -497,6 +501,11 @@ mod tests {
         assert!(eval("not \"a.dck\" == \"missing\" x", "F").0);
         assert!(eval("exist \"a.dck\" x", "").0);
         assert!(!eval("exist missing x", "").0);
+        // a file the context may not look at (outside a sandbox) is an error, not "missing"
+        for c in ["exist ../x x", "\"../a\" == \"b.dck\" x"] {
+            let e = evaluate(c, "F", &fake()).unwrap_err();
+            assert!(e.contains("outside the sandbox"), "{c}: {e}");
+        }
     }
 
     #[test]

@@ -17,6 +17,7 @@
 
 mod commands;
 pub mod cond;
+pub mod sandbox;
 pub mod text;
 
 use crate::console::Console;
@@ -58,6 +59,9 @@ pub struct ScriptOptions {
     pub inspect: inspect::Settings,
     /// Names and source cards for the trace and the stops (`--symbols LISTING`).
     pub symbols: inspect::Symbols,
+    /// Every file and folder the script names must be inside this folder (`--sandbox DIR`,
+    /// [`sandbox`]); the script itself too.
+    pub sandbox: Option<PathBuf>,
 }
 
 impl Default for ScriptOptions {
@@ -74,6 +78,7 @@ impl Default for ScriptOptions {
             trace: None,
             inspect: inspect::Settings::default(),
             symbols: inspect::Symbols::default(),
+            sandbox: None,
         }
     }
 }
@@ -87,7 +92,26 @@ pub struct Outcome {
     pub failed_commands: usize,
     /// Instructions executed in all.
     pub instructions: u64,
+    /// The command-line limit (`--max-cards`, `--timeout`, `--max-instructions` when no
+    /// `runlimit` was in force) that stopped a run, if one did: the script went on, as SIMH's
+    /// does after a failed `go`, but `ibm650 simh` then exits 1 rather than 0.
+    pub limited: Option<&'static str>,
 }
+
+impl Outcome {
+    /// The process exit status: the script's `exit N`; 1 instead of 0 when a command-line
+    /// limit stopped a run ([`Outcome::limited`]).
+    pub fn status(&self) -> i32 {
+        match (self.exit_code, self.limited) {
+            (0, Some(_)) => 1,
+            (c, _) => c,
+        }
+    }
+}
+
+/// How long after `--timeout` a script that has not ended (a `goto` loop that runs nothing) is
+/// stopped where it is.
+pub const TIMEOUT_GRACE: std::time::Duration = std::time::Duration::from_secs(1);
 
 /// A script that cannot go on: a command outside the subset, or a script that cannot be read.
 #[derive(Debug, thiserror::Error)]
@@ -107,8 +131,26 @@ pub fn run_script(
     args: &[String],
     options: ScriptOptions,
 ) -> Result<Outcome, ScriptError> {
-    let loaded = Script::load(script).map_err(|message| ScriptError {
+    let refused = |message| ScriptError {
         at: Location::file(script),
+        command: format!("do {}", script.display()),
+        message,
+    };
+    let sandbox = match &options.sandbox {
+        Some(dir) => Some(sandbox::Sandbox::new(dir).map_err(refused)?),
+        None => None,
+    };
+    // in a sandbox the script is named by its real path, which must be inside
+    let real;
+    let script = match &sandbox {
+        Some(sb) => {
+            real = sb.check(script).map_err(refused)?;
+            real.as_path()
+        }
+        None => script,
+    };
+    let loaded = Script::load(script).map_err(|(at, message)| ScriptError {
+        at,
         command: format!("do {}", script.display()),
         message,
     })?;
@@ -126,6 +168,7 @@ pub fn run_script(
         ..RunOptions::default()
     };
     let mut interp = Interp::new(dir, options);
+    interp.sandbox = sandbox;
     let trace_error = |e: crate::JobError| ScriptError {
         at: Location::file(script),
         command: "--trace".into(),
@@ -147,6 +190,7 @@ pub fn run_script(
         },
         failed_commands: interp.failed,
         instructions: interp.session.executed(),
+        limited: interp.limited,
     })
 }
 
@@ -159,16 +203,40 @@ struct Script {
 }
 
 impl Script {
-    fn load(path: &Path) -> Result<Script, String> {
-        let bytes = std::fs::read(path).map_err(|e| format!("cannot read the script: {e}"))?;
-        let text = String::from_utf8_lossy(&bytes).into_owned();
+    /// Read a script. Its commands are UTF-8 text: a byte that is not is an error naming it by
+    /// value and place (never read as U+FFFD); a comment line (`;` or `#` first) may hold any
+    /// bytes (Latin-1 in a comment is shown as U+FFFD, and never done).
+    fn load(path: &Path) -> Result<Script, (Location, String)> {
+        let bytes = std::fs::read(path)
+            .map_err(|e| (Location::file(path), format!("cannot read the script: {e}")))?;
+        let mut text = String::with_capacity(bytes.len());
         let mut lines = Vec::new();
-        let mut start = 0;
-        for l in text.split_inclusive('\n') {
-            let body = l.trim_end_matches(['\n', '\r']);
+        for (n, l) in bytes.split_inclusive(|&b| b == b'\n').enumerate() {
+            let start = text.len();
+            let piece = match std::str::from_utf8(l) {
+                Ok(s) => std::borrow::Cow::Borrowed(s),
+                Err(_) if is_comment(l) => String::from_utf8_lossy(l),
+                Err(e) => {
+                    let good = e.valid_up_to();
+                    let column = std::str::from_utf8(&l[..good]).map_or(0, |p| p.chars().count());
+                    let at = Location {
+                        file: path.to_path_buf(),
+                        line: n + 1,
+                        column: column + 1,
+                    };
+                    return Err((
+                        at,
+                        format!(
+                            "byte \\x{:02x} is not UTF-8 text (a SIMH script's commands are UTF-8 text; only comment lines may hold other bytes)",
+                            l[good]
+                        ),
+                    ));
+                }
+            };
+            text.push_str(&piece);
+            let body = piece.trim_end_matches(['\n', '\r']);
             let body = body.strip_prefix('\u{feff}').unwrap_or(body);
             lines.push((start, body.to_string()));
-            start += l.len();
         }
         Ok(Script {
             src: Source {
@@ -178,6 +246,15 @@ impl Script {
             lines,
         })
     }
+}
+
+/// A comment line: `;` or `#` before anything but blanks (and a byte-order mark).
+fn is_comment(line: &[u8]) -> bool {
+    let line = line.strip_prefix("\u{feff}".as_bytes()).unwrap_or(line);
+    matches!(
+        line.iter().find(|&&b| b != b' ' && b != b'\t'),
+        Some(b';' | b'#')
+    )
 }
 
 /// One `do` level: the script, its arguments, where it is, its `on` settings.
@@ -295,6 +372,12 @@ struct Interp {
     runlimit: Option<u64>,
     /// `do` nesting.
     depth: usize,
+    /// Every file named must be inside it (`--sandbox`).
+    sandbox: Option<sandbox::Sandbox>,
+    /// `--timeout`: runs stop at once after it; [`TIMEOUT_GRACE`] later the script stops.
+    deadline: Option<std::time::Instant>,
+    /// The command-line limit that stopped a run ([`Outcome::limited`]).
+    limited: Option<&'static str>,
 }
 
 impl Interp {
@@ -324,6 +407,9 @@ impl Interp {
             failed: 0,
             runlimit: None,
             depth: 0,
+            sandbox: None,
+            deadline: options.timeout.map(|t| std::time::Instant::now() + t),
+            limited: None,
         }
     }
 
@@ -340,6 +426,18 @@ impl Interp {
             let line = line.trim();
             if line.is_empty() || line.starts_with(':') {
                 continue;
+            }
+            if self
+                .deadline
+                .is_some_and(|d| std::time::Instant::now() >= d + TIMEOUT_GRACE)
+            {
+                self.limited = Some("--timeout");
+                self.notes.line(&format!(
+                    "{}: `{line}`: the script was still running {} s after --timeout: stopped here",
+                    frame.location(),
+                    TIMEOUT_GRACE.as_secs()
+                ));
+                return Ok(Flow::Exit(1));
             }
             match self.exec(frame, line)? {
                 Flow::Next => {}
@@ -455,10 +553,23 @@ impl Interp {
         self.session
             .step(&frame.script.src, &mut self.paths, self.steps, &spanned)
             .map_err(|f| match f.error {
-                crate::JobError::Limit { executed, .. } => Failed::Status(
-                    Status::Runtime,
-                    format!("Run time limit exhausted ({executed} instructions)"),
-                ),
+                crate::JobError::Limit { executed, .. } => {
+                    if self.runlimit.is_none() {
+                        self.limited.get_or_insert("--max-instructions");
+                    }
+                    Failed::Status(
+                        Status::Runtime,
+                        format!("Run time limit exhausted ({executed} instructions)"),
+                    )
+                }
+                e @ crate::JobError::CardLimit { .. } => {
+                    self.limited.get_or_insert("--max-cards");
+                    e.into()
+                }
+                e @ crate::JobError::Timeout { .. } => {
+                    self.limited.get_or_insert("--timeout");
+                    e.into()
+                }
                 crate::JobError::Break { what, .. } => Failed::Break(what),
                 e => e.into(),
             })
@@ -473,9 +584,14 @@ impl Interp {
         ));
     }
 
-    /// A file named in the script, relative to the current folder.
-    fn file(&self, name: &str) -> PathBuf {
-        self.cwd.join(name)
+    /// A file named in the script, relative to the current folder; in a sandbox its real path,
+    /// refused outside it.
+    fn file(&self, name: &str) -> Result<PathBuf, Failed> {
+        let path = self.cwd.join(name);
+        match &self.sandbox {
+            Some(sb) => sb.check(&path).map_err(fail),
+            None => Ok(path),
+        }
     }
 
     /// A prompt's answer (`set env -P`): a line from the answers, empty in `--batch` or at the
@@ -523,7 +639,11 @@ impl cond::Context for View<'_> {
             .or_else(|| self.0.special(&name.to_ascii_uppercase()))
     }
 
-    fn file(&self, name: &str) -> Option<Vec<u8>> {
-        std::fs::read(self.0.file(name)).ok()
+    fn file(&self, name: &str) -> Result<Option<Vec<u8>>, String> {
+        match self.0.file(name) {
+            Ok(path) => Ok(std::fs::read(path).ok()),
+            Err(Failed::Status(_, m)) => Err(m),
+            Err(_) => Err(format!("{}: refused", diag::shown(name))),
+        }
     }
 }
