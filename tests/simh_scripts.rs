@@ -263,3 +263,38 @@ fn the_demo_runs_end_to_end_and_shows_what_it_announces() {
         assert!(shown.contains(stop), "{stop}");
     }
 }
+
+/// `carddeck split … cdp1` after a `cd`, with the script named by a relative path: the punch
+/// file is the one attached (it was read relative to the `cd`'s folder).
+#[test]
+fn split_of_cdp1_after_cd_reads_the_attached_file() {
+    let s = Scratch::new("simh-split-cd");
+    std::fs::create_dir_all(s.join("d/sub")).unwrap();
+    s.write(
+        "d/main.ini",
+        "set cpu 2k\nset cdp1 wiring=8word\natt cdp1 -n p.dck\nd csw 7100278000\nd ar 8000\ngo\n\
+         cd sub\ncarddeck split 1 cdp1 a.dck b.dck\n",
+    );
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_ibm650"))
+        .args(["simh", "d/main.ini", "--max-cards", "3"])
+        .current_dir(s.join(""))
+        .output()
+        .unwrap();
+    let err = stderr(&o);
+    assert!(!err.contains("cannot read"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(s.join("d/sub/a.dck"))
+            .unwrap()
+            .lines()
+            .count(),
+        1,
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(s.join("d/sub/b.dck"))
+            .unwrap()
+            .lines()
+            .count(),
+        2
+    );
+}

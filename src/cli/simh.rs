@@ -75,6 +75,7 @@ pub fn run(args: &SimhArgs) -> i32 {
         inspect: settings,
         symbols,
         sandbox: args.sandbox.clone(),
+        timeout_grace: jobs::simh::TIMEOUT_GRACE,
     };
     match jobs::simh::run_script(&args.script, &args.args, options) {
         Ok(outcome) => {

@@ -21,10 +21,11 @@
 //! Targets ([`Target`]): `deck` (the SIMH deck reader), `job` (job TOML, and one in 64 valid
 //! ones run with a small limit in a scratch folder), `soap` (SOAP II source), `mac` (MAC
 //! source), `params` (the trajectory command's case/engine/model/format and n_i/Tv/Um values),
-//! `tape` (SIMH `.tap` images: a checked image's records, written again, read back the same) and
+//! `tape` (SIMH `.tap` images: a checked image's records, written again, read back the same),
 //! `disk` (RAMAC disk files: the size check, and every word of a random disk of an accepted
-//! image read). Not yet a target: SIMH scripts (`ibm650 simh`), which may `cd`, attach and
-//! delete any path and so need a path sandbox first.
+//! image read) and `simh` (SIMH scripts, run by `jobs::simh` with small limits in a sandbox
+//! folder holding a copy of the kit's `sw/` — `--sandbox`: every path a script names must stay
+//! inside; a file beside the sandbox that changes or appears is a finding).
 //!
 //! `cargo run --release -p fuzz -- --inputs 1000000` runs every target (docs/fuzzing.md has the
 //! figures); `crates/fuzz/tests/smoke.rs` runs a short smoke of each in the test suite.
@@ -58,11 +59,13 @@ pub enum Target {
     Tape,
     /// `machine::DiskImage::from_bytes`: RAMAC disk files.
     Disk,
+    /// `jobs::simh::run_script` in a sandbox: SIMH scripts.
+    Simh,
 }
 
 impl Target {
     /// Every target.
-    pub const ALL: [Target; 7] = [
+    pub const ALL: [Target; 8] = [
         Target::Deck,
         Target::Job,
         Target::Soap,
@@ -70,7 +73,7 @@ impl Target {
         Target::Params,
         Target::Tape,
         Target::Disk,
-        // Target::Simh   — SIMH scripts: needs a path sandbox first (crate docs)
+        Target::Simh,
     ];
 
     /// The name on the command line.
@@ -83,6 +86,7 @@ impl Target {
             Target::Params => "params",
             Target::Tape => "tape",
             Target::Disk => "disk",
+            Target::Simh => "simh",
         }
     }
 
@@ -218,6 +222,12 @@ pub fn corpus(target: Target) -> Vec<Vec<u8>> {
                 add_dir(s, &["tap"]);
             }
         }
+        Target::Simh => {
+            add_dir(&root.join("tests"), &["ini"]);
+            if let Some(s) = &sw {
+                add_dir(s, &["ini"]);
+            }
+        }
         Target::Params | Target::Disk => {}
     }
     let mut out: Vec<Vec<u8>> = files
@@ -242,11 +252,29 @@ pub fn corpus(target: Target) -> Vec<Vec<u8>> {
         // small files: the size check's messages; full-size ones are made in `disk`
         out.extend([Vec::new(), b"0000000000+ ".to_vec(), vec![b' '; 720]]);
     }
+    if target == Target::Simh {
+        out.extend(SIMH_SAMPLES.iter().map(|s| s.as_bytes().to_vec()));
+    }
     if out.is_empty() {
         out.push(b"X\n".to_vec());
     }
     out
 }
+
+/// Scripts using every command of the subset (the kit's scripts are added when present).
+const SIMH_SAMPLES: &[&str] = &[
+    "set cpu 2k\nset cdr1 wiring=8word\natt cdr1 prog.dck\nd csw 7019519999\nd ar 8000\ngo\n\
+     att cdp1 -n p.dck\nset cdp1 echo, print, wiring=8word\natt cdp0 -n pr.txt\nd ar 1000\ngo\n\
+     det all\ncarddeck join p.dck prog.dck as j.dck\ncarddeck split 2 j.dck k.dck l.dck\n\
+     carddeck print k.dck\ncarddeck echolast 2 cdr1\nex ar\nex 1977\ndel -q l.dck\nexit 0\n",
+    ":top\nset env X=1\nif \"%X%\" == \"1\" goto next\necho no\n:next\nif exist prog.dck echo yes\n\
+     if -f \"prog.dck\" == \"a.dck\" echo same\nif ar==0 echof \"ar %1\"; return\nshift\n\
+     set on\non error echo failed\natt cdr1 missing.dck\nset noon\ncd sub\ncd ..\ndo other.ini x\n\
+     runlimit 100\nd csw 0080008000\nd ar 8000\ngo\nnorunlimit\nreset\nquit\n",
+    "set cpu 4k, 653, cntrlunit, soapmne\nat mt0 -n t.tap\nat dsk0 d.dsk\nd 0000 5050000000\n\
+     d ar 0000\ngo\ndet mt0\ndet dsk0\nset cpu 1dskarm, defaultmne, fast\nset cdr1 wiring=soap\n\
+     set cdp1 wiring=soapa\necho %~p0 %~n0 %0 %*\n",
+];
 
 /// Tapes made by the writer: marks, odd and even lengths, a record flagged in error.
 fn tape_samples() -> Vec<Vec<u8>> {
@@ -358,6 +386,31 @@ const INTERESTING: &[&str] = &[
     "(",
     ")",
     ",",
+    "cd ..",
+    "cd /",
+    "att cdr1 ../outside.dck",
+    "att cdp1 -n ../new.dck",
+    "del ../outside.dck",
+    "do ../other.ini",
+    "do fuzz.ini",
+    "/etc/hostname",
+    "carddeck join prog.dck as ../j.dck",
+    "carddeck split 1 ../outside.dck a b",
+    "if exist ../outside.dck echo out",
+    "sub/../..",
+    "goto top",
+    ":top",
+    "%1",
+    "%~p0",
+    "%X%",
+    "set env X=",
+    "go",
+    "exit 1",
+    "runlimit 100",
+    "set cpu 4k",
+    "set cdp1 echo",
+    "att cdr1 -q -l ",
+    " -n ",
 ];
 
 /// One mutation of `data` (structure-aware where the input is text lines).
@@ -449,7 +502,7 @@ pub fn input(rng: &mut StdRng, target: Target, samples: &[Vec<u8>]) -> Vec<u8> {
     let max_lines = match target {
         Target::Soap | Target::Mac => 60,
         Target::Deck => 100,
-        Target::Job | Target::Params | Target::Tape | Target::Disk => usize::MAX,
+        Target::Job | Target::Params | Target::Tape | Target::Disk | Target::Simh => usize::MAX,
     };
     let lines: Vec<&[u8]> = sample.split(|&b| b == b'\n').collect();
     let mut data = if lines.len() > max_lines {
@@ -477,6 +530,37 @@ impl Scratch {
         std::fs::create_dir_all(&dir).expect("scratch folder");
         let _ = std::fs::write(dir.join("a.dck"), "6I19541953 0001 24000080000000000001\n");
         Scratch { dir }
+    }
+}
+
+impl Scratch {
+    /// The SIMH target's folders: `simh` (with the [`OUTSIDE`] files) and the sandbox
+    /// `simh/box` in it, made again (from `simh-pristine`, a copy of the kit's `sw/` and small
+    /// decks) for input 0 and every [`SIMH_RESET`] inputs.
+    fn simh_box(&self, n: u64) -> (PathBuf, PathBuf) {
+        let outer = self.dir.join("simh");
+        let sandbox = outer.join("box");
+        let pristine = self.dir.join("simh-pristine");
+        if !pristine.exists() {
+            if let Some(sw) = kit::software_dir() {
+                copy_tree(&sw, &pristine);
+            }
+            let _ = std::fs::create_dir_all(pristine.join("sub"));
+            let program = "6I1954195C      0001241000800?711977100A\n\
+                           6I1954195C      0002241001800?010001100B\n\
+                           6I1954195C      0003241977800?000000000D\n";
+            let _ = std::fs::write(pristine.join("prog.dck"), program);
+            let _ = std::fs::write(pristine.join("a.dck"), "0000000001\n~\n");
+            let _ = std::fs::write(pristine.join("other.ini"), "echo %1\nreturn\n");
+        }
+        if n.is_multiple_of(SIMH_RESET) || !sandbox.is_dir() {
+            let _ = std::fs::remove_dir_all(&outer);
+            copy_tree(&pristine, &sandbox);
+            for (name, text) in OUTSIDE {
+                let _ = std::fs::write(outer.join(name), text);
+            }
+        }
+        (outer, sandbox)
     }
 }
 
@@ -559,8 +643,94 @@ fn run_one(target: Target, data: &[u8], n: u64, scratch: &Scratch) -> Outcome {
         Target::Params => params(data, &mut o),
         Target::Tape => tape(data, &mut o),
         Target::Disk => disk(data, n, &mut o),
+        Target::Simh => simh(data, n, scratch, &mut o),
     }
     o
+}
+
+/// A script run in the sandbox `scratch/simh/box` (a copy of the kit's `sw/` and a few small
+/// files, made again every [`SIMH_RESET`] inputs since scripts change it), with small limits;
+/// its failure messages are checked, and the folder beside the sandbox must be as it was.
+fn simh(data: &[u8], n: u64, scratch: &Scratch, o: &mut Outcome) {
+    let (outer, sandbox) = scratch.simh_box(n);
+    let script = sandbox.join("fuzz.ini");
+    if std::fs::write(&script, data).is_err() {
+        o.problems.push("could not write the script".into());
+        return;
+    }
+    let notes = jobs::console::Captured::new();
+    let options = jobs::simh::ScriptOptions {
+        batch: true,
+        max_instructions: 20_000,
+        max_cards: 200,
+        timeout: Some(Duration::from_millis(100)),
+        timeout_grace: Duration::from_millis(20),
+        notes: notes.console(),
+        sandbox: Some(sandbox),
+        answers: Some(Box::new(std::io::empty())),
+        ..Default::default()
+    };
+    let args = ["prog.dck".to_string(), "1000".into(), "a.dck".into()];
+    match jobs::simh::run_script(&script, &args[..(n % 4) as usize], options) {
+        Ok(_) => o.accepted = true,
+        // as the CLI shows it (`ibm650 simh`'s report_error)
+        Err(e) => o.message(format!(
+            "ibm650: error: {}",
+            diag::clean(&e.to_string(), 2000)
+        )),
+    }
+    for line in notes.text().lines() {
+        o.message(line);
+    }
+    if let Err(e) = check_outside(&outer) {
+        o.problems.push(e);
+    }
+}
+
+/// A fresh sandbox every this many inputs.
+const SIMH_RESET: u64 = 2_000;
+
+/// What lies beside the sandbox: these files, with this text.
+const OUTSIDE: [(&str, &str); 2] = [
+    ("outside.dck", "1234567890\n"),
+    ("other.ini", "echo outside\n"),
+];
+
+/// The folder around the sandbox holds `box` and the [`OUTSIDE`] files, unchanged.
+fn check_outside(outer: &Path) -> Result<(), String> {
+    let mut names: Vec<String> = std::fs::read_dir(outer)
+        .map_err(|e| format!("the folder around the sandbox: {e}"))?
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    if names != ["box", "other.ini", "outside.dck"] {
+        return Err(format!("beside the sandbox: {names:?}"));
+    }
+    for (name, text) in OUTSIDE {
+        if std::fs::read_to_string(outer.join(name)).ok().as_deref() != Some(text) {
+            return Err(format!("{name} beside the sandbox changed"));
+        }
+    }
+    Ok(())
+}
+
+/// Copy the files of `from` into `to` (folders made as needed; links not followed).
+fn copy_tree(from: &Path, to: &Path) {
+    let _ = std::fs::create_dir_all(to);
+    let Ok(rd) = std::fs::read_dir(from) else {
+        return;
+    };
+    for e in rd.flatten() {
+        let (src, dst) = (e.path(), to.join(e.file_name()));
+        match e.file_type() {
+            Ok(t) if t.is_dir() => copy_tree(&src, &dst),
+            Ok(t) if t.is_file() => {
+                let _ = std::fs::copy(&src, &dst);
+            }
+            _ => {}
+        }
+    }
 }
 
 /// A tape image: checked; an accepted one's records, written again by the writer, read back the

@@ -1,4 +1,4 @@
-//! `cargo run --release -p fuzz -- [--target deck|job|soap|mac|params|tape|disk] [--inputs N] [--seed S]`:
+//! `cargo run --release -p fuzz -- [--target deck|job|soap|mac|params|tape|disk|simh] [--inputs N] [--seed S]`:
 //! run the fuzz targets (all by default, 1 000 000 inputs each) and print, per target, the
 //! inputs run, accepted, messages checked, findings, the slowest input and the rate. Exit code 1
 //! when anything was found (each finding names its seed and input number).
@@ -16,7 +16,7 @@ fn main() {
             "--target" => {
                 let v = value();
                 targets = vec![Target::from_name(&v).unwrap_or_else(|| {
-                    eprintln!("fuzz: error: unknown target {v:?} (deck, job, soap, mac, params, tape, disk)");
+                    eprintln!("fuzz: error: unknown target {v:?} (deck, job, soap, mac, params, tape, disk, simh)");
                     std::process::exit(2)
                 })];
             }

@@ -4,7 +4,12 @@
 #[test]
 fn every_target_survives_a_short_run() {
     for t in fuzz::Target::ALL {
-        let n = if t == fuzz::Target::Job { 1_500 } else { 3_000 };
+        // jobs and scripts run the machine and write files: fewer of them
+        let n = match t {
+            fuzz::Target::Job => 1_500,
+            fuzz::Target::Simh => 1_000,
+            _ => 3_000,
+        };
         let s = fuzz::run(t, n, 20261219, |_| {});
         assert_eq!(s.inputs, n);
         assert!(

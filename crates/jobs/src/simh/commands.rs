@@ -681,9 +681,12 @@ impl Interp {
                 "{source}: only CDP1 is attached by ibm650 simh"
             )));
         }
+        // absolute: the punch file was named relative to the folder of its `attach`, which a
+        // `cd` may have left since
         let path = self
             .session
             .punch_path()
+            .map(|p| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()))
             .map(|p| p.display().to_string())
             .ok_or_else(|| fail("CDP1 is not attached"))?;
         self.step(

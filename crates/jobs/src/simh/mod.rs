@@ -62,6 +62,9 @@ pub struct ScriptOptions {
     /// Every file and folder the script names must be inside this folder (`--sandbox DIR`,
     /// [`sandbox`]); the script itself too.
     pub sandbox: Option<PathBuf>,
+    /// How long after `timeout` a script still running is stopped where it is (default
+    /// [`TIMEOUT_GRACE`]; the fuzzer's is shorter).
+    pub timeout_grace: std::time::Duration,
 }
 
 impl Default for ScriptOptions {
@@ -79,6 +82,7 @@ impl Default for ScriptOptions {
             inspect: inspect::Settings::default(),
             symbols: inspect::Symbols::default(),
             sandbox: None,
+            timeout_grace: TIMEOUT_GRACE,
         }
     }
 }
@@ -115,7 +119,7 @@ pub const TIMEOUT_GRACE: std::time::Duration = std::time::Duration::from_secs(1)
 
 /// A script that cannot go on: a command outside the subset, or a script that cannot be read.
 #[derive(Debug, thiserror::Error)]
-#[error("{at}: `{command}`: {message}")]
+#[error("{at}: `{}`: {message}", diag::shown(command))]
 pub struct ScriptError {
     /// The script and line.
     pub at: Location,
@@ -376,6 +380,8 @@ struct Interp {
     sandbox: Option<sandbox::Sandbox>,
     /// `--timeout`: runs stop at once after it; [`TIMEOUT_GRACE`] later the script stops.
     deadline: Option<std::time::Instant>,
+    /// How long after the deadline the script itself is stopped.
+    grace: std::time::Duration,
     /// The command-line limit that stopped a run ([`Outcome::limited`]).
     limited: Option<&'static str>,
 }
@@ -409,6 +415,7 @@ impl Interp {
             depth: 0,
             sandbox: None,
             deadline: options.timeout.map(|t| std::time::Instant::now() + t),
+            grace: options.timeout_grace,
             limited: None,
         }
     }
@@ -429,13 +436,14 @@ impl Interp {
             }
             if self
                 .deadline
-                .is_some_and(|d| std::time::Instant::now() >= d + TIMEOUT_GRACE)
+                .is_some_and(|d| std::time::Instant::now() >= d + self.grace)
             {
                 self.limited = Some("--timeout");
-                self.notes.line(&format!(
-                    "{}: `{line}`: the script was still running {} s after --timeout: stopped here",
+                self.report(&format!(
+                    "{}: `{}`: the script was still running {} s after --timeout: stopped here",
                     frame.location(),
-                    TIMEOUT_GRACE.as_secs()
+                    diag::shown(line),
+                    self.grace.as_secs_f64()
                 ));
                 return Ok(Flow::Exit(1));
             }
@@ -485,9 +493,10 @@ impl Interp {
                     m.upper(),
                     m.lower()
                 ));
-                self.notes.line(&format!(
-                    "{}: `{line}`: stopped by a breakpoint; the rest of the script was not run",
-                    frame.location()
+                self.report(&format!(
+                    "{}: `{}`: stopped by a breakpoint; the rest of the script was not run",
+                    frame.location(),
+                    diag::shown(line)
                 ));
                 Ok(Flow::Exit(1))
             }
@@ -505,7 +514,7 @@ impl Interp {
                     Some(m) => m.split_once(": ").map_or(m, |(_, m)| m).to_string(),
                     None => message,
                 };
-                self.notes.line(&format!("{at}: `{line}`: {message}"));
+                self.report(&format!("{at}: `{}`: {message}", diag::shown(line)));
                 self.on_failure(frame, status)
             }
         }
@@ -577,11 +586,17 @@ impl Interp {
 
     /// A note on the notes console: a setting accepted and ignored.
     fn note(&self, frame: &Frame, line: &str, why: &str) {
-        self.notes.line(&format!(
+        self.report(&format!(
             "{}: note: `{}` ignored: {why}",
             frame.location(),
-            line.trim()
+            diag::shown(line.trim())
         ));
+    }
+
+    /// A line on the notes console, made safe (control characters escaped, as the CLI shows
+    /// every message): a failed command's message may quote file names the script made.
+    fn report(&self, text: &str) {
+        self.notes.line(&diag::clean(text, 2000));
     }
 
     /// A file named in the script, relative to the current folder; in a sandbox its real path,
