@@ -258,3 +258,29 @@ fn mac_run_trace_and_break_show_the_source() {
     assert!(out.contains("stop: break"), "{out}");
     assert!(out.contains("op-code breakpoint 71"), "{out}");
 }
+
+/// A floating result beyond the 653's range: the 653 wraps the characteristic and goes on
+/// (MACHINE.md §2.8), and compiled code does not test the overflow indicator, so the value
+/// punched is wrong; `mac --run` says so on stderr (the run itself ended at its STOP: exit 0).
+/// A program without overflow gets no such warning.
+#[test]
+fn mac_run_warns_when_the_overflow_indicator_is_on_at_the_end() {
+    let dir = temp_dir("overflow");
+    let (code, out, err) = mac_run(
+        &dir,
+        "o.mac",
+        "      X = 1.0E40\n      Y = X*X\n      PUNCH Y\n      STOP\n",
+        &[],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    // 1e80 with its characteristic wrapped modulo 100: the 653's result, not 1e80
+    let card = out.lines().find(|l| l.starts_with("card")).unwrap();
+    assert_eq!(card, "card    1: 1e-20");
+    assert!(
+        err.contains("o.mac: the overflow indicator is on at the end of the run"),
+        "{err}"
+    );
+    let (code, out, err) = mac_run(&dir, "s.mac", SMALL, &[]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(!err.contains("overflow"), "{err}");
+}

@@ -231,6 +231,14 @@ fn run_on_emulator(
     let _ = report.flush();
     drop(report);
     explain_stop(args, &out, hit.as_deref());
+    if out.overflow {
+        eprintln!(
+            "ibm650: warning: {}: the overflow indicator is on at the end of the run: a result \
+             overflowed (a floating value beyond 10^49, or a fixed-point sum beyond ten digits) \
+             and compiled MAC code does not test it; values computed from it are wrong",
+            args.source.display()
+        );
+    }
     Ok(if out.stopped_normally() { 0 } else { 1 })
 }
 

@@ -132,6 +132,13 @@ fn execute(
             });
         }
         let out = m.take_punched();
+        // compiled code never tests the overflow indicator: on at the end, some result left
+        // the 653's range (the native decimal engine refuses the same trajectory)
+        if m.overflow() {
+            return Err(Error::Overflowed {
+                instructions: r.instructions,
+            });
+        }
         let normal =
             r.stop.kind == machine::StopKind::Programmed && r.stop.ar == mac::runtime::STOP_CODE;
         let last = out.last().map(runtime::decode_card);

@@ -151,6 +151,12 @@ pub enum Error {
     /// The native decimal engine left the 653's floating-point range.
     #[error("the trajectory leaves the 653's floating-point range ({0} operations overflowed, underflowed or divided by zero)")]
     OutOfRange(u64),
+    /// The emulated program's overflow indicator came on (compiled code does not test it).
+    #[error("emulator: the overflow indicator came on during the trajectory ({instructions} instructions): it leaves the 653's floating-point range")]
+    Overflowed {
+        /// Instructions of the trajectory's run.
+        instructions: u64,
+    },
     /// The --punch file is refused or cannot be written.
     #[error(transparent)]
     Output(#[from] outputs::Error),

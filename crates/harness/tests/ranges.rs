@@ -120,4 +120,12 @@ fn n_i_bound_of_the_8_digit_program() {
         Some(true),
         "n_i = 280 should overflow the 8-digit program"
     );
+    // the emulated program too: its overflow indicator is on, and the engine says so
+    #[cfg(feature = "emulator")]
+    {
+        let e =
+            harness::emulator::run(&[inputs(280.0, 0.0, 0.0)], Model::Reconstructed).unwrap_err();
+        assert!(matches!(e, harness::Error::Overflowed { .. }), "{e}");
+        assert!(e.to_string().contains("overflow indicator"), "{e}");
+    }
 }

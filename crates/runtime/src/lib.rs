@@ -539,6 +539,11 @@ pub struct RunOutput {
     pub timed_out: bool,
     /// The run was ended by [`Limits::cards`]: the program punched one card more (not kept).
     pub card_limit: bool,
+    /// The machine's overflow indicator at the end of the run. Compiled MAC code never tests
+    /// it (nor does the library), so it is on when any result overflowed: a floating
+    /// characteristic beyond 99 (the 653 wraps it and goes on, MACHINE.md §2.8), a fixed-point
+    /// sum beyond ten digits. Values computed from such a result are wrong.
+    pub overflow: bool,
 }
 
 impl RunOutput {
@@ -767,6 +772,7 @@ impl Prepared {
             called_from: None,
             timed_out,
             card_limit,
+            overflow: m.overflow(),
         };
         if out.domain_error().is_some() {
             out.called_from = counter.last_call;
