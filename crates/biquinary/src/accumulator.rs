@@ -337,7 +337,7 @@ impl Accumulator {
     }
 
     /// |acc| += m × 10^10.
-    #[inline(never)]
+    #[inline]
     fn add_upper(&mut self, m: &Digits) -> AddOutcome {
         AddOutcome {
             overflow: add10_assign(&mut self.upper, m, false),
@@ -346,7 +346,7 @@ impl Accumulator {
     }
 
     /// |acc| += m, carrying into the upper half.
-    #[inline(never)]
+    #[inline]
     fn add_lower(&mut self, m: &Digits) -> AddOutcome {
         let carry = add10_assign(&mut self.lower, m, false);
         AddOutcome {
@@ -356,7 +356,7 @@ impl Accumulator {
     }
 
     /// |acc| −= m × 10^10; the sign changes if m × 10^10 > |acc|.
-    #[inline(never)]
+    #[inline]
     fn subtract_upper(&mut self, m: &Digits) -> AddOutcome {
         if sub10_assign(&mut self.upper, m, false) {
             return AddOutcome::default();
@@ -377,7 +377,7 @@ impl Accumulator {
     }
 
     /// |acc| −= m, borrowing from the upper half; the sign changes if m > |acc|.
-    #[inline(never)]
+    #[inline]
     fn subtract_lower(&mut self, m: &Digits) -> AddOutcome {
         if sub10_assign(&mut self.lower, m, false) {
             return AddOutcome::default();

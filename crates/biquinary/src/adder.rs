@@ -196,9 +196,10 @@ pub(crate) fn sub10(a: &Digits, b: &Digits, borrow_in: bool) -> (Digits, bool) {
     serial(&SUB, a, b, !borrow_in, true)
 }
 
-/// `a += b + carry_in` in place; returns the carry out. Written whole into `a` (out of line,
-/// so the ten digits are stored as two wide writes that the next read can be served from).
-#[inline(never)]
+/// `a += b + carry_in` in place; returns the carry out. Written whole into `a` (the ten digits
+/// are assembled in registers and stored as two wide writes). Inlined: out of line it cost
+/// more instructions and no less CPU time (measured on the countdown loop).
+#[inline]
 pub(crate) fn add10_assign(a: &mut Digits, b: &Digits, carry_in: bool) -> bool {
     let (r, carry) = serial(&ADD, a, b, carry_in, false);
     *a = r;
@@ -206,7 +207,7 @@ pub(crate) fn add10_assign(a: &mut Digits, b: &Digits, carry_in: bool) -> bool {
 }
 
 /// `a −= b + borrow_in` in place; returns `true` when no borrow left the top.
-#[inline(never)]
+#[inline]
 pub(crate) fn sub10_assign(a: &mut Digits, b: &Digits, borrow_in: bool) -> bool {
     let (r, no_borrow) = serial(&SUB, a, b, !borrow_in, true);
     *a = r;

@@ -202,7 +202,7 @@ pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome,
     acc.upper = right_aligned(a.digits());
     let divisor = right_aligned(dist.digits());
     let mut eleventh = Digit::ZERO;
-    let mut multiples = Multiples::new(&divisor);
+    let mut multiples = Multiples::all(&divisor);
     for digit in 1..=10 {
         out.word_times += 18 * subtract_as_often(acc, &mut eleventh, &divisor, &mut multiples);
         if digit == 10 {

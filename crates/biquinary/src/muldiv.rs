@@ -60,6 +60,26 @@ impl Multiples {
         }
     }
 
+    /// All nine multiples at once, each the one below plus base (a divide compares with
+    /// nearly all of them: forming them in one run costs less than forming each on demand).
+    pub(crate) fn all(base: &Digits) -> Multiples {
+        let mut m = Multiples::new(base);
+        m.low[1] = *base;
+        m.keys[1] = key11(Digit::ZERO, base);
+        for k in 2..10 {
+            let (low, carry) = add10_wide(&m.low[k - 1], base, false);
+            m.low[k] = low;
+            m.top[k] = if carry {
+                succ_digit(m.top[k - 1])
+            } else {
+                m.top[k - 1]
+            };
+            m.keys[k] = key11(m.top[k], &low);
+        }
+        m.made = 0b11_1111_1110;
+        m
+    }
+
     /// k × base (1 ≤ k ≤ 9): (ten low digits, 11th digit).
     #[inline]
     pub(crate) fn get(&mut self, k: u32) -> (&Digits, Digit) {
@@ -248,7 +268,7 @@ impl Accumulator {
     /// quotient digit is at most 9.
     pub(crate) fn divide_magnitudes(&mut self, d: &[Digit; 10]) -> DivOutcome {
         let mut outcome = DivOutcome::default();
-        let mut multiples = Multiples::new(d);
+        let mut multiples = Multiples::all(d);
         for _ in 0..10 {
             let eleventh = self.shift_left_digits(1);
             let Some(q) = multiples.quotient_digit(eleventh, &self.upper) else {
@@ -322,6 +342,11 @@ mod tests {
             [1, 3, 5, 7, 9, 2, 4, 6, 8],
         ];
         for b in BASES {
+            let mut all = Multiples::all(&digits(b));
+            for k in 1..=9 {
+                let (low, top) = all.get(k);
+                assert_eq!(value(top, low), b * k as u64, "{b} × {k} (all)");
+            }
             for order in orders {
                 let mut m = Multiples::new(&digits(b));
                 for k in order {

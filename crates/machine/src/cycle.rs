@@ -129,6 +129,57 @@ impl Machine {
             && ((da as usize) < self.drum.len() || class.intersects(EXECUTABLE))
     }
 
+    /// The developed addresses of a [`Route::FastDeveloped`] word and the iteration, drum
+    /// position and fixed time of its execution (the IAS interlock waited for and the device
+    /// work due fired, as in the general step), with its timing record for this execution;
+    /// `None` (nothing changed) when the developed DA is one the fast cycle cannot take.
+    #[inline(never)]
+    #[allow(clippy::type_complexity)]
+    fn developed(
+        &mut self,
+        c: &crate::drum::Cached,
+        info: &isa::OpInfo,
+        ready: u64,
+        p_ready: u32,
+    ) -> Option<(u16, u16, u64, u32, u32, FastTiming)> {
+        let timing = self.config.timing;
+        let mut f = c.fast;
+        let da = self.index.developed_by(c.tag.da, c.tag.da_reg);
+        if !self.fast_data_address(da, info) {
+            return None;
+        }
+        let ia = self.index.developed_by(c.tag.ia, c.tag.ia_reg);
+        f.da_drum = (da as usize) < self.drum.len();
+        f.da_pos = if f.da_drum { (da % 50) as u8 } else { 0 };
+        let da_ias = !f.da_drum && self.is_ias(da);
+        let (mut t, mut p) = if timing {
+            // Each tag costs a word time after the fetch.
+            let tags = (c.tag.da_reg != 0) as u32 + (c.tag.ia_reg != 0) as u32;
+            let mut p = f.at_pos as u32 + tags;
+            if p >= 50 {
+                p -= 50;
+            }
+            (ready + (wait(p_ready, f.at_pos as u32) + tags) as u64, p)
+        } else {
+            (ready, p_ready)
+        };
+        if da_ias {
+            // The IAS: its interlock (for a read with timing on), and the device work due.
+            t = self.ias_ready(t, info.reads && timing);
+            p = self.timing.position(t);
+        } else if info.reads && f.da_drum && timing {
+            t += wait(p, f.da_pos as u32) as u64;
+            p = f.da_pos as u32;
+        }
+        f.da_ias = da_ias;
+        self.pr = Decoded {
+            da,
+            ia,
+            ..c.decoded
+        };
+        Some((da, ia, t, p, info.timing.fixed_part(p), f))
+    }
+
     /// The general step, out of line (the fast loop stays small).
     #[inline(never)]
     fn step_general(&mut self) -> Result<(), Stop> {
@@ -172,36 +223,13 @@ impl Machine {
             self.pr = d;
             (d.da, d.ia, t, p, s0)
         } else {
-            let da = self.index.developed_by(c.tag.da, c.tag.da_reg);
-            if !self.fast_data_address(da, info) {
-                return self.step_general();
-            }
-            let ia = self.index.developed_by(c.tag.ia, c.tag.ia_reg);
-            f.da_drum = (da as usize) < self.drum.len();
-            f.da_pos = if f.da_drum { (da % 50) as u8 } else { 0 };
-            let da_ias = !f.da_drum && self.is_ias(da);
-            let (mut t, mut p) = if timing {
-                // Each tag costs a word time after the fetch.
-                let tags = (c.tag.da_reg != 0) as u32 + (c.tag.ia_reg != 0) as u32;
-                let mut p = f.at_pos as u32 + tags;
-                if p >= 50 {
-                    p -= 50;
+            match self.developed(&c, info, ready, p_ready) {
+                Some((da, ia, t, p, s0, developed)) => {
+                    f = developed;
+                    (da, ia, t, p, s0)
                 }
-                (ready + (wait(p_ready, f.at_pos as u32) + tags) as u64, p)
-            } else {
-                (ready, p_ready)
-            };
-            if da_ias {
-                // The IAS: its interlock (for a read with timing on), and the device work due.
-                t = self.ias_ready(t, info.reads && timing);
-                p = self.timing.position(t);
-            } else if info.reads && f.da_drum && timing {
-                t += wait(p, f.da_pos as u32) as u64;
-                p = f.da_pos as u32;
+                None => return self.step_general(),
             }
-            f.da_ias = da_ias;
-            self.pr = Decoded { da, ia, ..d };
-            (da, ia, t, p, info.timing.fixed_part(p))
         };
         self.ic = ar;
         self.prop = d.op;
