@@ -19,8 +19,20 @@
 //! multiplier digit and another per multiple formed.
 
 use crate::adder::{add10, add10_wide, pair, Digits, ZEROS};
-use crate::digit::Digit;
+use crate::digit::{Digit, CODES};
 use crate::lines::{ADD, PRODUCT};
+
+/// The code of a count 0..=15 (counts never exceed 9; above, the value mod 10 as
+/// `Digit::from_value` gives it).
+const COUNT_CODES: [u8; 16] = {
+    let mut t = [0u8; 16];
+    let mut v = 0;
+    while v < 16 {
+        t[v] = CODES[v % 10];
+        v += 1;
+    }
+    t
+};
 
 /// The columns of one set: sum digits (codes) and how many carries left each column (a count,
 /// entering the result as a digit one place up, as a quotient digit's count does in FDV).
@@ -45,11 +57,12 @@ impl Columns {
         self.count[k] += (e >> 14) as u8 & 1;
     }
 
-    /// The counts as digit codes (each at most 9).
+    /// The counts as digit codes (each at most 9: `CODES` indexed directly, without the
+    /// reduction mod 10 of `Digit::from_value`).
     fn count_codes(&self) -> [u8; 20] {
         let mut c = [0u8; 20];
         for (k, code) in c.iter_mut().enumerate() {
-            *code = Digit::from_value(self.count[k]).code();
+            *code = COUNT_CODES[(self.count[k] & 15) as usize];
         }
         c
     }
