@@ -6,7 +6,8 @@
 //!   `\u{9d}`), so no message sends an escape sequence to the terminal; other characters shown
 //!   as themselves (`é`, not its UTF-8 bytes); long input cut to [`MAX_ECHO`] characters with a
 //!   count of what was left out;
-//! * [`clean`]: a whole message escaped and cut;
+//! * [`clean`]: a whole message escaped and cut; [`one_line`]: the same with line ends and tabs
+//!   escaped too;
 //! * [`count`]: `1 instruction`, `2 instructions`.
 //!
 //! No dependencies: the lowest crates (cards, soap, mac) use it.
@@ -56,6 +57,14 @@ pub fn clean(message: &str, limit: usize) -> String {
     out
 }
 
+/// A one-line message made safe: every control character escaped, line ends and tabs too (a
+/// message quoting input it did not cut, such as a script's command words), at most `limit`
+/// characters.
+pub fn one_line(message: &str, limit: usize) -> String {
+    let escaped: String = message.chars().map(shown_char).collect();
+    clean(&escaped, limit)
+}
+
 /// `1 instruction`, `2 instructions`.
 pub fn count(n: u64, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
@@ -73,6 +82,8 @@ mod tests {
         let s = shown(&long);
         assert!(s.ends_with("… (249 more characters)"), "{s}");
         assert_eq!(clean("a\u{7}b\nc", 100), "a\\x07b\nc");
+        assert_eq!(one_line("a\tb\nc\u{1b}", 100), "a\\tb\\nc\\x1b");
+        assert!(one_line(&"x".repeat(50), 10).starts_with("xxxxxxxxxx… (40 more"));
         assert_eq!(shown_char('\u{9d}'), "\\u{9d}");
         assert_eq!(count(1, "card", "cards"), "1 card");
     }

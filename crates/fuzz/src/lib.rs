@@ -815,14 +815,31 @@ fn params(data: &[u8], o: &mut Outcome) {
     }
 }
 
-/// Run `inputs` inputs of `target` from `seed`; `progress` is called every 100 000 inputs.
-pub fn run(target: Target, inputs: u64, seed: u64, mut progress: impl FnMut(&Summary)) -> Summary {
+/// Run `inputs` inputs of `target` from `seed`; `progress` is called every 100 000 inputs and
+/// after every input with a finding (so a caller can show findings as they come).
+pub fn run(target: Target, inputs: u64, seed: u64, progress: impl FnMut(&Summary)) -> Summary {
+    run_from(target, 0, inputs, seed, progress)
+}
+
+/// [`run`] from input number `from` (the inputs before it are made, to replay the generator,
+/// but not run): to look again at a finding far into a long run.
+pub fn run_from(
+    target: Target,
+    from: u64,
+    inputs: u64,
+    seed: u64,
+    mut progress: impl FnMut(&Summary),
+) -> Summary {
     let samples = corpus(target);
     let scratch = Scratch::new(target.name());
     let mut rng = StdRng::seed_from_u64(seed ^ (target as u64) << 32);
     let mut s = Summary::default();
+    for _ in 0..from {
+        input(&mut rng, target, &samples);
+    }
     let started = Instant::now();
-    for n in 0..inputs {
+    for n in from..from.saturating_add(inputs) {
+        let found = s.findings.len();
         let data = input(&mut rng, target, &samples);
         let t = Instant::now();
         let result = std::panic::catch_unwind(|| run_one(target, &data, n, &scratch));
@@ -859,7 +876,7 @@ pub fn run(target: Target, inputs: u64, seed: u64, mut progress: impl FnMut(&Sum
                 }
             }
         }
-        if (n + 1) % 100_000 == 0 {
+        if (n + 1) % 100_000 == 0 || s.findings.len() > found {
             s.wall = started.elapsed();
             progress(&s);
         }

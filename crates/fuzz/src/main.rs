@@ -1,14 +1,16 @@
-//! `cargo run --release -p fuzz -- [--target deck|job|soap|mac|params|tape|disk|simh] [--inputs N] [--seed S]`:
-//! run the fuzz targets (all by default, 1 000 000 inputs each) and print, per target, the
-//! inputs run, accepted, messages checked, findings, the slowest input and the rate. Exit code 1
-//! when anything was found (each finding names its seed and input number).
+//! `cargo run --release -p fuzz -- [--target deck|job|soap|mac|params|tape|disk|simh] [--inputs N]
+//! [--seed S] [--from K]`: run the fuzz targets (all by default, 1 000 000 inputs each, from
+//! input 0 or K) and print, per target, the inputs run, accepted, messages checked, findings,
+//! the slowest input and the rate; each finding (with its seed and input number) on standard
+//! error as soon as it is found. Exit code 1 when anything was found.
 
-use fuzz::{run, Target};
+use fuzz::{run_from, Target};
 
 fn main() {
     let mut targets: Vec<Target> = Target::ALL.to_vec();
     let mut inputs: u64 = 1_000_000;
     let mut seed: u64 = 1;
+    let mut from: u64 = 0;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || args.next().unwrap_or_default();
@@ -22,8 +24,9 @@ fn main() {
             }
             "--inputs" => inputs = value().parse().unwrap_or(inputs),
             "--seed" => seed = value().parse().unwrap_or(seed),
+            "--from" => from = value().parse().unwrap_or(from),
             _ => {
-                eprintln!("fuzz: error: unknown argument {a:?} (--target T, --inputs N, --seed S)");
+                eprintln!("fuzz: error: unknown argument {a:?} (--target T, --inputs N, --seed S, --from K)");
                 std::process::exit(2)
             }
         }
@@ -34,16 +37,23 @@ fn main() {
     );
     println!("|---|---:|---:|---:|---:|---:|---:|");
     for t in targets {
-        let s = run(t, inputs, seed, |s| {
-            eprintln!(
-                "{}: {} inputs, {} findings, {:.0} s",
-                t.name(),
-                s.inputs,
-                s.findings.len(),
-                s.wall.as_secs_f64()
-            )
+        let mut shown = 0;
+        let s = run_from(t, from, inputs, seed, |s| {
+            for f in &s.findings[shown..] {
+                eprintln!("{}: {f}", t.name());
+            }
+            shown = s.findings.len();
+            if s.inputs.is_multiple_of(100_000) {
+                eprintln!(
+                    "{}: {} inputs, {} findings, {:.0} s",
+                    t.name(),
+                    s.inputs,
+                    s.findings.len(),
+                    s.wall.as_secs_f64()
+                )
+            }
         });
-        for f in &s.findings {
+        for f in &s.findings[shown..] {
             eprintln!("{}: {f}", t.name());
         }
         found |= !s.findings.is_empty();

@@ -425,6 +425,19 @@ echo never
     assert_eq!(r.lines(), ["went on"]);
     let r = run("noon", "set on\nset noon\ndel gone\necho went on\nignore\n");
     assert_eq!(r.lines(), ["went on"]);
+    // an `on` action that fails is reported and does not run itself again (it recursed until
+    // the stack overflowed: found by the fuzzer)
+    let r = run(
+        "on-error-fails",
+        "set on\non error del gone; echo handled\ndel gone\necho went on\n",
+    );
+    assert_eq!(r.lines(), ["handled", "went on"], "{}", r.notes);
+    assert_eq!(r.ok().failed_commands, 2, "{}", r.notes);
+    let r = run(
+        "on-error-loops",
+        "set on\non error do main.ini\ndel gone\necho went on\n",
+    );
+    assert!(r.outcome.is_ok(), "{}", r.notes);
     let r = run_with(
         "on-return",
         &[

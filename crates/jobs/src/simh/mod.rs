@@ -119,7 +119,7 @@ pub const TIMEOUT_GRACE: std::time::Duration = std::time::Duration::from_secs(1)
 
 /// A script that cannot go on: a command outside the subset, or a script that cannot be read.
 #[derive(Debug, thiserror::Error)]
-#[error("{at}: `{}`: {message}", diag::shown(command))]
+#[error("{at}: `{}`: {}", diag::shown(command), diag::one_line(message, 2000))]
 pub struct ScriptError {
     /// The script and line.
     pub at: Location,
@@ -382,6 +382,8 @@ struct Interp {
     deadline: Option<std::time::Instant>,
     /// How long after the deadline the script itself is stopped.
     grace: std::time::Duration,
+    /// An `on` action is being done (its failures run no `on` action).
+    in_on_action: bool,
     /// The command-line limit that stopped a run ([`Outcome::limited`]).
     limited: Option<&'static str>,
 }
@@ -416,6 +418,7 @@ impl Interp {
             sandbox: None,
             deadline: options.timeout.map(|t| std::time::Instant::now() + t),
             grace: options.timeout_grace,
+            in_on_action: false,
             limited: None,
         }
     }
@@ -521,9 +524,11 @@ impl Interp {
     }
 
     /// After a failed command: with `set on`, the `on` action for the condition (or `on
-    /// error`'s; in a nested `do` file, `return` when there is none).
+    /// error`'s; in a nested `do` file, `return` when there is none). A command of an `on`
+    /// action that fails is reported and does not run an `on` action again (`on error att cdr1
+    /// missing.dck` would otherwise call itself without end).
     fn on_failure(&mut self, frame: &mut Frame, status: Status) -> Result<Flow, ScriptError> {
-        if !frame.on_check {
+        if !frame.on_check || self.in_on_action {
             return Ok(Flow::Next);
         }
         let name = match status {
@@ -536,7 +541,12 @@ impl Interp {
             .or_else(|| frame.on.get("ERROR"))
             .cloned();
         match action {
-            Some(a) => self.run_actions(frame, &a),
+            Some(a) => {
+                self.in_on_action = true;
+                let flow = self.run_actions(frame, &a);
+                self.in_on_action = false;
+                flow
+            }
             None if self.depth > 1 => Ok(Flow::Return),
             None => Ok(Flow::Next),
         }
@@ -593,10 +603,10 @@ impl Interp {
         ));
     }
 
-    /// A line on the notes console, made safe (control characters escaped, as the CLI shows
-    /// every message): a failed command's message may quote file names the script made.
+    /// A line on the notes console, made safe (control characters escaped, tabs and line ends
+    /// too): a failed command's message may quote the script's words and file names it made.
     fn report(&self, text: &str) {
-        self.notes.line(&diag::clean(text, 2000));
+        self.notes.line(&diag::one_line(text, 2000));
     }
 
     /// A file named in the script, relative to the current folder; in a sandbox its real path,
