@@ -204,7 +204,7 @@ impl Accumulator {
     /// then the accumulator (1..=20). The −0 shortcut applies whenever the operand is −0 and the
     /// accumulator is −0 (so an SU/SL of +0, once negated by the machine, also takes it); nothing
     /// changes and `minus_zero_shortcut` is set (S = 0).
-    #[inline]
+    #[inline(always)]
     pub fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, InvalidDigit> {
         check_operand(&operand)?;
         self.check()?;
