@@ -338,3 +338,46 @@ fn stale_temporaries_of_dead_processes_are_cleaned_up() {
         assert_eq!(names(&s.path), ["a.dck", "c.dck"]);
     }
 }
+
+/// With `--out DIR` every output goes inside DIR: an absolute output path, or one that climbs
+/// out of DIR with `..`, is refused before anything runs, naming its place in the job file;
+/// without `--out` the same job writes where its paths say.
+#[test]
+fn with_out_every_output_stays_inside_it() {
+    let s = Scratch::new("out-inside");
+    s.write("in.dck", DECK);
+    let out = s.join("o");
+    let up = s.write(
+        "up.toml",
+        "[[step]]\ndeck = { join = [\"in.dck\"], into = \"first.dck\" }\n[[step]]\ndeck = { join = [\"in.dck\"], into = \"../escaped.dck\" }\n",
+    );
+    let o = ibm650(&[&"run", &up, &"--out", &out]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("up.toml:4:")
+            && err.contains("\"../escaped.dck\" climbs out of the --out folder"),
+        "{err}"
+    );
+    assert!(!s.join("escaped.dck").exists());
+    assert!(
+        !out.join("first.dck").exists(),
+        "step 1 ran before the refusal"
+    );
+    let abs = s.join("abs.dck");
+    let j = s.write(
+        "abs.toml",
+        &format!(
+            "[[step]]\ndeck = {{ join = [\"in.dck\"], into = \"{}\" }}\n",
+            abs.display()
+        ),
+    );
+    let o = ibm650(&[&"run", &j, &"--out", &out]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("is an absolute path"), "{}", stderr(&o));
+    assert!(!abs.exists());
+    // without --out: written where the job says
+    let o = ibm650(&[&"run", &j]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(abs.is_file());
+}

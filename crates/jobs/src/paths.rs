@@ -133,6 +133,15 @@ impl Paths {
         if rel.trim().is_empty() {
             return Err(src.error(text.span(), "empty file name"));
         }
+        if let Some(why) = self.out_dir.as_ref().and_then(|_| escapes(rel)) {
+            return Err(src.error(
+                text.span(),
+                format!(
+                    "\"{}\" {why}: with --out every output goes inside the --out folder; name it relative to that folder",
+                    diag::shown(rel)
+                ),
+            ));
+        }
         self.written.insert(normalise(rel));
         Ok(self.output_path(rel))
     }
@@ -155,6 +164,29 @@ impl Paths {
     pub fn forget(&mut self, rel: &str) {
         self.written.remove(&normalise(rel));
     }
+}
+
+/// Why an output path would leave the folder it is joined to (`--out`), looking at the path as
+/// written: absolute, or climbing above it with `..`. (A link inside the folder that points out
+/// of it is followed, as for any path.)
+fn escapes(rel: &str) -> Option<&'static str> {
+    let mut depth = 0i32;
+    for c in Path::new(rel).components() {
+        match c {
+            std::path::Component::Prefix(_) | std::path::Component::RootDir => {
+                return Some("is an absolute path")
+            }
+            std::path::Component::ParentDir => {
+                depth -= 1;
+                if depth < 0 {
+                    return Some("climbs out of the --out folder");
+                }
+            }
+            std::path::Component::Normal(_) => depth += 1,
+            std::path::Component::CurDir => {}
+        }
+    }
+    None
 }
 
 /// The key under which an output is remembered: the path text without `./` segments.
@@ -198,6 +230,25 @@ mod tests {
             PathBuf::from("/o/deck_out.dck")
         );
         assert!(p.output(&src, &spanned("kit:x")).is_err());
+        // with --out, every output stays inside it
+        for bad in ["/etc/x.dck", "../x.dck", "sub/../../x.dck"] {
+            let e = p.output(&src, &spanned(bad)).unwrap_err().to_string();
+            assert!(e.contains("inside the --out folder"), "{bad}: {e}");
+        }
+        assert_eq!(
+            p.output(&src, &spanned("sub/../y.dck")).unwrap(),
+            PathBuf::from("/o/sub/../y.dck")
+        );
+        // without --out, paths are used as written
+        let mut q = Paths::new(Path::new("/j/job.toml"), None, None);
+        assert_eq!(
+            q.output(&src, &spanned("../x.dck")).unwrap(),
+            PathBuf::from("/j/../x.dck")
+        );
+        assert_eq!(
+            q.output(&src, &spanned("/tmp/x.dck")).unwrap(),
+            PathBuf::from("/tmp/x.dck")
+        );
     }
 
     #[test]
