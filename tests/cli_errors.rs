@@ -102,6 +102,15 @@ fn bad_toml_names_line_and_column() {
         e.contains("job.toml:2:1: error: unknown field `strat`"),
         "{e}"
     );
+    // a tab inside a quoted value is shown escaped, never sent raw (fuzzer finding)
+    let o = run_job(&s, "[[step]]\ndetach = [\"punc\th\"]\n", &[]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("job.toml:2:11: error: unknown variant `punc\\th`"),
+        "{e}"
+    );
+    assert!(!e.contains('\t'), "{e:?}");
     let o = run_job(&s, "[machine]\ndrum = 3000\n", &[]);
     let e = error_line(&o);
     assert!(

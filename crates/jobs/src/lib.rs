@@ -119,7 +119,8 @@ pub fn parse_job(path: &Path, bytes: Vec<u8>) -> Result<(Source, JobFile), JobEr
             .filter(|l| !l.is_empty())
             .collect();
         let message = explain(&src.text, offset, &message.join(": "));
-        JobError::job_at(path, &src.text, offset, diag::clean(&message, 300))
+        // one line, the quoted input escaped (a tab inside a key is shown as \t)
+        JobError::job_at(path, &src.text, offset, diag::one_line(&message, 300))
     })?;
     needs_control_unit(path, &src.text, &job)?;
     Ok((src, job))
