@@ -12,7 +12,7 @@
 
 use divan::counter::ItemsCount;
 use divan::Bencher;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn main() {
@@ -23,35 +23,11 @@ fn main() {
     }
 }
 
-/// A scratch copy of `sw/` with the job as `job.toml`; removed when dropped.
-struct Scratch(PathBuf);
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-/// Copy a folder tree, writable (`kit::copy_writable`).
-fn copy_tree(from: &Path, to: &Path) {
-    kit::copy_writable(from, to).expect("scratch copy of the kit");
-}
-
-fn scratch(kit: &Path, job: &str) -> Scratch {
+/// A fresh scratch copy of `sw/` with the job as `job.toml` (`kit::JobFolder`).
+fn scratch(kit: &Path, job: &str) -> kit::JobFolder {
     static N: AtomicUsize = AtomicUsize::new(0);
-    let dir = std::env::temp_dir().join(format!(
-        "ibm650-kit-bench-{job}-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::SeqCst)
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    copy_tree(&kit.join("sw"), &dir);
-    std::fs::copy(
-        kit.join("jobs").join(format!("{job}.toml")),
-        dir.join("job.toml"),
-    )
-    .unwrap();
-    Scratch(dir)
+    let tag = format!("bench-{}", N.fetch_add(1, Ordering::SeqCst));
+    kit::JobFolder::new(kit, job, &tag).expect("scratch copy of the kit")
 }
 
 fn run(dir: &Path) -> jobs::JobReport {
@@ -67,13 +43,13 @@ fn bench_job(bencher: Bencher, job: &str) {
     };
     let instructions = {
         let s = scratch(&kit, job);
-        run(&s.0).total.instructions
+        run(&s.dir).total.instructions
     };
     bencher
         .counter(ItemsCount::new(instructions))
         .with_inputs(|| scratch(&kit, job))
         .bench_local_values(|s| {
-            let r = run(&s.0);
+            let r = run(&s.dir);
             assert_eq!(r.total.instructions, instructions);
             (r, s)
         });

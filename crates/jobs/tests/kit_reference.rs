@@ -11,34 +11,11 @@
 //! outputs every time: 100 runs (under a minute, most of it copying `sw/` and writing the 7.2 MB disk
 //! image; `IBM650_RAMAC_RUNS=N` changes the count).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// A scratch copy of `sw/` with the job as `job.toml`; removed when dropped.
-struct Scratch {
-    dir: PathBuf,
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
-    }
-}
-
-/// Copy a folder tree, writable (`kit::copy_writable`).
-fn copy_tree(from: &Path, to: &Path) {
-    kit::copy_writable(from, to).expect("scratch copy of the kit");
-}
-
-fn scratch(kit: &Path, job: &str, tag: usize) -> Scratch {
-    let dir = std::env::temp_dir().join(format!("ibm650-kit-{job}-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    copy_tree(&kit.join("sw"), &dir);
-    std::fs::copy(
-        kit.join("jobs").join(format!("{job}.toml")),
-        dir.join("job.toml"),
-    )
-    .unwrap();
-    Scratch { dir }
+/// A scratch copy of `sw/` with the job as `job.toml` (`kit::JobFolder`).
+fn scratch(kit: &Path, job: &str, tag: usize) -> kit::JobFolder {
+    kit::JobFolder::new(kit, job, &tag.to_string()).expect("scratch copy of the kit")
 }
 
 fn run(dir: &Path) -> jobs::JobReport {

@@ -153,3 +153,34 @@ pub fn copy_writable(from: &Path, to: &Path) -> std::io::Result<()> {
     }
     Ok(())
 }
+
+/// One of the kit's jobs (`KIT/jobs/JOB.toml`) ready to run as the kit README says: a writable
+/// copy of `KIT/sw/` in a fresh folder of the system's temporary folder, the job copied into it
+/// as `job.toml`; the folder is removed when this is dropped. `tag` tells apart the folders of
+/// one process.
+pub struct JobFolder {
+    /// The folder (holding `job.toml`).
+    pub dir: PathBuf,
+}
+
+impl JobFolder {
+    /// Make the folder for `job` of the kit at `kit` (the folder holding `sw/` and `jobs/`).
+    pub fn new(kit: &Path, job: &str, tag: &str) -> std::io::Result<JobFolder> {
+        let dir =
+            std::env::temp_dir().join(format!("ibm650-kit-{tag}-{job}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let folder = JobFolder { dir };
+        copy_writable(&kit.join("sw"), &folder.dir)?;
+        std::fs::copy(
+            kit.join("jobs").join(format!("{job}.toml")),
+            folder.dir.join("job.toml"),
+        )?;
+        Ok(folder)
+    }
+}
+
+impl Drop for JobFolder {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
