@@ -76,10 +76,7 @@ impl Decimal653 {
         match Float8::from_f64(x) {
             Ok(f) => f.word(),
             Err(FloatError::Underflow) => Word::ZERO,
-            Err(_) => {
-                note(true);
-                Word::from_magnitude(x < 0.0, 9_999_999_999).unwrap_or(Word::ZERO)
-            }
+            Err(_) => overflowed(x < 0.0),
         }
     }
 
@@ -98,6 +95,13 @@ impl Decimal653 {
         let r = float::add(&mut acc, &mut dist, kind);
         finish(acc, r.map_err(|_| ()))
     }
+}
+
+/// A result out of the 653's range: counted ([`overflow_count`]), and the largest word of that
+/// sign kept in its place.
+fn overflowed(negative: bool) -> Word {
+    note(true);
+    Word::from_magnitude(negative, 9_999_999_999).unwrap_or(Word::ZERO)
 }
 
 fn finish(acc: Accumulator, r: Result<FloatOutcome, ()>) -> Decimal653 {
@@ -180,10 +184,7 @@ impl Decimal653 {
     fn via_library(self, f: fn(Float8) -> Option<Float8>) -> Decimal653 {
         match Float8::from_word(self.0).ok().and_then(f) {
             Some(v) => Decimal653(v.word()),
-            None => {
-                note(true);
-                Decimal653(Word::from_magnitude(false, 9_999_999_999).unwrap_or(Word::ZERO))
-            }
+            None => Decimal653(overflowed(false)),
         }
     }
 
