@@ -376,11 +376,7 @@ fn a_second_tape_op_waits_for_the_unit() {
     ];
     let records = [data(&numeric_record(10, 1)), data(&numeric_record(10, 11))];
     for (timing, word_times) in [(true, 152), (false, 3)] {
-        let mut m = machine(timing, &prog);
-        m.attach_tape(0, reel(&records), false);
-        set_ring(&mut m, 50);
-        m.set_ar(0);
-        let r = m.go(10);
+        let (m, r) = run_with_tape(timing, &prog, &records, 50);
         halted_at(&r, 2);
         // Without timing (SIMH FAST) every instruction is one word time.
         assert_eq!(r.word_times, word_times, "timing {timing}");
@@ -402,11 +398,7 @@ fn nts_waits_for_the_tape_control_and_ias_access_for_the_ias() {
         (6, ins(25, 23, 5)),
         (23, ins(1, 0, 0)),
     ];
-    let mut m = machine(true, &prog);
-    m.attach_tape(0, reel(&[data("000000004D")]), false);
-    set_ring(&mut m, 59);
-    m.set_ar(0);
-    let r = m.go(10);
+    let (_, r) = run_with_tape(true, &prog, &[data("000000004D")], 59);
     halted_at(&r, 23);
     assert_eq!(r.word_times, 73);
     // An operand read from the IAS waits the same way: RAU 9059 at 0006 (R op, no drum wait)
@@ -417,11 +409,7 @@ fn nts_waits_for_the_tape_control_and_ias_access_for_the_ias() {
         (6, ins(60, 9059, 25)),
         (25, ins(1, 0, 0)),
     ];
-    let mut m = machine(true, &prog);
-    m.attach_tape(0, reel(&[data("000000004D")]), false);
-    set_ring(&mut m, 59);
-    m.set_ar(0);
-    let r = m.go(10);
+    let (m, r) = run_with_tape(true, &prog, &[data("000000004D")], 59);
     halted_at(&r, 25);
     assert_eq!(r.word_times, 75);
     assert_eq!(m.upper(), w("44"));
@@ -454,6 +442,22 @@ fn rewind_frees_the_control_after_35_ms_and_the_unit_after_one_second() {
     let r = m.go(10);
     halted_at(&r, 39);
     assert_eq!(r.word_times, 10389);
+}
+
+/// `prog` with `records` on tape unit 0 and the IAS ring at `ring`, run from 0000 (at most 10
+/// instructions).
+fn run_with_tape(
+    timing: bool,
+    prog: &[(u16, Word)],
+    records: &[TapeRecord],
+    ring: u16,
+) -> (Machine, RunReport) {
+    let mut m = machine(timing, prog);
+    m.attach_tape(0, reel(records), false);
+    set_ring(&mut m, ring);
+    m.set_ar(0);
+    let r = m.go(10);
+    (m, r)
 }
 
 /// Move the IAS ring to `ring` with a SET run in its own GO (at 1999).
