@@ -885,17 +885,7 @@ pub(crate) fn read_tape(
     paths: &Paths,
     text: &PathText,
 ) -> Result<(TapeImage, Option<Vec<u8>>), JobError> {
-    let path = paths.input(src, text)?;
-    let Some(bytes) = read_medium(src, &path, text)? else {
-        return Ok((TapeImage::new(), None));
-    };
-    let reel = TapeImage::from_bytes(bytes.clone()).map_err(|e| JobError::Media {
-        at: src.at(text.span()),
-        path: path.clone(),
-        offset: e.offset,
-        message: e.message,
-    })?;
-    Ok((reel, Some(bytes)))
+    read_image(src, paths, text, TapeImage::new, TapeImage::from_bytes)
 }
 
 /// Read a RAMAC disk file named in the job (`None` for the bytes when it does not exist yet).
@@ -904,17 +894,29 @@ pub(crate) fn read_disk(
     paths: &Paths,
     text: &PathText,
 ) -> Result<(DiskImage, Option<Vec<u8>>), JobError> {
+    read_image(src, paths, text, DiskImage::new, DiskImage::from_bytes)
+}
+
+/// A medium image named in the job, made by `parse` from its bytes (kept beside it), or `empty`
+/// when the file does not exist yet; a bad image is an error at the path's place in the job.
+fn read_image<T>(
+    src: &Source,
+    paths: &Paths,
+    text: &PathText,
+    empty: fn() -> T,
+    parse: fn(Vec<u8>) -> Result<T, machine::MediaError>,
+) -> Result<(T, Option<Vec<u8>>), JobError> {
     let path = paths.input(src, text)?;
     let Some(bytes) = read_medium(src, &path, text)? else {
-        return Ok((DiskImage::new(), None));
+        return Ok((empty(), None));
     };
-    let pack = DiskImage::from_bytes(bytes.clone()).map_err(|e| JobError::Media {
+    let image = parse(bytes.clone()).map_err(|e| JobError::Media {
         at: src.at(text.span()),
         path: path.clone(),
         offset: e.offset,
         message: e.message,
     })?;
-    Ok((pack, Some(bytes)))
+    Ok((image, Some(bytes)))
 }
 
 /// A medium file's bytes, `None` when it does not exist.
