@@ -18,7 +18,8 @@
 //!
 //! The digit adder (private modules `lines` and `adder`) is a table generated at compile time
 //! from the line logic of bi-quinary addition, with a carry-lookahead over the ten positions;
-//! a multiply with a zero lower half forms its product by columns of digit products (`product`).
+//! a multiply with a zero lower half forms its product by columns of digit products, each pair
+//! looked up by its two codes and counted into its column (`product`).
 //! An SU of a small operand costs about 190 machine instructions (≈ 15 ns on the shared
 //! development machine); see `benches/alu.rs`.
 

@@ -7,131 +7,69 @@
 //! product is below 10^(10+k) and the waiting digits sit above it), so the result is exactly the
 //! product of the two magnitudes; the caller still counts the additions (the timing).
 //!
-//! Here that product is formed as a long multiplication on paper is, but on the lines: every
-//! digit pair u_i × m_j is looked up in the digit-product table (`lines::PRODUCT`, generated
-//! from the line adder), its units digit goes into column i + j and its tens digit into a second
-//! set of columns, each column summed with the one-position line adder (`lines::ADD`) into a sum
-//! digit and a carry-count digit (stepped by `lines::STEP` on every carry, so the counts stay
-//! bi-quinary codes). At most ten units (≤ 9) or ten tens (≤ 8) meet in a column, so each count
-//! fits one digit. The four rows — units sums, units counts one place up, tens sums one place
-//! up, tens counts two places up — are then added with the ten-digit adder. Each digit pair
-//! costs two table additions, where the shift-and-add loop costs a ten-digit addition per
-//! multiplier digit and another per multiple formed.
+//! Here that product is formed as a long multiplication on paper is. Every digit pair
+//! u_i × m_j is looked up by its two bi-quinary codes in the digit-product table
+//! ([`PRODUCT_COUNT`]: the product as a count 0..=81, generated from the line adder's
+//! digit-product table, so it holds nothing the lines do not give) and counted into column
+//! i + j. The columns are then read from the lowest up, each with the carry count of the one
+//! below: its units become the result digit (a bi-quinary code again) and the rest carries on,
+//! as the 650's counters carry. Only the significant positions of each factor are visited
+//! (an FMP's mantissas have eight digits: 64 pairs).
 
-use crate::adder::{add10, add10_wide, pair, Digits, ZEROS};
-use crate::digit::{Digit, CODES};
-use crate::lines::{ADD, PRODUCT};
+use crate::adder::{significant_range, Digits};
+use crate::digit::{digits_from_lanes, CODES, VALUE_OF_CODE};
+use crate::lines::PRODUCT;
 
-/// The code of a count 0..=15 (counts never exceed 9; above, the value mod 10 as
-/// `Digit::from_value` gives it).
-const COUNT_CODES: [u8; 16] = {
-    let mut t = [0u8; 16];
-    let mut v = 0;
-    while v < 16 {
-        t[v] = CODES[v % 10];
-        v += 1;
+/// `PRODUCT_COUNT[a << 7 | b]`: the product of the digits with codes a and b as a count
+/// (tens × 10 + units of the line table [`PRODUCT`]); 0 for invalid codes.
+pub(crate) static PRODUCT_COUNT: [u8; 1 << 14] = {
+    let mut t = [0u8; 1 << 14];
+    let mut i = 0;
+    while i < 1 << 14 {
+        let e = PRODUCT[i];
+        let (units, tens) = (
+            VALUE_OF_CODE[(e & 0x7F) as usize],
+            VALUE_OF_CODE[(e >> 7 & 0x7F) as usize],
+        );
+        if units != 0xFF && tens != 0xFF {
+            t[i] = tens * 10 + units;
+        }
+        i += 1;
     }
     t
 };
 
-/// The columns of one set: sum digits (codes) and how many carries left each column (a count,
-/// entering the result as a digit one place up, as a quotient digit's count does in FDV).
-/// 32 columns for 20 used, so that indexing by `k & 31` needs no bounds check.
-struct Columns {
-    sum: [u8; 32],
-    count: [u8; 32],
-}
-
-impl Columns {
-    const ZERO: Columns = Columns {
-        sum: [Digit::ZERO.code(); 32],
-        count: [0; 32],
-    };
-
-    /// Column `k` += digit code `d` (a carry out of the column is counted).
-    #[inline(always)]
-    fn add(&mut self, k: usize, d: u8) {
-        let k = k & 31;
-        let e = ADD[pair(Digit::from_code(self.sum[k]), Digit::from_code(d))];
-        self.sum[k] = e as u8 & 0x7F;
-        self.count[k] += (e >> 14) as u8 & 1;
-    }
-
-    /// The counts as digit codes (each at most 9: `CODES` indexed directly, without the
-    /// reduction mod 10 of `Digit::from_value`).
-    fn count_codes(&self) -> [u8; 20] {
-        let mut c = [0u8; 20];
-        for (k, code) in c.iter_mut().enumerate() {
-            *code = COUNT_CODES[(self.count[k] & 15) as usize];
-        }
-        c
-    }
-
-    /// The sums' codes.
-    fn sum_codes(&self) -> [u8; 20] {
-        let mut c = [0u8; 20];
-        c.copy_from_slice(&self.sum[..20]);
-        c
-    }
-}
-
-/// A row of 20 codes moved up `by` places (the digits shifted out at the top are zero: the
-/// product has 20 digits), as two halves of digits.
-#[inline(always)]
-fn row(codes: &[u8; 20], by: usize) -> (Digits, Digits) {
-    let mut d = [Digit::ZERO; 20];
-    for k in by..20 {
-        d[k] = Digit::from_code(codes[k - by]);
-    }
-    let mut lo = ZEROS;
-    let mut hi = ZEROS;
-    lo.copy_from_slice(&d[..10]);
-    hi.copy_from_slice(&d[10..]);
-    (lo, hi)
-}
-
-/// (lo, hi) += row, over 20 digits (no carry can leave the top: the sum is the product).
-#[inline(always)]
-fn add20(lo: &mut Digits, hi: &mut Digits, r: &(Digits, Digits)) {
-    let (l, carry) = add10_wide(lo, &r.0, false);
-    *lo = l;
-    *hi = add10(hi, &r.1, carry).0;
-}
-
 /// u × m (valid digits, units first) as (upper, lower).
 pub(crate) fn product(u: &Digits, m: &Digits) -> (Digits, Digits) {
-    let zero = Digit::ZERO;
-    let mut js = [0usize; 10];
-    let mut n = 0;
-    for (j, d) in m.iter().enumerate() {
-        if *d != zero {
-            js[n] = j;
-            n += 1;
+    let (Some((ulo, uhi)), Some(_)) = (significant_range(u), significant_range(m)) else {
+        return (crate::adder::ZEROS, crate::adder::ZEROS);
+    };
+    let ms: [usize; 10] = m.map(|d| d.code() as usize & 0x7F);
+    // 32 columns for 20 used: a row's ten columns are a slice in bounds for every i ≤ 9.
+    let mut columns = [0u32; 32];
+    for i in ulo..=uhi.min(9) {
+        let row = &PRODUCT_COUNT[((u[i].code() as usize) << 7) & 0x3F80..][..128];
+        for (c, &mj) in columns[i..i + 10].iter_mut().zip(&ms) {
+            *c += row[mj] as u32;
         }
     }
-    let mut units = Columns::ZERO;
-    let mut tens = Columns::ZERO;
-    for (i, ui) in u.iter().enumerate() {
-        if *ui == zero {
-            continue;
-        }
-        for &j in &js[..n] {
-            let e = PRODUCT[pair(m[j], *ui)];
-            units.add(i + j, e as u8 & 0x7F);
-            tens.add(i + j, (e >> 7) as u8 & 0x7F);
-        }
+    // The columns read upwards with their carries, each units count to its code.
+    let mut lanes = [0u64; 3];
+    let mut carry = 0u32;
+    for (k, c) in columns[..20].iter().enumerate() {
+        let t = c + carry;
+        carry = t / 10;
+        lanes[k / 8] |= (CODES[(t % 10) as usize] as u64) << (8 * (k % 8));
     }
-    let (mut lo, mut hi) = row(&units.sum_codes(), 0);
-    add20(&mut lo, &mut hi, &row(&units.count_codes(), 1));
-    add20(&mut lo, &mut hi, &row(&tens.sum_codes(), 1));
-    add20(&mut lo, &mut hi, &row(&tens.count_codes(), 2));
-    (hi, lo)
+    // positions 1–8, 9–16, 17–20 of the product
+    let lower = digits_from_lanes(lanes[0], lanes[1] as u16);
+    let upper = digits_from_lanes(lanes[1] >> 16 | lanes[2] << 48, (lanes[2] >> 16) as u16);
+    (upper, lower)
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Word;
+    use crate::{Digit, Word};
 
     fn digits(v: u64) -> Digits {
         *Word::from_magnitude(false, v).unwrap().digits()
@@ -165,5 +103,39 @@ mod tests {
                 assert_eq!(got, a as u128 * b as u128, "{a} × {b}");
             }
         }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn products_of_any_digits_are_exact(
+            a in proptest::array::uniform10(0u8..10),
+            b in proptest::array::uniform10(0u8..10),
+            zeros in 0usize..10,
+        ) {
+            // Zero runs at either end (narrower factors, FMP's mantissas).
+            let mut a = a;
+            for d in a.iter_mut().take(zeros) {
+                *d = 0;
+            }
+            let (u, m) = (a.map(Digit::from_value), b.map(Digit::from_value));
+            let (hi, lo) = product(&u, &m);
+            let got = value(&hi) * 10_000_000_000 + value(&lo);
+            proptest::prop_assert_eq!(got, value(&u) * value(&m));
+        }
+    }
+
+    #[test]
+    fn the_count_table_is_the_line_table() {
+        use crate::digit::CODES;
+        for a in 0..10usize {
+            for b in 0..10usize {
+                let i = (CODES[a] as usize) << 7 | CODES[b] as usize;
+                assert_eq!(PRODUCT_COUNT[i] as usize, a * b);
+                let e = PRODUCT[i];
+                assert_eq!(e as u8 & 0x7F, CODES[a * b % 10]);
+                assert_eq!((e >> 7) as u8 & 0x7F, CODES[a * b / 10]);
+            }
+        }
+        assert_eq!(PRODUCT_COUNT.iter().filter(|&&c| c != 0).count(), 81);
     }
 }
