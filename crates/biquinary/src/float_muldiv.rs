@@ -1,8 +1,11 @@
 //! FMP 39 and FDV 34 on bi-quinary digits, in SIMH's order of steps and with its word-time
 //! counts (MACHINE.md §2.8). FMP uses the fixed-point multiply of [`crate::muldiv`] (one
 //! partial product per multiplier digit, the additions counted); FDV finds each quotient digit
-//! by comparison with the divisor's multiples and subtracts once, counting the subtractions the
-//! 650 makes. Both end in the common round-and-normalise step.
+//! as the number of the divisor's multiples the partial remainder reaches and subtracts once,
+//! counting the subtractions the 650 makes, on digit counts ([`crate::counts`]) unless a step
+//! would go ten times or carry out of the lower half (an unnormalised divisor, a non-zero
+//! lower), which the literal loop does one subtraction at a time. Both end in the common
+//! round-and-normalise step.
 //!
 //! As in SIMH, the lower accumulator is not cleared first: a non-zero lower half perturbs the
 //! result (in practice it is 0). Two points MACHINE.md leaves open are decided here: the FDV
@@ -12,6 +15,7 @@
 
 use crate::accumulator::check_operand;
 use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, Digits, ZEROS};
+use crate::counts;
 use crate::float::{FloatDivideError, FloatOutcome};
 use crate::float_add::{characteristic, mantissa, mantissa_left, with_characteristic, UNIT};
 use crate::muldiv::Multiples;
@@ -197,27 +201,80 @@ pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome,
         *acc = Accumulator::ZERO;
         return Ok(out);
     }
-    let mut c = characteristic(a.digits()) - characteristic(dist.digits()) + 50;
+    let c = characteristic(a.digits()) - characteristic(dist.digits()) + 50;
     let negative = a.is_negative() != dist.is_negative();
-    acc.upper = right_aligned(a.digits());
-    let divisor = right_aligned(dist.digits());
+    let (upper, divisor) = (right_aligned(a.digits()), right_aligned(dist.digits()));
+    let (quotient, times, raised) = match divide_by_counts(&upper, &acc.lower, &divisor) {
+        Some(r) => r,
+        None => divide_step_by_step(acc, &upper, &divisor),
+    };
+    out.word_times += times;
+    (acc.upper, acc.lower) = (quotient, quotient);
+    round_and_normalise(acc, c + raised as i32, negative, &mut out);
+    Ok(out)
+}
+
+/// The quotient loop of [`divide`] literally, on the accumulator with `upper` as its upper
+/// half: (the lower half at the end, the word times of the steps, whether the characteristic
+/// goes up by one).
+#[cold]
+fn divide_step_by_step(
+    acc: &mut Accumulator,
+    upper: &Digits,
+    divisor: &Digits,
+) -> (Digits, u32, bool) {
+    acc.upper = *upper;
     let mut eleventh = Digit::ZERO;
-    let mut multiples = Multiples::all(&divisor);
+    let mut multiples = Multiples::all(divisor);
+    let mut times = 0;
     for digit in 1..=10 {
-        out.word_times += 18 * subtract_as_often(acc, &mut eleventh, &divisor, &mut multiples);
+        times += 18 * subtract_as_often(acc, &mut eleventh, divisor, &mut multiples);
         if digit == 10 {
             break;
         }
         if digit == 9 && acc.lower[9] != Digit::ZERO {
-            c += 1;
-            break;
+            return (acc.lower, times, true);
         }
         eleventh = acc.shift_left_digits(1);
-        out.word_times += 2;
+        times += 2;
     }
-    acc.upper = acc.lower;
-    round_and_normalise(acc, c, negative, &mut out);
-    Ok(out)
+    (acc.lower, times, false)
+}
+
+/// The quotient loop of [`divide`] with the partial remainder and the lower half as digit
+/// counts ([`crate::counts`]): each step's quotient digit is the number of the divisor's
+/// multiples the 11-digit partial remainder reaches, its multiple subtracted once and 10 × q
+/// added to the lower once. (the lower half at the end, the word times of the steps, whether
+/// the characteristic goes up by one); `None` (nothing done) when a step would take ten or more
+/// subtractions or its tens would carry out of the lower half, which the literal loop of
+/// [`subtract_as_often`] then makes one by one.
+fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(Digits, u32, bool)> {
+    let d = counts::from_codes(d);
+    let (multiples, ten) = (counts::multiples(d), d << 4);
+    let (mut a, mut l) = (counts::from_codes(upper), counts::from_codes(lower));
+    let mut times = 0;
+    for digit in 1..=10 {
+        if a >= ten {
+            return None;
+        }
+        let q = counts::quotient_digit(&multiples, a);
+        let (tens, carry) = counts::add(l, (q as u64) << 4, false, 10);
+        if carry {
+            return None;
+        }
+        (a, l) = (counts::sub(a, multiples[q], 11).0, tens);
+        times += 18 * q as u32;
+        if digit == 10 {
+            break;
+        }
+        if digit == 9 && l >> 36 != 0 {
+            return Some((counts::to_codes(l), times, true));
+        }
+        a = a << 4 | (l >> 36) & 0xF;
+        l = (l << 4) & counts::low(10);
+        times += 2;
+    }
+    Some((counts::to_codes(l), times, false))
 }
 
 /// The mantissa (positions 10–3) moved to positions 8–1.
@@ -225,4 +282,33 @@ fn right_aligned(d: &Digits) -> Digits {
     let mut r = ZEROS;
     r[..8].copy_from_slice(&d[2..]);
     r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn digits(v: u64) -> Digits {
+        *Word::from_magnitude(false, v).unwrap().digits()
+    }
+
+    proptest::proptest! {
+        /// Where the quotient loop by counts answers, it is the literal loop's answer (lower
+        /// halves and unnormalised mantissas included; where it declines, the literal loop runs).
+        #[test]
+        fn the_loop_by_counts_is_the_literal_loop(
+            a in 0u64..100_000_000,
+            d in 1u64..100_000_000,
+            lower in proptest::prop_oneof![proptest::strategy::Just(0u64), 0u64..10_000_000_000],
+        ) {
+            let (upper, divisor, lower) = (digits(a), digits(d), digits(lower));
+            if let Some(got) = divide_by_counts(&upper, &lower, &divisor) {
+                let mut acc = Accumulator { lower, ..Accumulator::ZERO };
+                proptest::prop_assert_eq!(got, divide_step_by_step(&mut acc, &upper, &divisor));
+            } else {
+                // declined only when a step would go ten times or its tens would leave the lower
+                proptest::prop_assert!(a >= 10 * d || lower != ZEROS);
+            }
+        }
+    }
 }

@@ -24,6 +24,7 @@
 //! development machine); see `benches/alu.rs`.
 
 mod adder;
+mod counts;
 pub mod digit;
 pub mod float8;
 mod float_add;

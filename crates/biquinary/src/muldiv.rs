@@ -15,15 +15,19 @@
 //!
 //! Divide: ten times, shift left one place keeping the digit that leaves the upper half as an
 //! 11th upper digit; the 650 then subtracts the divisor as often as it goes, stepping the lower
-//! units digit each time. Here the quotient digit q is found by comparing the 11-digit upper
-//! with the multiples of the divisor (a comparison on the lines: [`crate::adder::compare11`]),
-//! q × divisor is subtracted once, the units digit set to q and `subtractions` counted up by q.
+//! units digit each time. Here the quotient digit q is the number of the divisor's multiples
+//! the 11-digit upper reaches, q × divisor is subtracted once, the units digit set to q and
+//! `subtractions` counted up by q. The ten steps run on digit counts ([`crate::counts`]: the
+//! codes are read once at the start and written once at the end); the literal steps on the
+//! codes (a quotient digit by comparison on the lines, [`crate::adder::compare11`]) remain for
+//! a step that would go ten times, which an upper below the divisor never reaches.
 
 use crate::accumulator::check_operand;
 use crate::adder::{
     add10, add10_wide, add_digit, increment10, is_zero10, key11, pair, pred_digit, sub10,
     succ_digit, Digits, ZEROS,
 };
+use crate::counts;
 use crate::lines::PRODUCT;
 use crate::product::product;
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
@@ -251,7 +255,7 @@ impl Accumulator {
         self.check()?;
         let d = *divisor.digits();
         // |divisor| ≤ |upper| (which includes a zero divisor) is a quotient overflow.
-        if is_zero10(&d) || sub10(&self.upper, &d, false).1 {
+        if is_zero10(&d) || counts::from_codes(&self.upper) >= counts::from_codes(&d) {
             return Err(DivideError::Overflow);
         }
         let negative = self.negative != divisor.is_negative();
@@ -267,6 +271,17 @@ impl Accumulator {
     /// Ten shift-and-subtract steps on magnitudes; the upper must be below the divisor, so every
     /// quotient digit is at most 9.
     pub(crate) fn divide_magnitudes(&mut self, d: &[Digit; 10]) -> DivOutcome {
+        if let Some((upper, lower, subtractions)) = divide_by_counts(&self.upper, &self.lower, d) {
+            (self.upper, self.lower) = (upper, lower);
+            return DivOutcome { subtractions };
+        }
+        self.divide_step_by_step(d)
+    }
+
+    /// [`Accumulator::divide_magnitudes`] one step at a time, a quotient digit found by
+    /// comparison with the divisor's multiples on the lines.
+    #[cold]
+    fn divide_step_by_step(&mut self, d: &Digits) -> DivOutcome {
         let mut outcome = DivOutcome::default();
         let mut multiples = Multiples::all(d);
         for _ in 0..10 {
@@ -308,6 +323,32 @@ impl Accumulator {
     }
 }
 
+/// The ten shift-and-subtract steps of [`Accumulator::divide_magnitudes`] with the partial
+/// remainder as digit counts ([`crate::counts`]): each quotient digit is the number of the
+/// divisor's multiples the 11-digit partial remainder reaches, its multiple subtracted once.
+/// (remainder, quotient, subtractions); `None` (nothing done) if a step would take ten or more
+/// subtractions, which the caller's literal loop then makes one by one.
+fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(Digits, Digits, u32)> {
+    let multiples = counts::multiples(counts::from_codes(d));
+    let ten = counts::from_codes(d) << 4;
+    let (mut a, mut l) = (counts::from_codes(upper), counts::from_codes(lower));
+    let mut subtractions = 0;
+    for _ in 0..10 {
+        // Shift left one place: the lower's top digit enters the upper, the upper's top digit
+        // becomes the 11th.
+        a = a << 4 | (l >> 36) & 0xF;
+        l = (l << 4) & counts::low(10);
+        if a >= ten {
+            return None;
+        }
+        let q = counts::quotient_digit(&multiples, a);
+        a = counts::sub(a, multiples[q], 11).0;
+        l |= q as u64;
+        subtractions += q as u32;
+    }
+    Some((counts::to_codes(a), counts::to_codes(l), subtractions))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -331,6 +372,26 @@ mod tests {
         1_111_111_111,
         9_090_909_090,
     ];
+
+    proptest::proptest! {
+        /// Where the steps by counts answer, they are the literal steps' answer.
+        #[test]
+        fn the_steps_by_counts_are_the_literal_steps(
+            divisor in 1u64..10_000_000_000,
+            upper in 0u64..10_000_000_000,
+            lower in 0u64..10_000_000_000,
+        ) {
+            let upper = upper % divisor;
+            let (u, l, d) = (digits(upper), digits(lower), digits(divisor));
+            let got = divide_by_counts(&u, &l, &d);
+            proptest::prop_assert!(got.is_some(), "the upper is below the divisor: every step goes at most nine times");
+            let mut acc = Accumulator { upper: u, lower: l, ..Accumulator::ZERO };
+            let outcome = acc.divide_step_by_step(&d);
+            proptest::prop_assert_eq!(got, Some((acc.upper, acc.lower, outcome.subtractions)));
+            let n = upper as u128 * 10_000_000_000 + lower as u128;
+            proptest::prop_assert_eq!(value(Digit::ZERO, &acc.lower) as u128, n / divisor as u128);
+        }
+    }
 
     #[test]
     fn multiples_are_exact_in_any_order_of_forming() {

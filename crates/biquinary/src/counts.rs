@@ -1,0 +1,183 @@
+//! Numbers of up to fifteen digits held as digit counts, one count (0–9) in every four bits of
+//! a `u64` (position 1 lowest), for the inside of the divide loops.
+//!
+//! The 650 divides by subtracting the divisor over and over and counting the subtractions in
+//! the quotient positions; the count is a digit. Here each quotient digit is found as a count
+//! (how many of the divisor's multiples the partial remainder reaches) and its multiple is
+//! subtracted once, with the partial remainder kept as counts between the steps: a comparison
+//! of two such numbers is one comparison of the `u64`s (every position is below 10, so they
+//! order as the numbers do), a shift by one place is a shift by four bits, and an addition is
+//! one `u64` addition whose carries between positions are the decimal carries (each position
+//! biased by 6, so a position reaching 10 carries into the next, then the bias taken off the
+//! positions that did not carry).
+//!
+//! Digits enter from their bi-quinary codes and leave as codes again ([`from_codes`],
+//! [`to_codes`]); the caller validity-checks them first, as everywhere in this crate (an invalid
+//! code would give a wrong count, never a panic). Nothing outside one divide sees a count.
+
+use crate::adder::Digits;
+use crate::digit::{digits_from_lanes, CODES};
+
+/// The code of a count 0..=15 (counts are below 10; above, the code of the count mod 10).
+const CODE_OF_COUNT: [u8; 16] = {
+    let mut t = [0u8; 16];
+    let mut v = 0;
+    while v < 16 {
+        t[v] = CODES[v % 10];
+        v += 1;
+    }
+    t
+};
+
+/// One in every position.
+const ONES: u64 = 0x1111_1111_1111_1111;
+
+/// The mask of the low `n` positions (n ≤ 15).
+#[inline(always)]
+pub(crate) const fn low(n: u32) -> u64 {
+    (1u64 << (4 * n)) - 1
+}
+
+/// Eight code bytes to the eight counts in one byte each: five for the bi-5 line plus the place
+/// of the quinary line.
+#[inline(always)]
+fn byte_counts(x: u64) -> u64 {
+    const B: u64 = 0x0101_0101_0101_0101;
+    let line = |k: u32| (x >> k) & B;
+    // bit 1 = bi-5, bits 2..=6 = quinary 0..=4
+    let (q1, q2, q3, q4) = (line(3), line(4), line(5), line(6));
+    line(1) * 5 + (q1 | q3) + ((q2 | q3) << 1) + (q4 << 2)
+}
+
+/// Eight bytes (each below 16) to eight positions of four bits.
+#[inline(always)]
+fn pack_bytes(x: u64) -> u64 {
+    let x = (x | x >> 4) & 0x00FF_00FF_00FF_00FF;
+    let x = (x | x >> 8) & 0x0000_FFFF_0000_FFFF;
+    (x | x >> 16) & 0xFFFF_FFFF
+}
+
+/// Eight positions of four bits to eight bytes.
+#[inline(always)]
+fn unpack_bytes(x: u64) -> u64 {
+    let x = (x | x << 16) & 0x0000_FFFF_0000_FFFF;
+    let x = (x | x << 8) & 0x00FF_00FF_00FF_00FF;
+    (x | x << 4) & 0x0F0F_0F0F_0F0F_0F0F
+}
+
+/// The counts of ten digit codes (valid codes: one bi and one quinary line each), all ten
+/// positions at once.
+#[inline(always)]
+pub(crate) fn from_codes(d: &Digits) -> u64 {
+    let b = d.map(|x| x.code());
+    let lo = u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]);
+    let hi = u16::from_le_bytes([b[8], b[9]]) as u64;
+    pack_bytes(byte_counts(lo)) | pack_bytes(byte_counts(hi)) << 32
+}
+
+/// The ten low counts as digit codes.
+#[inline(always)]
+pub(crate) fn to_codes(c: u64) -> Digits {
+    let lo = unpack_bytes(c & 0xFFFF_FFFF);
+    let hi = unpack_bytes((c >> 32) & 0xFF);
+    let code = |x: u64, i: u32| (CODE_OF_COUNT[(x >> (8 * i)) as usize & 0xF] as u64) << (8 * i);
+    let lo = (0..8).fold(0u64, |acc, i| acc | code(lo, i));
+    digits_from_lanes(lo, (code(hi, 0) | code(hi, 1)) as u16)
+}
+
+/// `a + b + carry_in` over the low `n` positions (both below 10^n): (sum mod 10^n, carry out).
+/// Every position is biased by 6, so that one reaching 10 carries into the next; the bias is
+/// then taken off the positions that did not carry.
+#[inline(always)]
+pub(crate) fn add(a: u64, b: u64, carry_in: bool, n: u32) -> (u64, bool) {
+    let biased = a + (ONES & low(n)) * 6;
+    let s = biased + b + carry_in as u64;
+    // The carry into each bit, and so out of each position (into the next one's low bit).
+    let carries = s ^ biased ^ b;
+    let out = carries >> 4 & ONES & low(n);
+    let kept = (ONES & low(n)) & !out;
+    let s = s - kept * 6;
+    (s & low(n), (s >> (4 * n)) & 1 != 0)
+}
+
+/// `a − b` over the low `n` positions by adding the nines' complement and one:
+/// (difference mod 10^n, `true` when nothing was borrowed, i.e. a ≥ b).
+#[inline(always)]
+pub(crate) fn sub(a: u64, b: u64, n: u32) -> (u64, bool) {
+    add(a, (ONES & low(n)) * 9 - b, true, n)
+}
+
+/// The divisor's multiples 0..=9 × `d` (eleven positions), each the one below plus `d`.
+#[inline(always)]
+pub(crate) fn multiples(d: u64) -> [u64; 10] {
+    let mut m = [0u64; 10];
+    for k in 1..10 {
+        m[k] = add(m[k - 1], d, false, 11).0;
+    }
+    m
+}
+
+/// How many of the multiples 1..=9 × d are at most `a`: the quotient digit of `a` by d when
+/// `a` < 10 × d.
+#[inline(always)]
+pub(crate) fn quotient_digit(multiples: &[u64; 10], a: u64) -> usize {
+    multiples[1..].iter().map(|&m| (m <= a) as usize).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Word;
+
+    fn counts(v: u64) -> u64 {
+        from_codes(Word::from_magnitude(false, v).unwrap().digits())
+    }
+
+    fn number(c: u64) -> u64 {
+        (0..16)
+            .rev()
+            .fold(0, |acc, i| acc * 10 + (c >> (4 * i) & 0xF))
+    }
+
+    #[test]
+    fn codes_round_trip_for_every_digit_in_every_position() {
+        for v in 0..10u64 {
+            for pos in 0..10 {
+                let x = v * 10u64.pow(pos);
+                let c = counts(x);
+                assert_eq!(number(c), x);
+                assert_eq!(
+                    to_codes(c),
+                    *Word::from_magnitude(false, x).unwrap().digits()
+                );
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn additions_and_subtractions_are_decimal(
+            a in 0u64..10_000_000_000,
+            b in 0u64..10_000_000_000,
+            carry_in: bool,
+            nines in 0u32..=10,
+        ) {
+            // long carry chains: the low `nines` digits of a + b are 9s
+            let m = 10u64.pow(nines);
+            let b = b - b % m + (m - 1 - a % m);
+            let (s, carry) = add(counts(a), counts(b), carry_in, 10);
+            let t = a + b + carry_in as u64;
+            proptest::prop_assert_eq!((number(s), carry), (t % 10_000_000_000, t >= 10_000_000_000));
+            let (d, no_borrow) = sub(counts(a), counts(b), 10);
+            proptest::prop_assert_eq!(
+                (number(d), no_borrow),
+                ((a + 10_000_000_000 - b) % 10_000_000_000, a >= b)
+            );
+            // eleven positions (a partial remainder with its 11th digit)
+            let (a11, b11) = (counts(a) | 7 << 40, counts(b));
+            let (d, no_borrow) = sub(a11, b11, 11);
+            proptest::prop_assert_eq!((number(d), no_borrow), (70_000_000_000 + a - b, true));
+            proptest::prop_assert_eq!(a.cmp(&b), counts(a).cmp(&counts(b)));
+        }
+    }
+}
