@@ -174,3 +174,27 @@ fn program_constants_are_the_model_constants() {
         "constants of the model missing from trajectory.mac: {missing:?}"
     );
 }
+
+#[cfg(feature = "emulator")]
+#[test]
+fn the_fast_cycle_and_the_general_step_run_the_same_trajectories() {
+    // An inspector (tracing nothing) makes every instruction take the general step; without it
+    // almost every one takes the fast cycle (index tags, IAS data addresses and all): the
+    // punched cards, instruction counts and word times must be the same, case by case.
+    use harness::emulator::{run, run_inspected};
+    use reference::{Case, Model};
+    for case in Case::ALL {
+        let inputs = [harness::Inputs::of_case(case)];
+        let fast = run(&inputs, Model::Reconstructed).unwrap_or_else(|e| panic!("{e}"));
+        let inspector = inspect::Inspector::new(Default::default(), Default::default(), None);
+        let general = harness::Inspected(std::sync::Arc::new(std::sync::Mutex::new(inspector)));
+        let slow = run_inspected(&inputs, Model::Reconstructed, Some(&general), None)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(fast.1.cards, slow.1.cards, "case {case:?}: punched cards");
+        assert_eq!(
+            fast.0, slow.0,
+            "case {case:?}: trajectory and simulated time"
+        );
+        assert!(fast.0[0].sim.is_some_and(|s| s.instructions > 60_000));
+    }
+}

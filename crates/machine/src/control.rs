@@ -77,11 +77,13 @@ impl std::fmt::Debug for OpTable {
     }
 }
 
-/// An instruction ready to execute: its table row, developed addresses, the iteration at which
-/// it executes, the fixed part of its execution time, and its operand (for R ops).
+/// An instruction ready to execute: its op's family (the dispatcher's key), developed
+/// addresses, the iteration at which it executes and the fixed part of its execution time. The
+/// operand of an R op is in the distributor, where the cycle put it: not yet validity-checked
+/// for the ops the arithmetic core executes (it checks), checked for the others.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Instr {
-    pub(crate) info: &'static OpInfo,
+    pub(crate) family: Family,
     pub(crate) da: u16,
     pub(crate) ia: u16,
     /// Iteration of execution.
@@ -89,9 +91,6 @@ pub(crate) struct Instr {
     /// The fixed part of the execution time S (the op table's formula at `p`); each op adds
     /// what it counted.
     pub(crate) s0: u32,
-    /// The operand read from DA (R ops), already in the distributor. Not yet validity-checked
-    /// for the ops the arithmetic core executes (it checks), checked for the others.
-    pub(crate) operand: Word,
 }
 
 /// What an executed instruction asks of the control unit.
@@ -279,23 +278,24 @@ impl Machine {
         }
         let start = self.counters;
         let t0 = self.timing.now;
-        let stop = loop {
-            if self.counters.instructions - start.instructions >= limit
-                || self.timing.ready - 1 - t0 >= word_limit
-            {
-                break self.stop_before_fetch(StopKind::Limit);
+        // The limits as the instruction count and the fetch iteration they stop at.
+        let instructions_end = start.instructions.saturating_add(limit);
+        let ready_end = t0.saturating_add(word_limit).saturating_add(1);
+        let stop = if O::ACTIVE {
+            loop {
+                if self.counters.instructions >= instructions_end || self.timing.ready >= ready_end
+                {
+                    break self.stop_before_fetch(StopKind::Limit);
+                }
+                if obs.before_fetch(self).is_break() {
+                    break self.stop_before_fetch(StopKind::Break);
+                }
+                if let Err(stop) = self.step(obs) {
+                    break stop;
+                }
             }
-            if O::ACTIVE && obs.before_fetch(self).is_break() {
-                break self.stop_before_fetch(StopKind::Break);
-            }
-            let step = if O::ACTIVE {
-                self.step(obs)
-            } else {
-                self.step_unobserved()
-            };
-            if let Err(stop) = step {
-                break stop;
-            }
+        } else {
+            self.run_unobserved(instructions_end, ready_end)
         };
         // The device work due in the last word time is done, as SIMH does it at the start of
         // every word time the machine runs.
@@ -312,7 +312,7 @@ impl Machine {
     /// A stop between instructions (limit, breakpoint): nothing fetched, the clock at the last
     /// iteration consumed.
     #[cold]
-    fn stop_before_fetch(&mut self, kind: StopKind) -> Stop {
+    pub(crate) fn stop_before_fetch(&mut self, kind: StopKind) -> Stop {
         self.timing.now = self.timing.ready - 1;
         Stop {
             kind,
@@ -424,7 +424,6 @@ impl Machine {
         if ias_da {
             t = self.ias_ready(t, info.reads && timing);
         }
-        let mut operand = Word::ZERO;
         let core_checks = entry.core_checks;
         let (saved_dist, saved_ring) = (self.dist, self.ias.ring);
         if info.reads {
@@ -437,10 +436,9 @@ impl Machine {
                 self.read_checked(da)
             };
             match read {
-                Ok(w) => operand = w,
+                Ok(w) => self.dist = w,
                 Err(kind) => return Err(self.stop_at(t, kind, Some(word))),
             }
-            self.dist = operand;
         }
         // SIMH moves the ring for every IAS DA except the RAMAC ops' 9000.
         if ias_da && info.da != AddrClass::IAS_9000 {
@@ -448,12 +446,11 @@ impl Machine {
         }
         let p = self.timing.position(t);
         let x = Instr {
-            info,
+            family: info.family,
             da,
             ia,
             t,
             s0: info.timing.fixed_part(p),
-            operand,
         };
         // The record an observer is given (built only when one is watching).
         let event = |m: &Machine, end: u64, s: u32, branched: bool, stop: Option<StopKind>| {

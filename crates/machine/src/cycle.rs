@@ -1,32 +1,38 @@
-//! The fast instruction cycle: the common case of [`Machine::step`](crate::control) done with
-//! nothing but what it needs, for unobserved runs.
+//! The fast instruction cycle: the run loop of unobserved runs, doing the common instruction
+//! with nothing but what it needs and handing every other one to the general step
+//! ([`Machine::step`](crate::control)).
 //!
-//! An instruction takes the fast cycle when it is fetched from the drum and its word's
-//! [`Route`] (kept in the drum's per-word cache, worked out once per word at its first fetch
-//! after a write or a change of configuration) is one of the fast ones: a valid word whose op
-//! code this machine executes, without a device (no device interlock to wait for), whose data
-//! address is legal for the op and is on the drum, in the registers (8000–8007) or in the IAS.
+//! An instruction takes the fast cycle when it is fetched from the drum and its word's record
+//! in the drum's per-word cache ([`Cached`], worked out once per word at its first fetch after
+//! a write or a change of configuration) has a fast [`Route`]: a valid word whose op code this
+//! machine executes, without a device (no device interlock to wait for), whose data address is
+//! legal for the op and is on the drum, in the registers (8000–8007) or in the IAS. The record
+//! holds what the cycle asks of every execution: the op's family (the dispatcher's key), whether
+//! it reads or writes its DA and whether the arithmetic core checks its operand, the word's drum
+//! positions and the fixed part of its execution time at either parity of the drum position.
 //! [`Route::Fast`] words (untagged, DA on the drum or in the registers) have their drum waits
-//! and fixed execution time worked out once; [`Route::FastDeveloped`] words (index tags, or an
-//! IAS DA with its timing ring and interlock) have their addresses developed and their waits
-//! worked out at every execution, as the general step does. Everything else — IAS and register
-//! fetches, the 533/652/IAS ops, a word that fails its validity check, an address error at the
-//! fetch or the DA — goes through the general step, as does every instruction of an observed
-//! run (traces, breakpoints and watchpoints see exactly what they saw before).
+//! worked out once; [`Route::FastDeveloped`] words (index tags, or an IAS DA with its timing
+//! ring and interlock) have their addresses developed and their waits worked out at every
+//! execution, as the general step does. Everything else — IAS and register fetches, the
+//! 533/652/IAS ops, a word that fails its validity check, an address error at the fetch or the
+//! DA — goes through the general step, as does every instruction of an observed run (traces,
+//! breakpoints and watchpoints see exactly what they saw before).
 //!
 //! The fast cycle does what the general step does for such a word, in the same order and with
-//! the same timing (MACHINE.md §3.2), and executes it with the same op functions (`ops`):
-//! the drum waits are worked out from the drum position of the fetch, computed once per
-//! instruction, and the word's cached DA position, with conditional subtractions instead of
-//! `%` chains; a stop raised by the op is finished by the same code as in the general step
-//! ([`Machine::execution_stop`]). The instruction vectors, the kit's jobs, SOAP II's
-//! self-assembly and the trajectories check that the two give the same results, stops, word
-//! times and cards.
+//! the same timing (MACHINE.md §3.2), and executes it with the same op functions (`ops`),
+//! leaving the machine's state after every instruction exactly as the general step would. The
+//! drum position of the next fetch is carried from one instruction to the next (the
+//! execution's position plus the word times it took, reduced mod 50 by a subtraction for the
+//! common short execution) instead of dividing the clock by 50 at every instruction; it is
+//! worked out from the clock again after every general step. A stop raised by the op is
+//! finished by the same code as in the general step ([`Machine::execution_stop`]). The
+//! instruction vectors, the kit's jobs, SOAP II's self-assembly and the trajectories check
+//! that the two give the same results, stops, word times and cards.
 
 use crate::control::{may_be_tagged, validity, Instr, EXECUTABLE};
-use crate::drum::{Decoded, FastTiming, Route, Tag};
+use crate::drum::{Cached, Decoded, FastTiming, Route, Tag};
 use crate::observer::NoObserver;
-use crate::stop::Stop;
+use crate::stop::{Stop, StopKind};
 use crate::Machine;
 use isa::AddrClass;
 
@@ -42,17 +48,35 @@ fn wait(from: u32, to: u32) -> u32 {
     }
 }
 
+/// `x mod 50`, by one subtraction for the common `x` below 100.
+#[inline(always)]
+fn mod50(x: u32) -> u32 {
+    if x < 50 {
+        x
+    } else if x < 100 {
+        x - 50
+    } else {
+        x % 50
+    }
+}
+
 impl Machine {
-    /// Work out the route of the drum word at `ar` (and record it with the fast cycle's timing).
+    /// Work out the route of the drum word at `ar` and record it, with the rest of the word's
+    /// record, in the drum's cache.
     #[cold]
     #[inline(never)]
-    fn work_out_route(&mut self, ar: u16) -> Route {
+    fn work_out_route(&mut self, ar: u16) {
         let Some(d) = self.drum.decoded(ar) else {
-            return Route::General;
+            return self.drum.set_general(ar);
         };
         let Some(entry) = self.ops.0[d.op as usize] else {
-            return Route::General;
+            return self.drum.set_general(ar);
         };
+        let info = entry.info;
+        let s0 = [info.timing.fixed_part(0), info.timing.fixed_part(1)];
+        if entry.device.is_some() || s0[0] > 255 || s0[1] > 255 {
+            return self.drum.set_general(ar);
+        }
         let four_k = self.config.drum == crate::DrumSize::K4;
         let tagged =
             if self.config.storage_unit && (four_k || may_be_tagged(d.da) || may_be_tagged(d.ia)) {
@@ -60,22 +84,25 @@ impl Machine {
             } else {
                 None
             };
-        let general = |m: &mut Machine| {
-            m.drum
-                .set_route(ar, Route::General, FastTiming::default(), Tag::default());
-            Route::General
-        };
-        if entry.device.is_some() {
-            return general(self);
-        }
         let at_pos = (ar % 50) as u32;
-        let developed = |m: &mut Machine, tag: Tag| {
-            let timing = FastTiming {
+        let record = Cached {
+            decoded: d,
+            route: Route::FastDeveloped,
+            family: info.family,
+            reads: info.reads,
+            writes: info.writes,
+            core_checks: entry.core_checks,
+            fast: FastTiming {
                 at_pos: at_pos as u8,
+                s0: [s0[0] as u8, s0[1] as u8],
                 ..FastTiming::default()
-            };
-            m.drum.set_route(ar, Route::FastDeveloped, timing, tag);
-            Route::FastDeveloped
+            },
+            tag: Tag {
+                da: d.da,
+                ia: d.ia,
+                da_legal: info.da,
+                ..Tag::default()
+            },
         };
         if let Some(tag) = tagged {
             let reg = |r: Option<isa::IndexReg>| r.map_or(0, |r| r.index() as u8 + 1);
@@ -84,229 +111,230 @@ impl Machine {
                 ia: tag.ia,
                 da_reg: reg(tag.da_reg),
                 ia_reg: reg(tag.ia_reg),
+                da_legal: info.da,
             };
-            return developed(self, tag);
+            return self.drum.set_route(ar, Cached { tag, ..record });
         }
-        if !self.fast_data_address(d.da, entry.info) {
-            return general(self);
+        if !self.fast_data_address(d.da, info.da) {
+            return self.drum.set_general(ar);
         }
         if self.is_ias(d.da) {
-            let tag = Tag {
-                da: d.da,
-                ia: d.ia,
-                ..Tag::default()
-            };
-            return developed(self, tag);
+            return self.drum.set_route(ar, record);
         }
         let da_drum = (d.da as usize) < self.drum.len();
         let da_pos = if da_drum { (d.da % 50) as u32 } else { 0 };
-        let (exec_pos, exec_wait) = if entry.info.reads && da_drum {
+        let (exec_pos, exec_wait) = if info.reads && da_drum {
             (da_pos, wait(at_pos, da_pos))
         } else {
             (at_pos, 0)
         };
-        let timing = FastTiming {
+        let fast = FastTiming {
             da_drum,
-            da_ias: false,
-            at_pos: at_pos as u8,
             da_pos: da_pos as u8,
             exec_pos: exec_pos as u8,
             exec_wait: exec_wait as u8,
-            s0: entry.info.timing.fixed_part(exec_pos) as u16,
+            ..record.fast
         };
-        self.drum.set_route(ar, Route::Fast, timing, Tag::default());
-        Route::Fast
+        self.drum.set_route(
+            ar,
+            Cached {
+                route: Route::Fast,
+                fast,
+                ..record
+            },
+        );
     }
 
-    /// True when the fast cycle can execute an op of `info` with data address `da`: legal for
-    /// the op, and on the drum, in the registers or in the IAS (not a tape unit, not the
-    /// RAMAC ops' 9000, which only device ops name).
+    /// True when the fast cycle can execute an op whose legal DA classes are `legal` with data
+    /// address `da`: legal for the op, and on the drum, in the registers or in the IAS (not a
+    /// tape unit, not the RAMAC ops' 9000, which only device ops name).
     #[inline(always)]
-    fn fast_data_address(&self, da: u16, info: &isa::OpInfo) -> bool {
+    fn fast_data_address(&self, da: u16, legal: AddrClass) -> bool {
         let class = self.class_of(da);
-        class.intersects(info.da)
-            && info.da != AddrClass::IAS_9000
+        class.intersects(legal)
+            && legal != AddrClass::IAS_9000
             && ((da as usize) < self.drum.len() || class.intersects(EXECUTABLE))
     }
 
-    /// The developed addresses of a [`Route::FastDeveloped`] word and the iteration, drum
-    /// position and fixed time of its execution (the IAS interlock waited for and the device
-    /// work due fired, as in the general step), with its timing record for this execution;
-    /// `None` (nothing changed) when the developed DA is one the fast cycle cannot take.
+    /// The developed addresses of a [`Route::FastDeveloped`] word and the iteration and drum
+    /// position of its execution (the IAS interlock waited for and the device work due fired,
+    /// as in the general step), with its timing record for this execution; `None` (nothing
+    /// changed) when the developed DA is one the fast cycle cannot take.
     #[inline(never)]
-    #[allow(clippy::type_complexity)]
     fn developed(
         &mut self,
-        c: &crate::drum::Cached,
-        info: &isa::OpInfo,
+        ar: u16,
         ready: u64,
         p_ready: u32,
-    ) -> Option<(u16, u16, u64, u32, u32, FastTiming)> {
+    ) -> Option<(u16, u16, u64, u32, FastTiming)> {
+        let c = self.drum.cached(ar);
         let timing = self.config.timing;
         let mut f = c.fast;
         let da = self.index.developed_by(c.tag.da, c.tag.da_reg);
-        if !self.fast_data_address(da, info) {
+        f.da_drum = (da as usize) < self.drum.len();
+        if f.da_drum {
+            if !c.tag.da_legal.intersects(AddrClass::DRUM) {
+                return None;
+            }
+        } else if !self.fast_data_address(da, c.tag.da_legal) {
             return None;
         }
         let ia = self.index.developed_by(c.tag.ia, c.tag.ia_reg);
-        f.da_drum = (da as usize) < self.drum.len();
         f.da_pos = if f.da_drum { (da % 50) as u8 } else { 0 };
         let da_ias = !f.da_drum && self.is_ias(da);
         let (mut t, mut p) = if timing {
             // Each tag costs a word time after the fetch.
             let tags = (c.tag.da_reg != 0) as u32 + (c.tag.ia_reg != 0) as u32;
-            let mut p = f.at_pos as u32 + tags;
-            if p >= 50 {
-                p -= 50;
-            }
+            let p = mod50(f.at_pos as u32 + tags);
             (ready + (wait(p_ready, f.at_pos as u32) + tags) as u64, p)
         } else {
             (ready, p_ready)
         };
         if da_ias {
             // The IAS: its interlock (for a read with timing on), and the device work due.
-            t = self.ias_ready(t, info.reads && timing);
+            t = self.ias_ready(t, c.reads && timing);
             p = self.timing.position(t);
-        } else if info.reads && f.da_drum && timing {
+        } else if c.reads && f.da_drum && timing {
             t += wait(p, f.da_pos as u32) as u64;
             p = f.da_pos as u32;
         }
         f.da_ias = da_ias;
-        self.pr = Decoded {
-            da,
-            ia,
-            ..c.decoded
-        };
-        Some((da, ia, t, p, info.timing.fixed_part(p), f))
+        Some((da, ia, t, p, f))
     }
 
-    /// The general step, out of line (the fast loop stays small).
-    #[inline(never)]
-    fn step_general(&mut self) -> Result<(), Stop> {
-        self.step(&mut NoObserver)
-    }
-
-    /// One instruction of an unobserved run: the fast cycle when the word at AR takes it, the
-    /// general step otherwise.
-    #[inline(always)]
-    pub(crate) fn step_unobserved(&mut self) -> Result<(), Stop> {
-        let ar = self.ar;
-        if (ar as usize) >= self.drum.len() {
-            return self.step_general();
-        }
-        let mut c = self.drum.cached(ar);
-        if c.route == Route::Unknown {
-            self.work_out_route(ar);
-            c = self.drum.cached(ar);
-        }
-        if c.route == Route::General || c.route == Route::Unknown {
-            return self.step_general();
-        }
-        let Some(entry) = self.ops.0[c.decoded.op as usize] else {
-            return self.step_general();
-        };
-        let info = entry.info;
-        let (d, mut f) = (c.decoded, c.fast);
+    /// Run an unobserved GO or continuation until a stop, or until `instructions_end`
+    /// instructions have been executed or the next fetch would be at or after iteration
+    /// `ready_end` (the limits of [`Machine::run`](crate::control)).
+    pub(crate) fn run_unobserved(&mut self, instructions_end: u64, ready_end: u64) -> Stop {
         let timing = self.config.timing;
-        let ready = self.timing.ready;
-        // The drum position at `ready`.
-        let p_ready = self.timing.position(ready);
-        // The developed addresses, and the iteration, drum position and fixed execution time
-        // of the execution.
-        let (da, ia, t, p, s0) = if c.route == Route::Fast {
-            let (t, p, s0) = if timing {
-                let t = ready + (wait(p_ready, f.at_pos as u32) + f.exec_wait as u32) as u64;
-                (t, f.exec_pos as u32, f.s0 as u32)
-            } else {
-                (ready, p_ready, info.timing.fixed_part(p_ready))
-            };
-            self.pr = d;
-            (d.da, d.ia, t, p, s0)
-        } else {
-            match self.developed(&c, info, ready, p_ready) {
-                Some((da, ia, t, p, s0, developed)) => {
-                    f = developed;
-                    (da, ia, t, p, s0)
+        let overflow_stops = self.console.overflow_stop;
+        loop {
+            // The drum position at `ready`, carried from instruction to instruction.
+            let mut p_ready = self.timing.position(self.timing.ready);
+            loop {
+                let ready = self.timing.ready;
+                if self.counters.instructions >= instructions_end || ready >= ready_end {
+                    return self.stop_before_fetch(StopKind::Limit);
                 }
-                None => return self.step_general(),
-            }
-        };
-        self.ic = ar;
-        self.prop = d.op;
-        self.ar = da;
-        let saved = (self.dist, self.ias.ring);
-        let mut operand = biquinary::Word::ZERO;
-        if info.reads {
-            if f.da_drum || f.da_ias {
-                operand = self.storage_word(da);
-                if !entry.core_checks && !operand.is_valid() {
-                    return Err(self.operand_stop(t, validity(da, &operand), d));
+                let ar = self.ar;
+                if (ar as usize) >= self.drum.len() {
+                    break;
                 }
-            } else {
-                let read = if entry.core_checks {
-                    self.read_raw(da)
-                } else {
-                    self.read_checked(da)
+                let c = self.drum.cached(ar);
+                let d = c.decoded;
+                // The developed addresses, and the iteration and drum position of the
+                // execution.
+                let (da, ia, t, p, f) = match c.route {
+                    Route::Fast => {
+                        let f = c.fast;
+                        let (t, p) = if timing {
+                            let w = wait(p_ready, f.at_pos as u32) + f.exec_wait as u32;
+                            (ready + w as u64, f.exec_pos as u32)
+                        } else {
+                            (ready, p_ready)
+                        };
+                        self.pr = d;
+                        (d.da, d.ia, t, p, f)
+                    }
+                    Route::FastDeveloped => match self.developed(ar, ready, p_ready) {
+                        Some((da, ia, t, p, f)) => {
+                            self.pr = Decoded { da, ia, ..d };
+                            (da, ia, t, p, f)
+                        }
+                        None => break,
+                    },
+                    Route::Unknown => {
+                        self.work_out_route(ar);
+                        continue;
+                    }
+                    Route::General => break,
                 };
-                match read {
-                    Ok(w) => operand = w,
-                    Err(kind) => return Err(self.operand_stop(t, kind, d)),
+                self.ic = ar;
+                self.prop = d.op;
+                self.ar = da;
+                let saved = (self.dist, self.ias.ring);
+                if c.reads {
+                    // The operand, into the distributor.
+                    if f.da_drum || f.da_ias {
+                        let w = self.storage_word(da);
+                        if !c.core_checks && !w.is_valid() {
+                            return self.operand_stop(t, validity(da, &w), d);
+                        }
+                        self.dist = w;
+                    } else {
+                        let read = if c.core_checks {
+                            self.read_raw(da)
+                        } else {
+                            self.read_checked(da)
+                        };
+                        match read {
+                            Ok(w) => self.dist = w,
+                            Err(kind) => return self.operand_stop(t, kind, d),
+                        }
+                    }
                 }
+                if f.da_ias {
+                    // Every IAS DA moves the timing ring to it.
+                    self.ias.ring = (da - 9000) as u8;
+                }
+                let x = Instr {
+                    family: c.family,
+                    da,
+                    ia,
+                    t,
+                    s0: f.s0[(p & 1) as usize] as u32,
+                };
+                let done = match self.execute_fast(&x) {
+                    Ok(done) => done,
+                    Err(kind) => {
+                        // A copy, so that `x` itself can stay in registers.
+                        let x = Instr { ..x };
+                        let (stop, _) = self.execution_stop(kind, c.core_checks, &x, saved, d);
+                        return stop;
+                    }
+                };
+                self.counters.instructions += 1;
+                let s = done.s;
+                // The next fetch's earliest iteration and its drum position.
+                let (next, p_next) = if !timing {
+                    (t + 1, mod50(p + 1))
+                } else if c.writes && f.da_drum {
+                    // The write waits for the DA to come under the heads.
+                    let w = wait(mod50(p + s), f.da_pos as u32);
+                    (t + (s + w + 1) as u64, mod50(f.da_pos as u32 + 1))
+                } else if c.writes && f.da_ias {
+                    let next = self.ias_ready(t + s as u64, true) + 1;
+                    (next, self.timing.position(next))
+                } else {
+                    (t + (s + 1) as u64, mod50(p + s + 1))
+                };
+                self.timing.ready = next;
+                self.timing.now = next - 1;
+                if overflow_stops && self.overflow {
+                    return self.overflow_stop(d);
+                }
+                self.ar = if done.branch { da } else { ia };
+                p_ready = p_next;
             }
-            self.dist = operand;
-        }
-        if f.da_ias {
-            // Every IAS DA moves the timing ring to it.
-            self.ias.ring = (da - 9000) as u8;
-        }
-        let x = Instr {
-            info,
-            da,
-            ia,
-            t,
-            s0,
-            operand,
-        };
-        let done = match self.execute(&x) {
-            Ok(done) => done,
-            Err(kind) => {
-                let (stop, _) = self.execution_stop(kind, entry.core_checks, &x, saved, d);
-                return Err(stop);
+            if let Err(stop) = self.step(&mut NoObserver) {
+                return stop;
             }
-        };
-        self.counters.instructions += 1;
-        let end = t + done.s as u64;
-        self.timing.ready = if !timing {
-            t + 1
-        } else if info.writes && f.da_drum {
-            let at_end = (p + done.s % 50) % 50;
-            end + wait(at_end, f.da_pos as u32) as u64 + 1
-        } else if info.writes && f.da_ias {
-            self.ias_ready(end, true) + 1
-        } else {
-            end + 1
-        };
-        self.timing.now = self.timing.ready - 1;
-        if self.overflow && self.console.overflow_stop {
-            return Err(self.overflow_stop(d));
         }
-        self.ar = if done.branch { da } else { ia };
-        Ok(())
     }
 
     /// The stop for an operand that could not be read (a validity check, a register that does
     /// not exist): nothing executed.
     #[cold]
     #[inline(never)]
-    fn operand_stop(&mut self, t: u64, kind: crate::StopKind, word: crate::drum::Decoded) -> Stop {
+    fn operand_stop(&mut self, t: u64, kind: StopKind, word: Decoded) -> Stop {
         self.stop_at(t, kind, Some(word))
     }
 
     /// The overflow stop after an instruction that set the indicator (switch on STOP).
     #[cold]
     #[inline(never)]
-    fn overflow_stop(&mut self, word: crate::drum::Decoded) -> Stop {
+    fn overflow_stop(&mut self, word: Decoded) -> Stop {
         let now = self.timing.now;
-        self.stop_at(now, crate::StopKind::Overflow, Some(word))
+        self.stop_at(now, StopKind::Overflow, Some(word))
     }
 }

@@ -8,8 +8,9 @@
 //! after a write (each write clears it), so that a loop does not re-check and re-decode its
 //! instructions on every pass. With it the cache keeps the word's [`Route`] through the
 //! instruction cycle (worked out by `cycle` from the decoded fields and the configuration, at
-//! the first fetch; cleared by a write and by a change of configuration) and the drum positions
-//! the fast cycle waits for.
+//! the first fetch; cleared by a write and by a change of configuration) and what the fast
+//! cycle needs of every execution of the word: the op's family, whether it reads or writes, the
+//! drum positions it waits for and its fixed execution times ([`Cached`], one 32-byte record).
 //!
 //! The cache is not part of the machine's state: it is a function of the words and the
 //! configuration, so equality ignores it (two machines with the same words are equal whatever
@@ -17,6 +18,7 @@
 
 use crate::DrumSize;
 use biquinary::Word;
+use isa::{AddrClass, Family};
 
 /// The validity-checked instruction fields of a storage word (which determine a valid word
 /// completely: op, DA and IA are its ten digits), or "not decoded".
@@ -75,7 +77,7 @@ pub(crate) enum Route {
     #[default]
     Unknown,
     /// The general step (`control`): an invalid word, an op code this machine does not have,
-    /// an index tag, a device op, an IAS data address, an address error.
+    /// a device op, a DA the op may not name or the fast cycle does not take (a tape unit).
     General,
     /// The fast cycle (`cycle`): untagged, a legal data address on the drum or in the
     /// registers, no device.
@@ -87,36 +89,53 @@ pub(crate) enum Route {
     FastDeveloped,
 }
 
-/// One drum address's cache: the decoded fields, the route, and for a fast word the drum
-/// positions and the fixed execution time of drum-timed runs, or its index tags (24 bytes).
-#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+/// One drum address's cache: the decoded fields, the route, and for a fast word the op's
+/// family with what the cycle asks of it, the drum positions and fixed execution times, and its
+/// index tags (32 bytes).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub(crate) struct Cached {
     /// The decoded word (`valid` false: not decoded since the last write).
     pub(crate) decoded: Decoded,
     /// The route through the cycle (meaningful when `decoded.valid`).
     pub(crate) route: Route,
-    /// The fast word's timing (below) is worked out.
+    /// The op's family (the dispatcher's key; meaningful for a fast route).
+    pub(crate) family: Family,
+    /// The op reads its operand from the DA (R).
+    pub(crate) reads: bool,
+    /// The op writes the distributor to the DA (W).
+    pub(crate) writes: bool,
+    /// The arithmetic core validity-checks the operand (`control::OpEntry::core_checks`).
+    pub(crate) core_checks: bool,
+    /// Where the fast word waits on the drum, and its fixed execution times.
     pub(crate) fast: FastTiming,
     /// A tagged word's addresses without their tags, and the registers they name.
     pub(crate) tag: Tag,
 }
 
-/// The untagged addresses of a [`Route::FastDeveloped`] word and their index registers (0:
-/// none, 1–3: A–C).
-#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+/// The untagged addresses of a [`Route::FastDeveloped`] word, their index registers (0:
+/// none, 1–3: A–C), and the op's legal DA classes (the developed DA is checked against them at
+/// every execution).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub(crate) struct Tag {
     pub(crate) da: u16,
     pub(crate) ia: u16,
     pub(crate) da_reg: u8,
     pub(crate) ia_reg: u8,
+    pub(crate) da_legal: AddrClass,
+}
+
+impl Default for Tag {
+    fn default() -> Self {
+        Cached::NONE.tag
+    }
 }
 
 /// What the fast cycle needs of a fast word beyond its fields: where it waits on the drum, and
-/// the fixed part of its execution time with drum timing on (where the drum position at the
-/// execution is known from the word alone).
+/// the fixed part of its execution time at either parity of the drum position.
 #[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
 pub(crate) struct FastTiming {
-    /// The DA is a drum address.
+    /// The DA is a drum address (for a [`Route::Fast`] word; worked out at each execution of a
+    /// [`Route::FastDeveloped`] one).
     pub(crate) da_drum: bool,
     /// The DA is an IAS address (set at each execution of a [`Route::FastDeveloped`] word).
     pub(crate) da_ias: bool,
@@ -124,19 +143,25 @@ pub(crate) struct FastTiming {
     pub(crate) at_pos: u8,
     /// The DA's drum position (DA mod 50; for a drum DA).
     pub(crate) da_pos: u8,
-    /// The drum position at the execution (the DA's for an op that reads the drum, else the
-    /// word's own).
+    /// The drum position at the execution with drum timing on (the DA's for an op that reads
+    /// the drum, else the word's own; for a [`Route::Fast`] word).
     pub(crate) exec_pos: u8,
-    /// Word times from the fetch to the execution (the wait for the operand).
+    /// Word times from the fetch to the execution with drum timing on (the wait for the
+    /// operand; for a [`Route::Fast`] word).
     pub(crate) exec_wait: u8,
-    /// The op table's fixed part of the execution time at `exec_pos`.
-    pub(crate) s0: u16,
+    /// The op table's fixed part of the execution time at an even and at an odd drum position
+    /// (it depends on nothing else).
+    pub(crate) s0: [u8; 2],
 }
 
 impl Cached {
-    const NONE: Cached = Cached {
+    pub(crate) const NONE: Cached = Cached {
         decoded: Decoded::NONE,
         route: Route::Unknown,
+        family: Family::NotImplemented,
+        reads: false,
+        writes: false,
+        core_checks: false,
         fast: FastTiming {
             da_drum: false,
             da_ias: false,
@@ -144,13 +169,14 @@ impl Cached {
             da_pos: 0,
             exec_pos: 0,
             exec_wait: 0,
-            s0: 0,
+            s0: [0; 2],
         },
         tag: Tag {
             da: 0,
             ia: 0,
             da_reg: 0,
             ia_reg: 0,
+            da_legal: AddrClass(0),
         },
     };
 }
@@ -217,13 +243,21 @@ impl Drum {
         self.cache[addr as usize]
     }
 
-    /// Record the route worked out for the (decoded) word at `addr`.
+    /// Record the route worked out for the (decoded) word at `addr`, with the rest of its
+    /// record (`with.decoded` is ignored: the word's own fields stay).
     #[inline]
-    pub(crate) fn set_route(&mut self, addr: u16, route: Route, fast: FastTiming, tag: Tag) {
+    pub(crate) fn set_route(&mut self, addr: u16, with: Cached) {
         let c = &mut self.cache[addr as usize];
-        c.route = route;
-        c.fast = fast;
-        c.tag = tag;
+        *c = Cached {
+            decoded: c.decoded,
+            ..with
+        };
+    }
+
+    /// Record the general route for the word at `addr`.
+    #[inline]
+    pub(crate) fn set_general(&mut self, addr: u16) {
+        self.cache[addr as usize].route = Route::General;
     }
 
     /// The decoded instruction at `addr`, checking and decoding the word at its first fetch;

@@ -1080,3 +1080,94 @@ fn word_time_limit() {
     // instructions, so the one that crosses it completes
     assert_eq!((r.instructions, r.word_times), (21, 1005));
 }
+
+// ---------------------------------------------------------------- fast cycle = general step
+
+/// An observer that watches nothing: with it every instruction takes the general step.
+struct GeneralStep;
+
+impl machine::Observer for GeneralStep {}
+
+/// Run `prog` from its first address one instruction at a time on two machines, one
+/// unobserved (the fast cycle) and one observed (the general step): after every instruction
+/// the reports and the whole machines (clock, registers, storage) must be equal. Returns the
+/// last report and the number of instructions.
+fn lockstep(
+    config: Config,
+    prog: &[(u16, Word)],
+    setup: impl FnOnce(&mut Machine),
+) -> (RunReport, u64) {
+    let mut fast = Machine::new(config);
+    for &(a, word) in prog {
+        assert!(fast.write(a, word), "write {a}");
+    }
+    fast.set_ar(prog[0].0);
+    setup(&mut fast);
+    let mut general = fast.clone();
+    let mut r = fast.go(1);
+    assert_eq!(r, general.go_observed(1, u64::MAX, &mut GeneralStep));
+    let mut n = 1;
+    while r.stop.kind == StopKind::Limit && n < 100_000 {
+        r = fast.resume(1);
+        let g = general.resume_observed(1, u64::MAX, &mut GeneralStep);
+        assert_eq!(r, g, "instruction {n}");
+        assert!(fast == general, "instruction {n}: the machines differ");
+        n += 1;
+    }
+    (r, n)
+}
+
+#[test]
+fn the_fast_cycle_leaves_the_machine_exactly_as_the_general_step_does() {
+    // A loop over a table with index-tagged drum addresses (read and write), IAS data
+    // addresses (read, write, tagged), register DAs, shifts, multiply and divide, and the
+    // overflow stop switch; timing on and off.
+    let mut prog = vec![
+        (1, ins(80, 10, 2)),     // RAA 10
+        (2, ins(65, 2100, 3)),   // RAL 100+A
+        (3, ins(15, 9005, 4)),   // ALO 9005
+        (4, ins(20, 9006, 5)),   // STL 9006
+        (5, ins(60, 9006, 6)),   // RAU 9006
+        (6, ins(21, 2200, 7)),   // STU 200+A
+        (7, ins(15, 8003, 8)),   // ALO 8003
+        (8, ins(51, 1, 9)),      // SXA 1
+        (9, ins(40, 2, 10)),     // NZA 0002
+        (10, ins(11, 9207, 11)), // SUP 9007+A
+        (11, ins(35, 3, 12)),    // SLT 3
+        (12, ins(30, 2, 13)),    // SRT 2
+        (13, ins(69, 9005, 14)), // LDD 9005
+        (14, ins(24, 2300, 15)), // STD 300+A
+        (15, ins(19, 151, 21)),  // MPY 0151
+        (16, ins(14, 152, 17)),  // DIV 0152
+        (17, ins(46, 18, 18)),   // BMI 0018
+        (18, ins(47, 22, 22)),   // BOV 0022
+        (19, ins(10, 153, 20)),  // AUP 0153 (overflows)
+        (20, ins(1, 0, 0)),      // HLT
+        (21, ins(65, 154, 16)),  // RAL 0154
+        (22, ins(60, 153, 19)),  // RAU 0153
+    ];
+    for i in 0..=10u16 {
+        prog.push((100 + i, Word::from_i64(1_234_567 * (i as i64 + 1)).unwrap()));
+    }
+    prog.push((151, w("31415926")));
+    prog.push((152, w("-2718281828")));
+    prog.push((153, w("9999999999")));
+    prog.push((154, w("987654321")));
+    for timing in [true, false] {
+        for overflow_stop in [false, true] {
+            let config = Config { timing, ..full() };
+            let (r, n) = lockstep(config, &prog, |m| {
+                assert!(m.write(9005, w("-2500")));
+                assert!(m.write(9007, w("77")));
+                m.console.overflow_stop = overflow_stop;
+            });
+            let want = if overflow_stop {
+                StopKind::Overflow
+            } else {
+                StopKind::Programmed
+            };
+            assert_eq!(r.stop.kind, want, "timing {timing}: {}", r.stop);
+            assert!(n > 80, "{n}");
+        }
+    }
+}

@@ -297,3 +297,31 @@ fn soap2_assembles_itself_like_simh() {
     }
     assert_eq!(print.as_bytes(), out("print.txt"));
 }
+
+/// An observer that watches nothing: with it every instruction takes the general step.
+struct GeneralStep;
+
+impl machine::Observer for GeneralStep {}
+
+#[test]
+fn the_fast_cycle_leaves_the_machine_exactly_as_the_general_step_does() {
+    // Every stage run twice, one instruction at a time: unobserved (the fast cycle for almost
+    // every instruction) and observed (the general step for every one). After every instruction
+    // the two machines, clock and registers included, must be equal, and so must the reports.
+    soap2_example1(|m| {
+        let mut general = m.clone();
+        let mut total = m.go(1);
+        assert_eq!(total, general.go_observed(1, u64::MAX, &mut GeneralStep));
+        let mut n = 1;
+        while total.stop.kind == StopKind::Limit {
+            let r = m.resume(1);
+            let g = general.resume_observed(1, u64::MAX, &mut GeneralStep);
+            assert_eq!(r, g, "instruction {n}");
+            assert!(*m == general, "instruction {n}: the machines differ");
+            add(&mut total, &r);
+            n += 1;
+        }
+        assert!(*m == general);
+        total
+    });
+}

@@ -288,7 +288,7 @@ impl Device for IasUnit {
     }
 
     fn execute(m: &mut Machine, x: &Instr) -> Exec {
-        match x.info.family {
+        match x.family {
             Family::IasLoad { block } => m.ias_load(x, block),
             Family::IasStore { block } => m.ias_store(x, block),
             _ => Ok(crate::control::Done::next(x.s0)), // SET: the ring is moved by the DA

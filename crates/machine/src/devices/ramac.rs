@@ -152,7 +152,7 @@ impl Device for RamacControl {
     }
 
     fn execute(m: &mut Machine, x: &Instr) -> Exec {
-        let Family::Ramac(op) = x.info.family else {
+        let Family::Ramac(op) = x.family else {
             return Err(StopKind::UnknownOpcode);
         };
         let (unit, disk, track, arm) = disk_address(&m.dist);

@@ -130,7 +130,7 @@ impl Device for ReadPunchUnit {
     }
 
     fn execute(m: &mut Machine, x: &Instr) -> Exec {
-        match x.info.family {
+        match x.family {
             Family::CardRead { sync } => m.card_read(x, sync),
             Family::CardPunch { sync } => m.card_punch(x, sync),
             _ => Err(StopKind::UnknownOpcode),

@@ -164,7 +164,7 @@ impl Device for TapeControl {
     }
 
     fn execute(m: &mut Machine, x: &Instr) -> Exec {
-        match x.info.family {
+        match x.family {
             Family::Tape(op) => m.tape_op(x, op),
             Family::TapeBranch { end_of_file } => {
                 let taken = if end_of_file {

@@ -45,7 +45,7 @@ impl Machine {
         negate: bool,
         absolute: bool,
     ) -> Exec {
-        let op = transform(x.operand, negate, absolute);
+        let op = transform(self.dist, negate, absolute);
         let r = self.acc.apply(|a| a.reset_add(op, upper));
         if let Err(e) = r {
             return Err(self.fault_stop(x.da, Fault::locate(e, &op)));
@@ -54,9 +54,9 @@ impl Machine {
     }
 
     /// AUP, SUP, ALO, SLO, AML, SML.
-    #[inline]
+    #[inline(always)]
     pub(super) fn add(&mut self, x: &Instr, upper: bool, negate: bool, absolute: bool) -> Exec {
-        let op = transform(x.operand, negate, absolute);
+        let op = transform(self.dist, negate, absolute);
         let r = match self.acc.add(op, upper) {
             Ok(r) => r,
             Err(f) => return Err(self.fault_stop(x.da, f)),
@@ -71,7 +71,7 @@ impl Machine {
     /// MPY: upper × operand, the original lower entering the product's upper half (§2.2).
     #[inline(never)]
     pub(super) fn multiply(&mut self, x: &Instr) -> Exec {
-        let op = x.operand;
+        let op = self.dist;
         let out = match self.acc.apply(|a| a.multiply(op)) {
             Ok(out) => out,
             Err(e) => return Err(self.fault_stop(x.da, Fault::locate(e, &op))),
@@ -87,7 +87,7 @@ impl Machine {
     /// |divisor| ≤ |upper| stops with overflow, the accumulator unchanged.
     #[inline(never)]
     pub(super) fn divide(&mut self, x: &Instr, reset_upper: bool) -> Exec {
-        let op = x.operand;
+        let op = self.dist;
         match self.acc.apply(|a| a.divide(op, reset_upper)) {
             Ok(out) => Ok(Done::next(x.s0 + 18 * out.subtractions)),
             Err(DivideError::Overflow) => {

@@ -21,7 +21,7 @@ impl Machine {
     /// that the instruction's fields stay in registers.
     #[inline(always)]
     pub(crate) fn execute(&mut self, x: &Instr) -> Exec {
-        match x.info.family {
+        match x.family {
             F::NoOperation => self.no_operation(x),
             F::Stop => self.programmed_stop(),
             F::ResetAdd {
@@ -67,6 +67,44 @@ impl Machine {
             F::Ramac(_) => self.io_execute(DeviceId::Ramac, x),
             F::NotImplemented => Err(StopKind::UnknownOpcode),
         }
+    }
+
+    /// The fast cycle's dispatcher: the short, common families inlined (so that the
+    /// instruction's fields stay in registers), every other one through [`Machine::execute`]
+    /// out of line.
+    #[inline(always)]
+    pub(crate) fn execute_fast(&mut self, x: &Instr) -> Exec {
+        match x.family {
+            F::ResetAdd {
+                upper,
+                negate,
+                absolute,
+            } => self.reset_add(x, upper, negate, absolute),
+            F::Add {
+                upper,
+                negate,
+                absolute,
+            } => self.add(x, upper, negate, absolute),
+            F::StoreLower => self.store_lower(x),
+            F::StoreUpper => self.store_upper(x),
+            F::StoreDistributor => self.store_distributor(x),
+            F::LoadDistributor => Ok(Done::next(x.s0)),
+            F::BranchUpperNonZero => self.branch_upper_non_zero(x),
+            F::BranchNonZero => self.branch_non_zero(x),
+            F::BranchMinus => self.branch_minus(x),
+            F::BranchOverflow => self.branch_overflow(x),
+            _ => {
+                // A copy, so that `x` itself can stay in registers on the inlined arms.
+                let x = *x;
+                self.execute_out_of_line(&x)
+            }
+        }
+    }
+
+    /// [`Machine::execute`], not inlined.
+    #[inline(never)]
+    fn execute_out_of_line(&mut self, x: &Instr) -> Exec {
+        self.execute(x)
     }
 
     /// NOP; SIMH's idle detector stops on a NOP at 0000 whose IA is 0000.
