@@ -107,6 +107,14 @@ pub(crate) fn sub(a: u64, b: u64, n: u32) -> (u64, bool) {
     add(a, (ONES & low(n)) * 9 - b, true, n)
 }
 
+/// The sum of the sixteen positions' counts.
+#[inline(always)]
+pub(crate) fn digit_sum(c: u64) -> u32 {
+    // pairs of positions into bytes (each at most 18), then the bytes summed by a multiply
+    let bytes = (c & 0x0F0F_0F0F_0F0F_0F0F) + ((c >> 4) & 0x0F0F_0F0F_0F0F_0F0F);
+    (bytes.wrapping_mul(0x0101_0101_0101_0101) >> 56) as u32
+}
+
 /// The divisor's multiples 0..=9 × `d` (eleven positions), each the one below plus `d`.
 #[inline(always)]
 pub(crate) fn multiples(d: u64) -> [u64; 10] {
@@ -178,6 +186,8 @@ mod tests {
             let (d, no_borrow) = sub(a11, b11, 11);
             proptest::prop_assert_eq!((number(d), no_borrow), (70_000_000_000 + a - b, true));
             proptest::prop_assert_eq!(a.cmp(&b), counts(a).cmp(&counts(b)));
+            let digit_sum = |mut v: u64| { let mut s = 0; while v > 0 { s += v % 10; v /= 10; } s as u32 };
+            proptest::prop_assert_eq!(super::digit_sum(counts(a)), digit_sum(a));
         }
     }
 }

@@ -5,10 +5,13 @@
 //! word when c(acc) > c(operand)).
 //!
 //! Characteristics (two digits) are read as small numbers for the control decisions (the 653's
-//! characteristic comparison); every mantissa operation is digit-serial on the codes.
+//! characteristic comparison). The mantissas are read from their codes once, aligned, added and
+//! normalised as digit counts ([`crate::counts`]: a shift by a place is a shift by four bits,
+//! the leading zeros of the sum are counted at once) and written back as codes once.
 
 use crate::accumulator::check_operand;
-use crate::adder::{add10, is_zero10, sub10, tens10, Digits, ZEROS};
+use crate::adder::{Digits, ZEROS};
+use crate::counts;
 use crate::float::{AddKind, FloatOutcome};
 use crate::{Accumulator, Digit, InvalidDigit, Word};
 
@@ -59,19 +62,27 @@ fn presented(dist: &Word, kind: AddKind) -> Word {
     }
 }
 
-/// A signed mantissa sum of magnitudes ×100: (digits, negative, carry out of the top).
-fn signed_sum(a: &Digits, a_neg: bool, v: &Digits, v_neg: bool) -> (Digits, bool, bool) {
+/// A signed mantissa sum of magnitudes ×100, as counts: (sum, negative, carry out of the top).
+#[inline(always)]
+fn signed_sum(a: u64, a_neg: bool, v: u64, v_neg: bool) -> (u64, bool, bool) {
     if a_neg == v_neg {
-        let (s, carry) = add10(a, v, false);
+        let (s, carry) = counts::add(a, v, false, 10);
         return (s, a_neg, carry);
     }
-    let (d, no_borrow) = sub10(a, v, false);
+    let (d, no_borrow) = counts::sub(a, v, 10);
     if no_borrow {
         (d, a_neg, false)
     } else {
-        (tens10(&d), v_neg, false)
+        // the ten's complement
+        (counts::sub(0, d, 10).0, v_neg, false)
     }
 }
+
+/// 100 as counts: one unit in the mantissa's last place (position 3).
+const UNIT_COUNT: u64 = 1 << 8;
+
+/// Positions 2–1 (the characteristic's) of a number as counts.
+const CHARACTERISTIC_COUNTS: u64 = 0xFF;
 
 pub(crate) fn add(
     acc: &mut Accumulator,
@@ -87,28 +98,31 @@ pub(crate) fn add(
     let a = acc.upper();
     let v0 = presented(dist, kind);
     let k = characteristic(a.digits()) - characteristic(v0.digits());
-    // Step 2: alignment. `work` holds the aligned first term in its upper half.
-    let mut work = *acc;
+    // Step 2: alignment. `aligned` is the first term's mantissa ×100, aligned.
+    let mantissa_counts = |d: &Digits| counts::from_codes(d) & !CHARACTERISTIC_COUNTS;
     let (mut a_neg, v) = (a.is_negative(), if k > 0 { a } else { v0 });
+    let mut aligned = mantissa_counts(a.digits());
     if !(-8..=8).contains(&k) {
         if k > 8 {
             *dist = a;
         }
-        work.upper = ZEROS;
+        aligned = 0;
         a_neg = false;
     } else if k != 0 {
         if k > 0 {
             *dist = a;
-            work.upper = *v0.digits();
+            aligned = mantissa_counts(v0.digits());
             a_neg = v0.is_negative();
             out.word_times += 2;
         }
-        work.upper = mantissa(&work.upper);
-        work.shift_right_digits(k.unsigned_abs() as usize);
-        out.word_times += 2 * k.unsigned_abs();
-        if work.upper[1].bi_five() {
-            work.upper = add10(&work.upper, &UNIT, false).0;
+        // Shifted right |k| places (the digits leaving position 1 are dropped), rounded on
+        // the digit that reached position 2.
+        aligned >>= 4 * k.unsigned_abs();
+        if (aligned >> 4) & 0xF >= 5 {
+            aligned = counts::add(aligned, UNIT_COUNT, false, 10).0;
         }
+        aligned &= !CHARACTERISTIC_COUNTS;
+        out.word_times += 2 * k.unsigned_abs();
     }
     // Steps 3–4: the signed sum of the mantissas, characteristic of the larger.
     let v_neg = v.is_negative();
@@ -116,15 +130,13 @@ pub(crate) fn add(
         out.word_times += 4;
     }
     let mut c = characteristic(v.digits());
-    let (mut m, negative, carry) =
-        signed_sum(&mantissa(&work.upper), a_neg, &mantissa(v.digits()), v_neg);
+    let (mut m, negative, carry) = signed_sum(aligned, a_neg, mantissa_counts(v.digits()), v_neg);
     // Step 5: a ninth digit: divide by 10 rounding half up.
     if carry {
-        let dropped = m[2];
-        m.copy_within(3..10, 2);
-        m[9] = Digit::from_value(1);
-        if dropped.bi_five() {
-            m = add10(&m, &UNIT, false).0;
+        let dropped = (m >> 8) & 0xF;
+        m = (m >> 4) & !CHARACTERISTIC_COUNTS | 1 << 36;
+        if dropped >= 5 {
+            m = counts::add(m, UNIT_COUNT, false, 10).0;
             out.word_times += 4;
         }
         c += 1;
@@ -135,26 +147,26 @@ pub(crate) fn add(
         }
     }
     // Step 6: a zero sum is the all-zero word.
-    if is_zero10(&m) {
+    if m == 0 {
         *acc = Accumulator::ZERO;
         out.word_times += 2;
         return Ok(out);
     }
-    // Step 8: normalise (not UFA).
+    // Step 8: normalise (not UFA): a place left per leading zero, the characteristic down by
+    // one each, until it would go below 0 (underflow).
     if kind != AddKind::Unnormalized {
-        while m[9] == Digit::ZERO {
-            if c == 0 {
-                out.overflow = true;
-                out.underflow = true;
-                break;
-            }
-            c -= 1;
-            mantissa_left(&mut m);
-            out.word_times += 3;
+        let zeros = (m.leading_zeros() - 24) / 4;
+        let places = zeros.min(c as u32);
+        if zeros > places {
+            out.overflow = true;
+            out.underflow = true;
         }
+        c -= places as i32;
+        m <<= 4 * places;
+        out.word_times += 3 * places;
     }
     *acc = Accumulator {
-        upper: with_characteristic(m, c),
+        upper: with_characteristic(counts::to_codes(m), c),
         lower: ZEROS,
         negative,
         valid: true,

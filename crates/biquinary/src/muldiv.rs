@@ -201,7 +201,7 @@ impl Accumulator {
         if is_zero10(&self.lower) {
             // Nothing can overflow or carry into a waiting multiplier digit: the product by
             // columns, the additions the 650 makes counted (the multiplier's digit sum).
-            outcome.additions = self.upper.iter().map(|&d| count_of(d)).sum();
+            outcome.additions = counts::digit_sum(counts::from_codes(&self.upper));
             (self.upper, self.lower) = product(&self.upper, m);
             return outcome;
         }

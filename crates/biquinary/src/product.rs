@@ -17,7 +17,7 @@
 //! (an FMP's mantissas have eight digits: 64 pairs).
 
 use crate::adder::{significant_range, Digits};
-use crate::digit::{digits_from_lanes, CODES, VALUE_OF_CODE};
+use crate::digit::{Digit, CODES, VALUE_OF_CODE};
 use crate::lines::PRODUCT;
 
 /// `PRODUCT_COUNT[a << 7 | b]`: the product of the digits with codes a and b as a count
@@ -39,6 +39,18 @@ pub(crate) static PRODUCT_COUNT: [u8; 1 << 14] = {
     t
 };
 
+/// `COLUMN[t]` for a column count t (with the carry from below; at most 10 × 81 + 89):
+/// the code of its units digit (bits 0–6) and the carry on (bits 8–15).
+static COLUMN: [u16; 1024] = {
+    let mut t = [0u16; 1024];
+    let mut v = 0;
+    while v < 1024 {
+        t[v] = CODES[v % 10] as u16 | ((v / 10) as u16) << 8;
+        v += 1;
+    }
+    t
+};
+
 /// u × m (valid digits, units first) as (upper, lower).
 pub(crate) fn product(u: &Digits, m: &Digits) -> (Digits, Digits) {
     let (Some((ulo, uhi)), Some(_)) = (significant_range(u), significant_range(m)) else {
@@ -54,22 +66,24 @@ pub(crate) fn product(u: &Digits, m: &Digits) -> (Digits, Digits) {
         }
     }
     // The columns read upwards with their carries, each units count to its code.
-    let mut lanes = [0u64; 3];
-    let mut carry = 0u32;
-    for (k, c) in columns[..20].iter().enumerate() {
-        let t = c + carry;
-        carry = t / 10;
-        lanes[k / 8] |= (CODES[(t % 10) as usize] as u64) << (8 * (k % 8));
+    let mut codes = [0u8; 20];
+    let mut carry = 0usize;
+    for (code, c) in codes.iter_mut().zip(&columns) {
+        let e = COLUMN[(*c as usize + carry) & 1023];
+        carry = (e >> 8) as usize;
+        *code = e as u8 & 0x7F;
     }
-    // positions 1–8, 9–16, 17–20 of the product
-    let lower = digits_from_lanes(lanes[0], lanes[1] as u16);
-    let upper = digits_from_lanes(lanes[1] >> 16 | lanes[2] << 48, (lanes[2] >> 16) as u16);
-    (upper, lower)
+    let digits = |at: usize| -> Digits {
+        let mut d = [0u8; 10];
+        d.copy_from_slice(&codes[at..at + 10]);
+        d.map(Digit::from_code)
+    };
+    (digits(10), digits(0))
 }
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Digit, Word};
+    use crate::Word;
 
     fn digits(v: u64) -> Digits {
         *Word::from_magnitude(false, v).unwrap().digits()
