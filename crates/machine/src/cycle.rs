@@ -10,10 +10,10 @@
 //! holds what the cycle asks of every execution: the op's family (the dispatcher's key), whether
 //! it reads or writes its DA and whether the arithmetic core checks its operand, the word's drum
 //! positions and the fixed part of its execution time at either parity of the drum position.
-//! [`Route::Fast`] words (untagged, DA on the drum or in the registers) have their drum waits
-//! worked out once; [`Route::FastDeveloped`] words (index tags, or an IAS DA with its timing
-//! ring and interlock) have their addresses developed and their waits worked out at every
-//! execution, as the general step does. Everything else — IAS and register fetches, the
+//! [`Route::Fast`] words (untagged) have their drum waits worked out once, and an IAS DA's
+//! interlock and device work checked at every execution; [`Route::FastDeveloped`] words (index
+//! tags) have their addresses developed and their waits worked out at every execution, as the
+//! general step does. Everything else — IAS and register fetches, the
 //! 533/652/IAS ops, a word that fails its validity check, an address error at the fetch or the
 //! DA — goes through the general step, as does every instruction of an observed run (traces,
 //! breakpoints and watchpoints see exactly what they saw before).
@@ -118,9 +118,6 @@ impl Machine {
         if !self.fast_data_address(d.da, info.da) {
             return self.drum.set_general(ar);
         }
-        if self.is_ias(d.da) {
-            return self.drum.set_route(ar, record);
-        }
         let da_drum = (d.da as usize) < self.drum.len();
         let da_pos = if da_drum { (d.da % 50) as u32 } else { 0 };
         let (exec_pos, exec_wait) = if info.reads && da_drum {
@@ -130,6 +127,7 @@ impl Machine {
         };
         let fast = FastTiming {
             da_drum,
+            da_ias: self.is_ias(d.da),
             da_pos: da_pos as u8,
             exec_pos: exec_pos as u8,
             exec_wait: exec_wait as u8,
@@ -192,8 +190,11 @@ impl Machine {
         };
         if da_ias {
             // The IAS: its interlock (for a read with timing on), and the device work due.
-            t = self.ias_ready(t, c.reads && timing);
-            p = self.timing.position(t);
+            let free = self.ias_ready(t, c.reads && timing);
+            if free != t {
+                t = free;
+                p = self.timing.position(t);
+            }
         } else if c.reads && f.da_drum && timing {
             t += wait(p, f.da_pos as u32) as u64;
             p = f.da_pos as u32;
@@ -224,43 +225,49 @@ impl Machine {
                 let d = c.decoded;
                 // The developed addresses, and the iteration and drum position of the
                 // execution.
-                let (da, ia, t, p, f) = match c.route {
-                    Route::Fast => {
-                        let f = c.fast;
-                        let (t, p) = if timing {
-                            let w = wait(p_ready, f.at_pos as u32) + f.exec_wait as u32;
-                            (ready + w as u64, f.exec_pos as u32)
-                        } else {
-                            (ready, p_ready)
-                        };
-                        self.pr = d;
-                        (d.da, d.ia, t, p, f)
+                let (da, ia, t, p, f) = if c.route == Route::Fast {
+                    let f = c.fast;
+                    let (mut t, mut p) = if timing {
+                        let w = wait(p_ready, f.at_pos as u32) + f.exec_wait as u32;
+                        (ready + w as u64, f.exec_pos as u32)
+                    } else {
+                        (ready, p_ready)
+                    };
+                    if f.da_ias {
+                        // The IAS: its interlock (for a read with timing on), and the device
+                        // work due.
+                        let free = self.ias_ready(t, c.reads && timing);
+                        if free != t {
+                            t = free;
+                            p = self.timing.position(t);
+                        }
                     }
-                    Route::FastDeveloped => match self.developed(ar, ready, p_ready) {
+                    self.pr = d;
+                    (d.da, d.ia, t, p, f)
+                } else if c.route == Route::FastDeveloped {
+                    match self.developed(ar, ready, p_ready) {
                         Some((da, ia, t, p, f)) => {
                             self.pr = Decoded { da, ia, ..d };
                             (da, ia, t, p, f)
                         }
                         None => break,
-                    },
-                    Route::Unknown => {
-                        self.work_out_route(ar);
-                        continue;
                     }
-                    Route::General => break,
+                } else if c.route == Route::Unknown {
+                    self.work_out_route(ar);
+                    continue;
+                } else {
+                    break;
                 };
                 self.ic = ar;
                 self.prop = d.op;
                 self.ar = da;
                 let saved = (self.dist, self.ias.ring);
                 if c.reads {
-                    // The operand, into the distributor.
-                    if f.da_drum || f.da_ias {
-                        let w = self.storage_word(da);
-                        if !c.core_checks && !w.is_valid() {
-                            return self.operand_stop(t, validity(da, &w), d);
-                        }
-                        self.dist = w;
+                    // The operand, into the distributor (stored straight from where it is).
+                    if f.da_drum {
+                        self.dist = self.drum.get(da);
+                    } else if f.da_ias {
+                        self.dist = self.ias.get((da - 9000) as usize);
                     } else {
                         let read = if c.core_checks {
                             self.read_raw(da)
@@ -271,6 +278,12 @@ impl Machine {
                             Ok(w) => self.dist = w,
                             Err(kind) => return self.operand_stop(t, kind, d),
                         }
+                    }
+                    if !c.core_checks && !self.dist.is_valid() {
+                        // Nothing executed: the distributor keeps what it held.
+                        let kind = validity(da, &self.dist);
+                        self.dist = saved.0;
+                        return self.operand_stop(t, kind, d);
                     }
                 }
                 if f.da_ias {
@@ -303,8 +316,14 @@ impl Machine {
                     let w = wait(mod50(p + s), f.da_pos as u32);
                     (t + (s + w + 1) as u64, mod50(f.da_pos as u32 + 1))
                 } else if c.writes && f.da_ias {
-                    let next = self.ias_ready(t + s as u64, true) + 1;
-                    (next, self.timing.position(next))
+                    // The write waits for the IAS interlock.
+                    let end = t + s as u64;
+                    let free = self.ias_ready(end, true);
+                    if free == end {
+                        (end + 1, mod50(p + s + 1))
+                    } else {
+                        (free + 1, self.timing.position(free + 1))
+                    }
                 } else {
                     (t + (s + 1) as u64, mod50(p + s + 1))
                 };

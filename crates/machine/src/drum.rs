@@ -79,11 +79,11 @@ pub(crate) enum Route {
     /// The general step (`control`): an invalid word, an op code this machine does not have,
     /// a device op, a DA the op may not name or the fast cycle does not take (a tape unit).
     General,
-    /// The fast cycle (`cycle`): untagged, a legal data address on the drum or in the
-    /// registers, no device.
+    /// The fast cycle (`cycle`): untagged, a legal data address on the drum, in the registers
+    /// or in the IAS, no device.
     Fast,
     /// The fast cycle with the addresses developed and the waits worked out at every
-    /// execution: a word with the 653's index tags ([`Cached::tag`]) or an IAS data address;
+    /// execution: a word with the 653's index tags ([`Cached::tag`]);
     /// no device. The developed DA is checked at every execution (an illegal one takes the
     /// general step, which stops).
     FastDeveloped,
@@ -137,7 +137,8 @@ pub(crate) struct FastTiming {
     /// The DA is a drum address (for a [`Route::Fast`] word; worked out at each execution of a
     /// [`Route::FastDeveloped`] one).
     pub(crate) da_drum: bool,
-    /// The DA is an IAS address (set at each execution of a [`Route::FastDeveloped`] word).
+    /// The DA is an IAS address (for a [`Route::Fast`] word; worked out at each execution of a
+    /// [`Route::FastDeveloped`] one).
     pub(crate) da_ias: bool,
     /// The word's own drum position (address mod 50: where its fetch waits).
     pub(crate) at_pos: u8,

@@ -33,13 +33,22 @@ impl IndexRegisters {
 }
 
 impl IndexRegisters {
-    /// [`IndexRegisters::developed`] with the register as 0 (none) or 1–3 (A–C).
+    /// [`IndexRegisters::developed`] with the register as 0 (none) or 1–3 (A–C), for a `base`
+    /// of 0000–9999: the sum is within −9999…19998, so one addition or subtraction of 10000
+    /// reduces it.
     #[inline]
     pub(crate) fn developed_by(&self, base: u16, reg: u8) -> u16 {
         if reg == 0 {
-            base
-        } else {
-            (base as i32 + self.regs[(reg - 1) as usize] as i32).rem_euclid(10_000) as u16
+            return base;
         }
+        debug_assert!(base < 10_000);
+        let v = base as i32 + self.regs[(reg - 1) as usize] as i32;
+        (if v < 0 {
+            v + 10_000
+        } else if v >= 10_000 {
+            v - 10_000
+        } else {
+            v
+        }) as u16
     }
 }
