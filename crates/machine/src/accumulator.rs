@@ -115,7 +115,7 @@ impl Accumulator {
     /// A split accumulator is brought to one sign the way SIMH's signed halves are: the operand
     /// goes into its half first, then the core adds the other half in (the complement it reports
     /// is SIMH's sign flip).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, Fault> {
         if self.split.is_none() {
             return self

@@ -32,6 +32,7 @@
 use crate::control::{may_be_tagged, validity, Instr, EXECUTABLE};
 use crate::drum::{Cached, Decoded, FastTiming, Route, Tag};
 use crate::observer::NoObserver;
+use crate::ops::FastOp;
 use crate::stop::{Stop, StopKind};
 use crate::Machine;
 use isa::AddrClass;
@@ -89,6 +90,8 @@ impl Machine {
             decoded: d,
             route: Route::FastDeveloped,
             family: info.family,
+            op: FastOp::of(info.family),
+            da_legal: info.da,
             reads: info.reads,
             writes: info.writes,
             core_checks: entry.core_checks,
@@ -97,12 +100,7 @@ impl Machine {
                 s0: [s0[0] as u8, s0[1] as u8],
                 ..FastTiming::default()
             },
-            tag: Tag {
-                da: d.da,
-                ia: d.ia,
-                da_legal: info.da,
-                ..Tag::default()
-            },
+            tag: Tag::default(),
         };
         if let Some(tag) = tagged {
             let reg = |r: Option<isa::IndexReg>| r.map_or(0, |r| r.index() as u8 + 1);
@@ -111,7 +109,6 @@ impl Machine {
                 ia: tag.ia,
                 da_reg: reg(tag.da_reg),
                 ia_reg: reg(tag.ia_reg),
-                da_legal: info.da,
             };
             return self.drum.set_route(ar, Cached { tag, ..record });
         }
@@ -171,10 +168,10 @@ impl Machine {
         let da = self.index.developed_by(c.tag.da, c.tag.da_reg);
         f.da_drum = (da as usize) < self.drum.len();
         if f.da_drum {
-            if !c.tag.da_legal.intersects(AddrClass::DRUM) {
+            if !c.da_legal.intersects(AddrClass::DRUM) {
                 return None;
             }
-        } else if !self.fast_data_address(da, c.tag.da_legal) {
+        } else if !self.fast_data_address(da, c.da_legal) {
             return None;
         }
         let ia = self.index.developed_by(c.tag.ia, c.tag.ia_reg);
@@ -261,7 +258,7 @@ impl Machine {
                 self.ic = ar;
                 self.prop = d.op;
                 self.ar = da;
-                let saved = (self.dist, self.ias.ring);
+                let (saved_dist, saved_ring) = (self.dist, self.ias.ring);
                 if c.reads {
                     // The operand, into the distributor (stored straight from where it is).
                     if f.da_drum {
@@ -282,7 +279,7 @@ impl Machine {
                     if !c.core_checks && !self.dist.is_valid() {
                         // Nothing executed: the distributor keeps what it held.
                         let kind = validity(da, &self.dist);
-                        self.dist = saved.0;
+                        self.dist = saved_dist;
                         return self.operand_stop(t, kind, d);
                     }
                 }
@@ -297,11 +294,12 @@ impl Machine {
                     t,
                     s0: f.s0[(p & 1) as usize] as u32,
                 };
-                let done = match self.execute_fast(&x) {
+                let done = match self.execute_fast(c.op, &x) {
                     Ok(done) => done,
                     Err(kind) => {
                         // A copy, so that `x` itself can stay in registers.
                         let x = Instr { ..x };
+                        let saved = (saved_dist, saved_ring);
                         let (stop, _) = self.execution_stop(kind, c.core_checks, &x, saved, d);
                         return stop;
                     }

@@ -16,6 +16,7 @@
 //! configuration, so equality ignores it (two machines with the same words are equal whatever
 //! they have fetched) and a clone copies it (a cloned loaded machine starts warm).
 
+use crate::ops::FastOp;
 use crate::DrumSize;
 use biquinary::Word;
 use isa::{AddrClass, Family};
@@ -98,8 +99,13 @@ pub(crate) struct Cached {
     pub(crate) decoded: Decoded,
     /// The route through the cycle (meaningful when `decoded.valid`).
     pub(crate) route: Route,
-    /// The op's family (the dispatcher's key; meaningful for a fast route).
+    /// The op's family (meaningful for a fast route).
     pub(crate) family: Family,
+    /// The fast cycle's dispatch key for the family.
+    pub(crate) op: FastOp,
+    /// The op's legal DA classes (a [`Route::FastDeveloped`] word's developed DA is checked
+    /// against them at every execution).
+    pub(crate) da_legal: AddrClass,
     /// The op reads its operand from the DA (R).
     pub(crate) reads: bool,
     /// The op writes the distributor to the DA (W).
@@ -112,22 +118,14 @@ pub(crate) struct Cached {
     pub(crate) tag: Tag,
 }
 
-/// The untagged addresses of a [`Route::FastDeveloped`] word, their index registers (0:
-/// none, 1–3: A–C), and the op's legal DA classes (the developed DA is checked against them at
-/// every execution).
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+/// The untagged addresses of a [`Route::FastDeveloped`] word and their index registers (0:
+/// none, 1–3: A–C).
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
 pub(crate) struct Tag {
     pub(crate) da: u16,
     pub(crate) ia: u16,
     pub(crate) da_reg: u8,
     pub(crate) ia_reg: u8,
-    pub(crate) da_legal: AddrClass,
-}
-
-impl Default for Tag {
-    fn default() -> Self {
-        Cached::NONE.tag
-    }
 }
 
 /// What the fast cycle needs of a fast word beyond its fields: where it waits on the drum, and
@@ -160,6 +158,8 @@ impl Cached {
         decoded: Decoded::NONE,
         route: Route::Unknown,
         family: Family::NotImplemented,
+        op: FastOp::Other,
+        da_legal: AddrClass(0),
         reads: false,
         writes: false,
         core_checks: false,
@@ -177,7 +177,6 @@ impl Cached {
             ia: 0,
             da_reg: 0,
             ia_reg: 0,
-            da_legal: AddrClass(0),
         },
     };
 }

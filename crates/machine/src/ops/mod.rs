@@ -16,6 +16,82 @@ use crate::stop::StopKind;
 use crate::Machine;
 use isa::Family as F;
 
+/// The op families the fast cycle dispatches itself, each add and reset-add form with its flags
+/// as constants: one byte of the drum's per-word record (`drum::Cached`), worked out once per
+/// word from its family ([`FastOp::of`]). Every other family is [`FastOp::Other`], executed
+/// through [`Machine::execute`].
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub(crate) enum FastOp {
+    #[default]
+    Other,
+    AddUpper,
+    SubtractUpper,
+    AddLower,
+    SubtractLower,
+    ResetAddUpper,
+    ResetSubtractUpper,
+    ResetAddLower,
+    ResetSubtractLower,
+    Multiply,
+    Divide,
+    StoreLower,
+    StoreUpper,
+    StoreDistributor,
+    LoadDistributor,
+    BranchUpperNonZero,
+    BranchNonZero,
+    BranchMinus,
+    BranchOverflow,
+    FloatAdd,
+    FloatSubtract,
+    FloatMultiply,
+    FloatDivide,
+}
+
+impl FastOp {
+    /// The fast cycle's key for `family`.
+    pub(crate) fn of(family: F) -> FastOp {
+        use biquinary::float::AddKind;
+        match family {
+            F::Add {
+                upper,
+                negate,
+                absolute: false,
+            } => match (upper, negate) {
+                (true, false) => FastOp::AddUpper,
+                (true, true) => FastOp::SubtractUpper,
+                (false, false) => FastOp::AddLower,
+                (false, true) => FastOp::SubtractLower,
+            },
+            F::ResetAdd {
+                upper,
+                negate,
+                absolute: false,
+            } => match (upper, negate) {
+                (true, false) => FastOp::ResetAddUpper,
+                (true, true) => FastOp::ResetSubtractUpper,
+                (false, false) => FastOp::ResetAddLower,
+                (false, true) => FastOp::ResetSubtractLower,
+            },
+            F::Multiply => FastOp::Multiply,
+            F::Divide { reset_upper: false } => FastOp::Divide,
+            F::StoreLower => FastOp::StoreLower,
+            F::StoreUpper => FastOp::StoreUpper,
+            F::StoreDistributor => FastOp::StoreDistributor,
+            F::LoadDistributor => FastOp::LoadDistributor,
+            F::BranchUpperNonZero => FastOp::BranchUpperNonZero,
+            F::BranchNonZero => FastOp::BranchNonZero,
+            F::BranchMinus => FastOp::BranchMinus,
+            F::BranchOverflow => FastOp::BranchOverflow,
+            F::FloatAdd(AddKind::Add) => FastOp::FloatAdd,
+            F::FloatAdd(AddKind::Subtract) => FastOp::FloatSubtract,
+            F::FloatMultiply => FastOp::FloatMultiply,
+            F::FloatDivide => FastOp::FloatDivide,
+            _ => FastOp::Other,
+        }
+    }
+}
+
 impl Machine {
     /// Execute one instruction (operand already read for R ops). Inlined into both cycles, so
     /// that the instruction's fields stay in registers.
@@ -69,35 +145,40 @@ impl Machine {
         }
     }
 
-    /// The fast cycle's dispatcher: the short, common families inlined (so that the
-    /// instruction's fields stay in registers), every other one through [`Machine::execute`]
-    /// out of line.
+    /// The fast cycle's dispatcher, keyed by the word's [`FastOp`]: the short, common
+    /// families inlined with their flags as constants (so that the instruction's fields stay in
+    /// registers), the long ones called straight (with a copy of `x`, for the same reason),
+    /// every other one through [`Machine::execute`] out of line.
     #[inline(always)]
-    pub(crate) fn execute_fast(&mut self, x: &Instr) -> Exec {
-        match x.family {
-            F::ResetAdd {
-                upper,
-                negate,
-                absolute,
-            } => self.reset_add(x, upper, negate, absolute),
-            F::Add {
-                upper,
-                negate,
-                absolute,
-            } => self.add(x, upper, negate, absolute),
-            F::StoreLower => self.store_lower(x),
-            F::StoreUpper => self.store_upper(x),
-            F::StoreDistributor => self.store_distributor(x),
-            F::LoadDistributor => Ok(Done::next(x.s0)),
-            F::BranchUpperNonZero => self.branch_upper_non_zero(x),
-            F::BranchNonZero => self.branch_non_zero(x),
-            F::BranchMinus => self.branch_minus(x),
-            F::BranchOverflow => self.branch_overflow(x),
-            _ => {
+    pub(crate) fn execute_fast(&mut self, op: FastOp, x: &Instr) -> Exec {
+        match op {
+            FastOp::Other => {
                 // A copy, so that `x` itself can stay in registers on the inlined arms.
                 let x = *x;
                 self.execute_out_of_line(&x)
             }
+            FastOp::AddUpper => self.add(x, true, false, false),
+            FastOp::SubtractUpper => self.add(x, true, true, false),
+            FastOp::AddLower => self.add(x, false, false, false),
+            FastOp::SubtractLower => self.add(x, false, true, false),
+            FastOp::ResetAddUpper => self.reset_add(x, true, false, false),
+            FastOp::ResetSubtractUpper => self.reset_add(x, true, true, false),
+            FastOp::ResetAddLower => self.reset_add(x, false, false, false),
+            FastOp::ResetSubtractLower => self.reset_add(x, false, true, false),
+            FastOp::Multiply => self.multiply(&{ *x }),
+            FastOp::Divide => self.divide(&{ *x }, false),
+            FastOp::StoreLower => self.store_lower(x),
+            FastOp::StoreUpper => self.store_upper(x),
+            FastOp::StoreDistributor => self.store_distributor(x),
+            FastOp::LoadDistributor => Ok(Done::next(x.s0)),
+            FastOp::BranchUpperNonZero => self.branch_upper_non_zero(x),
+            FastOp::BranchNonZero => self.branch_non_zero(x),
+            FastOp::BranchMinus => self.branch_minus(x),
+            FastOp::BranchOverflow => self.branch_overflow(x),
+            FastOp::FloatAdd => self.float_add(&{ *x }, biquinary::float::AddKind::Add),
+            FastOp::FloatSubtract => self.float_add(&{ *x }, biquinary::float::AddKind::Subtract),
+            FastOp::FloatMultiply => self.float_multiply(&{ *x }),
+            FastOp::FloatDivide => self.float_divide(&{ *x }),
         }
     }
 
