@@ -39,21 +39,6 @@ fn significant(b: &Digits) -> usize {
     8 - ((lo ^ ZERO_PACKED.0).leading_zeros() / 8) as usize
 }
 
-/// The lowest and highest positions (indices 0..=9) where `a` is not zero, or `None` when
-/// it is zero.
-#[inline(always)]
-pub(crate) fn significant_range(a: &Digits) -> Option<(usize, usize)> {
-    let (lo, hi) = pack(a);
-    let x = (lo ^ ZERO_PACKED.0) as u128 | ((hi ^ ZERO_PACKED.1) as u128) << 64;
-    if x == 0 {
-        return None;
-    }
-    Some((
-        (x.trailing_zeros() / 8) as usize,
-        (15 - x.leading_zeros() / 8) as usize,
-    ))
-}
-
 /// Place code byte `code` at position index `i` of the two lanes.
 #[inline(always)]
 fn put(lo: &mut u64, hi: &mut u16, i: usize, code: u8) {

@@ -1,19 +1,24 @@
-//! Numbers of up to fifteen digits held as digit counts, one count (0–9) in every four bits of
-//! a `u64` (position 1 lowest), for the inside of the divide loops.
+//! Numbers of up to sixteen digits held as digit counts, one count (0–9) in every four bits
+//! of a `u64` (position 1 lowest), for the inside of the multiply, divide and floating-point
+//! operations.
 //!
-//! The 650 divides by subtracting the divisor over and over and counting the subtractions in
-//! the quotient positions; the count is a digit. Here each quotient digit is found as a count
-//! (how many of the divisor's multiples the partial remainder reaches) and its multiple is
-//! subtracted once, with the partial remainder kept as counts between the steps: a comparison
-//! of two such numbers is one comparison of the `u64`s (every position is below 10, so they
-//! order as the numbers do), a shift by one place is a shift by four bits, and an addition is
-//! one `u64` addition whose carries between positions are the decimal carries (each position
-//! biased by 6, so a position reaching 10 carries into the next, then the bias taken off the
-//! positions that did not carry).
+//! The 650 multiplies and divides by adding or subtracting over and over and counting; the
+//! counts are digits. Here the counts are the working form between reading an operation's
+//! operands from their bi-quinary codes and writing its result as codes again: a comparison of
+//! two numbers is one comparison of the `u64`s (every position is below 10, so they order as
+//! the numbers do), a shift by one place is a shift by four bits, an addition is one `u64`
+//! addition whose carries between positions are the decimal carries (each position biased by
+//! 6, so that one reaching 10 carries into the next, then the bias taken off the positions that
+//! did not carry), and a product is formed by rows of digit products ([`product`]).
 //!
-//! Digits enter from their bi-quinary codes and leave as codes again ([`from_codes`],
-//! [`to_codes`]); the caller validity-checks them first, as everywhere in this crate (an invalid
-//! code would give a wrong count, never a panic). Nothing outside one divide sees a count.
+//! * divide (DIV, DVR, FDV): each quotient digit is the number of the divisor's multiples the
+//!   partial remainder reaches, its multiple subtracted once;
+//! * multiply (MPY with a zero lower half, FMP): the product by rows, the additions counted;
+//! * FAD and its kin: alignment, sum and normalisation on the mantissas' counts.
+//!
+//! Digits enter from their codes and leave as codes again ([`from_codes`], [`to_codes`]); the
+//! caller validity-checks them first, as everywhere in this crate (an invalid code would give a
+//! wrong count, never a panic). Nothing outside one operation sees a count.
 
 use crate::adder::Digits;
 use crate::digit::{digits_from_lanes, CODES};
@@ -115,6 +120,64 @@ pub(crate) fn digit_sum(c: u64) -> u32 {
     (bytes.wrapping_mul(0x0101_0101_0101_0101) >> 56) as u32
 }
 
+/// `COLUMN[t]` for a column count t of a product (with the carry from below; at most
+/// 10 × 81 + 89): its units count (bits 0–3) and the carry on (bits 8–15).
+static COLUMN: [u16; 1024] = {
+    let mut t = [0u16; 1024];
+    let mut v = 0;
+    while v < 1024 {
+        t[v] = (v % 10) as u16 | ((v / 10) as u16) << 8;
+        v += 1;
+    }
+    t
+};
+
+/// Ten counts spread sixteen bits apart: positions 1–8 in the `u128`, 9–10 in the `u64`.
+#[inline(always)]
+fn spread16(c: u64) -> (u128, u64) {
+    let bytes = unpack_bytes(c & 0xFFFF_FFFF) as u128;
+    let b = (bytes | bytes << 32) & 0x0000_0000_FFFF_FFFF_0000_0000_FFFF_FFFF;
+    let b = (b | b << 16) & 0x0000_FFFF_0000_FFFF_0000_FFFF_0000_FFFF;
+    let lanes = (b | b << 8) & 0x00FF_00FF_00FF_00FF_00FF_00FF_00FF_00FF;
+    let top = (c >> 32) & 0xFF;
+    (lanes, (top & 0xF) | (top >> 4) << 16)
+}
+
+/// The product of two ten-digit numbers (valid counts) as twenty counts.
+///
+/// Long multiplication by rows: for each multiplier digit, the multiplicand's counts (sixteen
+/// bits apart) times that digit's count form the row's ten digit products at once (each at
+/// most 81, so none reaches the next product's bits), added into the columns one place up per
+/// row (a column sums at most ten products); the columns are then read upwards with their
+/// carries, as the 650's counters carry.
+#[inline(always)]
+pub(crate) fn product(u: u64, m: u64) -> u128 {
+    let (m_lo, m_hi) = spread16(m);
+    // 32 columns of 16 bits (little-endian bytes) for 20 used: every row's slice is in bounds.
+    let mut columns = [0u8; 64];
+    let rows = 16 - u.leading_zeros() as usize / 4;
+    for i in (u.trailing_zeros() as usize / 4)..rows.min(10) {
+        let digit = (u >> (4 * i)) & 0xF;
+        let (lo, hi) = columns[2 * i..2 * i + 24].split_at_mut(16);
+        let l = u128::from_le_bytes(lo.try_into().expect("16 bytes")) + m_lo * digit as u128;
+        let h = u64::from_le_bytes(hi.try_into().expect("8 bytes")) + m_hi * digit;
+        lo.copy_from_slice(&l.to_le_bytes());
+        hi.copy_from_slice(&h.to_le_bytes());
+    }
+    let (mut lo, mut hi, mut carry) = (0u64, 0u64, 0usize);
+    for (k, c) in columns[..40].chunks_exact(2).enumerate() {
+        let e = COLUMN[(u16::from_le_bytes([c[0], c[1]]) as usize + carry) & 1023];
+        carry = (e >> 8) as usize;
+        let units = (e & 0xF) as u64;
+        if k < 16 {
+            lo |= units << (4 * k);
+        } else {
+            hi |= units << (4 * (k - 16));
+        }
+    }
+    (hi as u128) << 64 | lo as u128
+}
+
 /// The divisor's multiples 0..=9 × `d` (eleven positions), each the one below plus `d`.
 #[inline(always)]
 pub(crate) fn multiples(d: u64) -> [u64; 10] {
@@ -163,6 +226,19 @@ mod tests {
     }
 
     proptest::proptest! {
+        #[test]
+        fn products_are_exact(
+            a in 0u64..10_000_000_000,
+            b in 0u64..10_000_000_000,
+            low_zeros in 0u32..10,
+        ) {
+            // zero runs at the low end (FMP's mantissas)
+            let a = a - a % 10u64.pow(low_zeros);
+            let p = product(counts(a), counts(b));
+            let wide = |c: u128| (0..32).rev().fold(0u128, |acc, i| acc * 10 + (c >> (4 * i) & 0xF));
+            proptest::prop_assert_eq!(wide(p), a as u128 * b as u128);
+        }
+
         #[test]
         fn additions_and_subtractions_are_decimal(
             a in 0u64..10_000_000_000,

@@ -15,25 +15,10 @@ use crate::counts;
 use crate::float::{AddKind, FloatOutcome};
 use crate::{Accumulator, Digit, InvalidDigit, Word};
 
-/// 100: one unit in the mantissa's last place (position 3).
-pub(crate) const UNIT: Digits = {
-    let mut d = ZEROS;
-    d[2] = Digit::from_value(1);
-    d
-};
-
 /// The characteristic (digits 2–1) of already-checked digits.
 #[inline]
 pub(crate) fn characteristic(d: &Digits) -> i32 {
     (d[1].value().unwrap_or(0) * 10 + d[0].value().unwrap_or(0)) as i32
-}
-
-/// The digits with the characteristic 0 ≤ c ≤ 99 written into positions 2–1.
-#[inline]
-pub(crate) fn with_characteristic(mut d: Digits, c: i32) -> Digits {
-    d[1] = Digit::from_value((c / 10) as u8);
-    d[0] = Digit::from_value((c % 10) as u8);
-    d
 }
 
 /// The mantissa ×100: positions 2–1 zeroed.
@@ -43,13 +28,6 @@ pub(crate) fn mantissa(d: &Digits) -> Digits {
     m[0] = Digit::ZERO;
     m[1] = Digit::ZERO;
     m
-}
-
-/// Shift the mantissa (positions 10–3) left one place; zero enters position 3.
-#[inline]
-pub(crate) fn mantissa_left(d: &mut Digits) {
-    d.copy_within(2..9, 3);
-    d[2] = Digit::ZERO;
 }
 
 /// The operand as the 653 presents it to the adder (sign handling before the exchange).
@@ -79,10 +57,16 @@ fn signed_sum(a: u64, a_neg: bool, v: u64, v_neg: bool) -> (u64, bool, bool) {
 }
 
 /// 100 as counts: one unit in the mantissa's last place (position 3).
-const UNIT_COUNT: u64 = 1 << 8;
+pub(crate) const UNIT_COUNT: u64 = 1 << 8;
 
 /// Positions 2–1 (the characteristic's) of a number as counts.
-const CHARACTERISTIC_COUNTS: u64 = 0xFF;
+pub(crate) const CHARACTERISTIC_COUNTS: u64 = 0xFF;
+
+/// The characteristic (positions 2–1) of a word as counts.
+#[inline(always)]
+pub(crate) fn characteristic_of(c: u64) -> i32 {
+    ((c >> 4 & 0xF) * 10 + (c & 0xF)) as i32
+}
 
 pub(crate) fn add(
     acc: &mut Accumulator,
@@ -97,11 +81,19 @@ pub(crate) fn add(
     };
     let a = acc.upper();
     let v0 = presented(dist, kind);
-    let k = characteristic(a.digits()) - characteristic(v0.digits());
+    // Both words as counts, read once: characteristic in positions 2–1, mantissa above.
+    let (ca, cv0) = (
+        counts::from_codes(a.digits()),
+        counts::from_codes(v0.digits()),
+    );
+    let k = characteristic_of(ca) - characteristic_of(cv0);
     // Step 2: alignment. `aligned` is the first term's mantissa ×100, aligned.
-    let mantissa_counts = |d: &Digits| counts::from_codes(d) & !CHARACTERISTIC_COUNTS;
-    let (mut a_neg, v) = (a.is_negative(), if k > 0 { a } else { v0 });
-    let mut aligned = mantissa_counts(a.digits());
+    let (mut a_neg, v, cv) = if k > 0 {
+        (a.is_negative(), a, ca)
+    } else {
+        (a.is_negative(), v0, cv0)
+    };
+    let mut aligned = ca & !CHARACTERISTIC_COUNTS;
     if !(-8..=8).contains(&k) {
         if k > 8 {
             *dist = a;
@@ -111,7 +103,7 @@ pub(crate) fn add(
     } else if k != 0 {
         if k > 0 {
             *dist = a;
-            aligned = mantissa_counts(v0.digits());
+            aligned = cv0 & !CHARACTERISTIC_COUNTS;
             a_neg = v0.is_negative();
             out.word_times += 2;
         }
@@ -129,8 +121,8 @@ pub(crate) fn add(
     if a_neg != v_neg {
         out.word_times += 4;
     }
-    let mut c = characteristic(v.digits());
-    let (mut m, negative, carry) = signed_sum(aligned, a_neg, mantissa_counts(v.digits()), v_neg);
+    let mut c = characteristic_of(cv);
+    let (mut m, negative, carry) = signed_sum(aligned, a_neg, cv & !CHARACTERISTIC_COUNTS, v_neg);
     // Step 5: a ninth digit: divide by 10 rounding half up.
     if carry {
         let dropped = (m >> 8) & 0xF;
@@ -166,7 +158,7 @@ pub(crate) fn add(
         out.word_times += 3 * places;
     }
     *acc = Accumulator {
-        upper: with_characteristic(counts::to_codes(m), c),
+        upper: counts::to_codes(m | (c % 10) as u64 | ((c / 10) as u64) << 4),
         lower: ZEROS,
         negative,
         valid: true,

@@ -17,7 +17,9 @@ use crate::accumulator::check_operand;
 use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, Digits, ZEROS};
 use crate::counts;
 use crate::float::{FloatDivideError, FloatOutcome};
-use crate::float_add::{characteristic, mantissa, mantissa_left, with_characteristic, UNIT};
+use crate::float_add::{
+    characteristic, characteristic_of, mantissa, CHARACTERISTIC_COUNTS, UNIT_COUNT,
+};
 use crate::muldiv::Multiples;
 use crate::{Accumulator, Digit, InvalidDigit, Word};
 
@@ -28,10 +30,17 @@ const TEN: Digits = {
     d
 };
 
-/// The round-and-normalise step shared by FMP and FDV; writes the final upper, clears the lower.
-fn round_and_normalise(acc: &mut Accumulator, mut c: i32, negative: bool, out: &mut FloatOutcome) {
-    if acc.upper[9] == Digit::ZERO {
-        acc.shift_left_digits(1);
+/// The round-and-normalise step shared by FMP and FDV on the 20-digit accumulator as counts
+/// (upper half in positions 11–20): the final accumulator, its lower cleared.
+fn round_and_normalise(
+    mut acc: u128,
+    mut c: i32,
+    negative: bool,
+    out: &mut FloatOutcome,
+) -> Accumulator {
+    if acc >> 76 == 0 {
+        // position 20 is zero: the whole accumulator one place left
+        acc = (acc << 4) & ((1u128 << 80) - 1);
         if c == 0 {
             out.overflow = true;
             out.underflow = true;
@@ -39,28 +48,30 @@ fn round_and_normalise(acc: &mut Accumulator, mut c: i32, negative: bool, out: &
         c -= 1;
         out.word_times += 2;
     }
-    let mut m = acc.upper;
-    if m[1].bi_five() {
-        let (r, carry) = add10(&m, &UNIT, false);
+    let mut m = (acc >> 40) as u64;
+    if (m >> 4) & 0xF >= 5 {
+        let (r, carry) = counts::add(m, UNIT_COUNT, false, 10);
         m = r;
         if carry {
             // 99999999 + 1: shift right, the mantissa becomes 10000000.
-            m = ZEROS;
-            m[9] = Digit::from_value(1);
+            m = 1 << 36;
             c += 1;
             out.word_times += 2;
         }
     }
-    m = mantissa(&m);
-    while m[9] == Digit::ZERO && !is_zero10(&m) {
-        if c == 0 {
+    m &= !CHARACTERISTIC_COUNTS;
+    if m != 0 {
+        // a place left per leading zero, until the characteristic would go below 0
+        let zeros = (m.leading_zeros() - 24) / 4;
+        // (a characteristic already below 0 never meets the 0 test: every zero goes)
+        let places = if c >= 0 { zeros.min(c as u32) } else { zeros };
+        if zeros > places {
             out.overflow = true;
             out.underflow = true;
-            break;
         }
-        c -= 1;
-        mantissa_left(&mut m);
-        out.word_times += 2;
+        c -= places as i32;
+        m <<= 4 * places;
+        out.word_times += 2 * places;
     }
     if c < 0 {
         c += 100;
@@ -70,16 +81,21 @@ fn round_and_normalise(acc: &mut Accumulator, mut c: i32, negative: bool, out: &
         c -= 100;
         out.overflow = true;
     }
-    *acc = if is_zero10(&m) {
+    if m == 0 {
         Accumulator::ZERO
     } else {
         Accumulator {
-            upper: with_characteristic(m, c),
+            upper: counts::to_codes(m | (c % 10) as u64 | ((c / 10) as u64) << 4),
             lower: ZEROS,
             negative,
             valid: true,
         }
-    };
+    }
+}
+
+/// The accumulator's twenty digits as counts (upper half in positions 11–20).
+fn counts20(acc: &Accumulator) -> u128 {
+    (counts::from_codes(&acc.upper) as u128) << 40 | counts::from_codes(&acc.lower) as u128
 }
 
 pub(crate) fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome, InvalidDigit> {
@@ -90,18 +106,31 @@ pub(crate) fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcom
         ..FloatOutcome::default()
     };
     let a = acc.upper();
-    let (ma, mb) = (mantissa(a.digits()), mantissa(dist.digits()));
-    if is_zero10(&ma) || is_zero10(&mb) {
+    let (ca, cb) = (
+        counts::from_codes(a.digits()),
+        counts::from_codes(dist.digits()),
+    );
+    // the mantissas ×100
+    let (ma, mb) = (ca & !CHARACTERISTIC_COUNTS, cb & !CHARACTERISTIC_COUNTS);
+    if ma == 0 || mb == 0 {
         *acc = Accumulator::ZERO;
         return Ok(out);
     }
-    let c = characteristic(a.digits()) + characteristic(dist.digits()) - 50;
+    let c = characteristic_of(ca) + characteristic_of(cb) - 50;
     let negative = a.is_negative() != dist.is_negative();
-    acc.upper = ma;
-    let mo = acc.multiply_magnitudes(&mb);
-    out.word_times += 20 + 18 * mo.additions;
-    out.overflow |= mo.overflow;
-    round_and_normalise(acc, c, negative, &mut out);
+    let product = if is_zero10(&acc.lower) {
+        // the product by columns, the additions counted (the multiplier's digit sum)
+        out.word_times += 20 + 18 * counts::digit_sum(ma);
+        counts::product(ma, mb)
+    } else {
+        // a lower half left over enters the shift-and-add loop
+        acc.upper = counts::to_codes(ma);
+        let mo = acc.multiply_magnitudes(&counts::to_codes(mb));
+        out.word_times += 20 + 18 * mo.additions;
+        out.overflow |= mo.overflow;
+        counts20(acc)
+    };
+    *acc = round_and_normalise(product, c, negative, &mut out);
     Ok(out)
 }
 
@@ -206,11 +235,15 @@ pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome,
     let (upper, divisor) = (right_aligned(a.digits()), right_aligned(dist.digits()));
     let (quotient, times, raised) = match divide_by_counts(&upper, &acc.lower, &divisor) {
         Some(r) => r,
-        None => divide_step_by_step(acc, &upper, &divisor),
+        None => {
+            let (q, times, raised) = divide_step_by_step(acc, &upper, &divisor);
+            (counts::from_codes(&q), times, raised)
+        }
     };
     out.word_times += times;
-    (acc.upper, acc.lower) = (quotient, quotient);
-    round_and_normalise(acc, c + raised as i32, negative, &mut out);
+    // the quotient in both halves (the upper takes the lower's copy)
+    let both = (quotient as u128) << 40 | quotient as u128;
+    *acc = round_and_normalise(both, c + raised as i32, negative, &mut out);
     Ok(out)
 }
 
@@ -248,7 +281,7 @@ fn divide_step_by_step(
 /// the characteristic goes up by one); `None` (nothing done) when a step would take ten or more
 /// subtractions or its tens would carry out of the lower half, which the literal loop of
 /// [`subtract_as_often`] then makes one by one.
-fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(Digits, u32, bool)> {
+fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(u64, u32, bool)> {
     let d = counts::from_codes(d);
     let (multiples, ten) = (counts::multiples(d), d << 4);
     let (mut a, mut l) = (counts::from_codes(upper), counts::from_codes(lower));
@@ -268,13 +301,13 @@ fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(Digit
             break;
         }
         if digit == 9 && l >> 36 != 0 {
-            return Some((counts::to_codes(l), times, true));
+            return Some((l, times, true));
         }
         a = a << 4 | (l >> 36) & 0xF;
         l = (l << 4) & counts::low(10);
         times += 2;
     }
-    Some((counts::to_codes(l), times, false))
+    Some((l, times, false))
 }
 
 /// The mantissa (positions 10–3) moved to positions 8–1.
@@ -304,7 +337,8 @@ mod tests {
             let (upper, divisor, lower) = (digits(a), digits(d), digits(lower));
             if let Some(got) = divide_by_counts(&upper, &lower, &divisor) {
                 let mut acc = Accumulator { lower, ..Accumulator::ZERO };
-                proptest::prop_assert_eq!(got, divide_step_by_step(&mut acc, &upper, &divisor));
+                let (q, times, raised) = divide_step_by_step(&mut acc, &upper, &divisor);
+                proptest::prop_assert_eq!(got, (counts::from_codes(&q), times, raised));
             } else {
                 // declined only when a step would go ten times or its tens would leave the lower
                 proptest::prop_assert!(a >= 10 * d || lower != ZEROS);

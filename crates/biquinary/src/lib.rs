@@ -18,8 +18,9 @@
 //!
 //! The digit adder (private modules `lines` and `adder`) is a table generated at compile time
 //! from the line logic of bi-quinary addition, with a carry-lookahead over the ten positions;
-//! a multiply with a zero lower half forms its product by columns of digit products, each pair
-//! looked up by its two codes and counted into its column (`product`).
+//! multiply, divide and the floating operations read their operands' codes once and work on
+//! digit counts inside (`counts`: a product by rows of digit products, a quotient digit by
+//! counting multiples), writing codes again at the end.
 //! An SU of a small operand costs about 190 machine instructions (≈ 15 ns on the shared
 //! development machine); see `benches/alu.rs`.
 
@@ -31,7 +32,6 @@ mod float_add;
 mod float_muldiv;
 mod lines;
 mod muldiv;
-mod product;
 mod shift;
 pub mod word;
 

@@ -1,8 +1,10 @@
 //! Multiply (MPY 19) and divide (DIV 14, DVR 64) by digit, in SIMH's order of steps
 //! (MACHINE.md §2.2, §2.3), with the counts of the 650's repeated additions and subtractions.
 //!
-//! Multiply with a zero lower half (MPY after a reset-add, FMP): the product by columns
-//! ([`crate::product`]), the same result as the loop below, the additions counted the same.
+//! Multiply with a zero lower half (MPY after a reset-add, FMP): the product by rows of digit
+//! products on digit counts ([`crate::counts::product`]), the same result as the loop below
+//! (nothing can overflow or meet a waiting multiplier digit: after k steps the partial product
+//! is below 10^(10+k) and the waiting digits sit above it), the additions counted the same.
 //!
 //! Multiply otherwise: ten times, shift the 20-digit accumulator left one place; the digit that leaves the
 //! top of the upper half is the next multiplier digit d, and the 650 adds the multiplicand into
@@ -29,7 +31,6 @@ use crate::adder::{
 };
 use crate::counts;
 use crate::lines::PRODUCT;
-use crate::product::product;
 use crate::{Accumulator, Digit, DivOutcome, DivideError, MulOutcome, Word};
 
 /// The number of times a digit says to add (the 650's digit counter counts the code down).
@@ -201,8 +202,11 @@ impl Accumulator {
         if is_zero10(&self.lower) {
             // Nothing can overflow or carry into a waiting multiplier digit: the product by
             // columns, the additions the 650 makes counted (the multiplier's digit sum).
-            outcome.additions = counts::digit_sum(counts::from_codes(&self.upper));
-            (self.upper, self.lower) = product(&self.upper, m);
+            let u = counts::from_codes(&self.upper);
+            outcome.additions = counts::digit_sum(u);
+            let p = counts::product(u, counts::from_codes(m));
+            self.upper = counts::to_codes((p >> 40) as u64);
+            self.lower = counts::to_codes(p as u64 & counts::low(10));
             return outcome;
         }
         let mut multiples = Multiples::new(m);
