@@ -200,6 +200,12 @@ impl Machine {
         Some((da, ia, t, p, f))
     }
 
+    /// The general step, out of line (the fast loop stays small).
+    #[inline(never)]
+    fn step_general(&mut self) -> Result<(), Stop> {
+        self.step(&mut NoObserver)
+    }
+
     /// Run an unobserved GO or continuation until a stop, or until `instructions_end`
     /// instructions have been executed or the next fetch would be at or after iteration
     /// `ready_end` (the limits of [`Machine::run`](crate::control)).
@@ -333,7 +339,7 @@ impl Machine {
                 self.ar = if done.branch { da } else { ia };
                 p_ready = p_next;
             }
-            if let Err(stop) = self.step(&mut NoObserver) {
+            if let Err(stop) = self.step_general() {
                 return stop;
             }
         }
