@@ -221,10 +221,9 @@ impl Machine {
                     return self.stop_before_fetch(StopKind::Limit);
                 }
                 let ar = self.ar;
-                if (ar as usize) >= self.drum.len() {
+                let Some(&c) = self.drum.cached_on_drum(ar) else {
                     break;
-                }
-                let c = self.drum.cached(ar);
+                };
                 let d = c.decoded;
                 // The developed addresses, and the iteration and drum position of the
                 // execution.
@@ -333,7 +332,7 @@ impl Machine {
                 };
                 self.timing.ready = next;
                 self.timing.now = next - 1;
-                if overflow_stops && self.overflow {
+                if overflow_stops & self.overflow {
                     return self.overflow_stop(d);
                 }
                 self.ar = if done.branch { da } else { ia };

@@ -243,6 +243,12 @@ impl Drum {
         self.cache[addr as usize]
     }
 
+    /// The cache entry of `addr`, `None` off the drum (one bounds check).
+    #[inline(always)]
+    pub(crate) fn cached_on_drum(&self, addr: u16) -> Option<&Cached> {
+        self.cache.get(addr as usize)
+    }
+
     /// Record the route worked out for the (decoded) word at `addr`, with the rest of its
     /// record (`with.decoded` is ignored: the word's own fields stay).
     #[inline]
