@@ -120,17 +120,11 @@ pub(crate) fn digit_sum(c: u64) -> u32 {
     (bytes.wrapping_mul(0x0101_0101_0101_0101) >> 56) as u32
 }
 
-/// `COLUMN[t]` for a column count t of a product (with the carry from below; at most
-/// 10 × 81 + 89): its units count (bits 0–3) and the carry on (bits 8–15).
-static COLUMN: [u16; 1024] = {
-    let mut t = [0u16; 1024];
-    let mut v = 0;
-    while v < 1024 {
-        t[v] = (v % 10) as u16 | ((v / 10) as u16) << 8;
-        v += 1;
-    }
-    t
-};
+/// `t / 10` for t below 16,384, by a multiplication (a short step in a product's carry chain).
+#[inline(always)]
+fn tenth(t: usize) -> usize {
+    (t * 6554) >> 16
+}
 
 /// Ten counts spread sixteen bits apart: positions 1–8 in the `u128`, 9–10 in the `u64`.
 #[inline(always)]
@@ -149,31 +143,48 @@ fn spread16(c: u64) -> (u128, u64) {
 /// bits apart) times that digit's count form the row's ten digit products at once (each at
 /// most 81, so none reaches the next product's bits), added into the columns one place up per
 /// row (a column sums at most ten products); the columns are then read upwards with their
-/// carries, as the 650's counters carry.
+/// carries, as the 650's counters carry. Rows and columns stay in registers (a row stored and
+/// read back one column further on cost more than its arithmetic).
 #[inline(always)]
 pub(crate) fn product(u: u64, m: u64) -> u128 {
     let (m_lo, m_hi) = spread16(m);
     // 32 columns of 16 bits (little-endian bytes) for 20 used: every row's slice is in bounds.
-    let mut columns = [0u8; 64];
-    let rows = 16 - u.leading_zeros() as usize / 4;
-    for i in (u.trailing_zeros() as usize / 4)..rows.min(10) {
-        let digit = (u >> (4 * i)) & 0xF;
-        let (lo, hi) = columns[2 * i..2 * i + 24].split_at_mut(16);
-        let l = u128::from_le_bytes(lo.try_into().expect("16 bytes")) + m_lo * digit as u128;
-        let h = u64::from_le_bytes(hi.try_into().expect("8 bytes")) + m_hi * digit;
-        lo.copy_from_slice(&l.to_le_bytes());
-        hi.copy_from_slice(&h.to_le_bytes());
-    }
-    let (mut lo, mut hi, mut carry) = (0u64, 0u64, 0usize);
-    for (k, c) in columns[..40].chunks_exact(2).enumerate() {
-        let e = COLUMN[(u16::from_le_bytes([c[0], c[1]]) as usize + carry) & 1023];
-        carry = (e >> 8) as usize;
-        let units = (e & 0xF) as u64;
-        if k < 16 {
-            lo |= units << (4 * k);
+    // The columns, sixteen bits each: 0–7 in columns[0], 8–15 in [1], 16–23 in [2].
+    let mut columns = [0u128; 3];
+    // `value` (sixteen-bit lanes) added `lane` lanes up.
+    let mut add_at = |value: u128, lane: usize| {
+        let (word, within) = (lane / 8, lane % 8);
+        if within == 0 {
+            columns[word] += value;
         } else {
-            hi |= units << (4 * (k - 16));
+            columns[word] += value << (16 * within);
+            if word < 2 {
+                columns[word + 1] += value >> (128 - 16 * within);
+            }
         }
+    };
+    macro_rules! rows {
+        ($($i:literal)*) => {$(
+            let digit = ((u >> (4 * $i)) & 0xF) as u128;
+            add_at(m_lo * digit, $i);
+            add_at(m_hi as u128 * digit, $i + 8);
+        )*};
+    }
+    rows!(0 1 2 3 4 5 6 7 8 9);
+    let mut carry = 0usize;
+    let mut column = |k: usize| {
+        let t = ((columns[k / 8] >> (16 * (k % 8))) as usize & 0xFFFF) + carry;
+        // t / 10 by a multiplication (exact below 16,384; t is at most 810 + 89)
+        carry = tenth(t);
+        (t - 10 * carry) as u64
+    };
+    let mut lo = 0u64;
+    for k in 0..16 {
+        lo |= column(k) << (4 * k);
+    }
+    let mut hi = 0u64;
+    for k in 16..20 {
+        hi |= column(k) << (4 * (k - 16));
     }
     (hi as u128) << 64 | lo as u128
 }
@@ -208,6 +219,13 @@ mod tests {
         (0..16)
             .rev()
             .fold(0, |acc, i| acc * 10 + (c >> (4 * i) & 0xF))
+    }
+
+    #[test]
+    fn a_tenth_by_multiplication_is_exact_where_used() {
+        for t in 0..16_384 {
+            assert_eq!(tenth(t), t / 10, "{t}");
+        }
     }
 
     #[test]
