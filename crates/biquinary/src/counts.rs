@@ -189,21 +189,28 @@ pub(crate) fn product(u: u64, m: u64) -> u128 {
     (hi as u128) << 64 | lo as u128
 }
 
-/// The divisor's multiples 0..=9 × `d` (eleven positions), each the one below plus `d`.
+/// The divisor's multiples 0..=9 × `d` (eleven positions), each by one addition of two
+/// smaller ones, in four rounds rather than eight (2d; 3d, 4d; 5d to 8d; 9d).
 #[inline(always)]
 pub(crate) fn multiples(d: u64) -> [u64; 10] {
-    let mut m = [0u64; 10];
-    for k in 1..10 {
-        m[k] = add(m[k - 1], d, false, 11).0;
-    }
-    m
+    let sum = |a: u64, b: u64| add(a, b, false, 11).0;
+    let m2 = sum(d, d);
+    let (m3, m4) = (sum(m2, d), sum(m2, m2));
+    let (m5, m6, m7, m8) = (sum(m4, d), sum(m3, m3), sum(m4, m3), sum(m4, m4));
+    [0, d, m2, m3, m4, m5, m6, m7, m8, sum(m8, d)]
 }
 
 /// How many of the multiples 1..=9 × d are at most `a`: the quotient digit of `a` by d when
 /// `a` < 10 × d.
 #[inline(always)]
 pub(crate) fn quotient_digit(multiples: &[u64; 10], a: u64) -> usize {
-    multiples[1..].iter().map(|&m| (m <= a) as usize).sum()
+    // A search in four halvings over the multiples padded to sixteen (the padding is never
+    // reached: a is below 10 × d); cheaper in time than nine comparisons summed.
+    let m = |k: usize| if k < 10 { multiples[k] } else { u64::MAX };
+    let mut q = 8 * (m(8) <= a) as usize;
+    q += 4 * (m(q + 4) <= a) as usize;
+    q += 2 * (m(q + 2) <= a) as usize;
+    q + (m(q + 1) <= a) as usize
 }
 
 #[cfg(test)]
@@ -219,6 +226,25 @@ mod tests {
         (0..16)
             .rev()
             .fold(0, |acc, i| acc * 10 + (c >> (4 * i) & 0xF))
+    }
+
+    #[test]
+    fn the_quotient_digit_counts_the_multiples_reached() {
+        for d in [1u64, 7, 99, 5_000_000_000, 9_999_999_999, 1_234_567_891] {
+            let m = multiples(counts(d));
+            for (k, &mk) in m.iter().enumerate() {
+                assert_eq!(number(mk), d * k as u64, "{k} × {d}");
+            }
+            for a in [0, 1, d - 1, d, d + 1, 5 * d - 1, 5 * d, 9 * d, 10 * d - 1] {
+                let a11 = from_wide(a);
+                assert_eq!(quotient_digit(&m, a11) as u64, a / d, "{a} / {d}");
+            }
+        }
+    }
+
+    /// The counts of an eleven-digit number.
+    fn from_wide(v: u64) -> u64 {
+        (0..11).fold(0, |acc, i| acc | (v / 10u64.pow(i) % 10) << (4 * i))
     }
 
     #[test]

@@ -333,8 +333,8 @@ impl Accumulator {
 /// (remainder, quotient, subtractions); `None` (nothing done) if a step would take ten or more
 /// subtractions, which the caller's literal loop then makes one by one.
 fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(Digits, Digits, u32)> {
-    let multiples = counts::multiples(counts::from_codes(d));
-    let ten = counts::from_codes(d) << 4;
+    let d = counts::from_codes(d);
+    let (multiples, ten) = (counts::multiples(d), d << 4);
     let (mut a, mut l) = (counts::from_codes(upper), counts::from_codes(lower));
     let mut subtractions = 0;
     for _ in 0..10 {
