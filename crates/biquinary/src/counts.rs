@@ -126,6 +126,12 @@ fn tenth(t: usize) -> usize {
     (t * 6554) >> 16
 }
 
+/// `t / 100` for t below 43,690, by a multiplication.
+#[inline(always)]
+fn hundredth(t: usize) -> usize {
+    (t * 5243) >> 19
+}
+
 /// Ten counts spread sixteen bits apart: positions 1–8 in the `u128`, 9–10 in the `u64`.
 #[inline(always)]
 fn spread16(c: u64) -> (u128, u64) {
@@ -171,20 +177,24 @@ pub(crate) fn product(u: u64, m: u64) -> u128 {
         )*};
     }
     rows!(0 1 2 3 4 5 6 7 8 9);
+    // The columns read upwards two at a time (column k and ten times column k + 1, at most
+    // 8,910) with the carry of the pair below: the carry chain has ten steps, not twenty.
+    let column = |k: usize| (columns[k / 8] >> (16 * (k % 8))) as usize & 0xFFFF;
     let mut carry = 0usize;
-    let mut column = |k: usize| {
-        let t = ((columns[k / 8] >> (16 * (k % 8))) as usize & 0xFFFF) + carry;
-        // t / 10 by a multiplication (exact below 16,384; t is at most 810 + 89)
-        carry = tenth(t);
-        (t - 10 * carry) as u64
+    let mut pair = |k: usize| {
+        let t = column(k) + 10 * column(k + 1) + carry;
+        carry = hundredth(t);
+        let r = t - 100 * carry;
+        let tens = tenth(r);
+        ((r - 10 * tens) | tens << 4) as u64
     };
     let mut lo = 0u64;
-    for k in 0..16 {
-        lo |= column(k) << (4 * k);
+    for k in (0..16).step_by(2) {
+        lo |= pair(k) << (4 * k);
     }
     let mut hi = 0u64;
-    for k in 16..20 {
-        hi |= column(k) << (4 * (k - 16));
+    for k in (16..20).step_by(2) {
+        hi |= pair(k) << (4 * (k - 16));
     }
     (hi as u128) << 64 | lo as u128
 }
@@ -248,9 +258,12 @@ mod tests {
     }
 
     #[test]
-    fn a_tenth_by_multiplication_is_exact_where_used() {
+    fn a_tenth_and_a_hundredth_by_multiplication_are_exact_where_used() {
         for t in 0..16_384 {
             assert_eq!(tenth(t), t / 10, "{t}");
+        }
+        for t in 0..43_690 {
+            assert_eq!(hundredth(t), t / 100, "{t}");
         }
     }
 
