@@ -28,18 +28,24 @@ fn full() -> Config {
     }
 }
 
-/// Load `prog` (address, word), start at its first address, run.
-fn run(
-    config: Config,
-    prog: &[(u16, Word)],
-    setup: impl FnOnce(&mut Machine),
-) -> (Machine, RunReport) {
+/// A machine with `prog` (address, word) loaded, AR at its first address, then `setup`.
+fn loaded(config: Config, prog: &[(u16, Word)], setup: impl FnOnce(&mut Machine)) -> Machine {
     let mut m = Machine::new(config);
     for &(a, word) in prog {
         assert!(m.write(a, word), "write {a}");
     }
     m.set_ar(prog[0].0);
     setup(&mut m);
+    m
+}
+
+/// Load `prog` (address, word), start at its first address, run.
+fn run(
+    config: Config,
+    prog: &[(u16, Word)],
+    setup: impl FnOnce(&mut Machine),
+) -> (Machine, RunReport) {
+    let mut m = loaded(config, prog, setup);
     let r = m.go(10_000);
     (m, r)
 }
@@ -1097,12 +1103,7 @@ fn lockstep(
     prog: &[(u16, Word)],
     setup: impl FnOnce(&mut Machine),
 ) -> (RunReport, u64) {
-    let mut fast = Machine::new(config);
-    for &(a, word) in prog {
-        assert!(fast.write(a, word), "write {a}");
-    }
-    fast.set_ar(prog[0].0);
-    setup(&mut fast);
+    let mut fast = loaded(config, prog, setup);
     let mut general = fast.clone();
     let mut r = fast.go(1);
     assert_eq!(r, general.go_observed(1, u64::MAX, &mut GeneralStep));
