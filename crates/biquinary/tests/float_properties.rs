@@ -207,3 +207,192 @@ proptest! {
         }
     }
 }
+
+/// The literal FMP/FDV algorithms (MACHINE.md §2.8, SIMH's order of steps) on integers, with
+/// whatever the lower half holds and unnormalised mantissas: the 20-digit accumulator as one
+/// number. What the core does by digit counts (and by the literal loops where it must) is
+/// checked against these, word times and indicators included.
+mod literal {
+    pub const E10: i128 = 10_000_000_000;
+    const E20: i128 = E10 * E10;
+
+    /// (upper, lower, overflow, underflow, word times, negative) of a finished operation.
+    pub type Out = (i128, i128, bool, bool, u32, bool);
+
+    /// The round-and-normalise step on the 20-digit accumulator `acc`.
+    pub fn round_and_normalise(
+        mut acc: i128,
+        mut c: i32,
+        neg: bool,
+        mut wt: u32,
+        mut of: bool,
+    ) -> Out {
+        let mut uf = false;
+        if acc / (E20 / 10) == 0 {
+            acc = acc * 10 % E20;
+            if c == 0 {
+                of = true;
+                uf = true;
+            }
+            c -= 1;
+            wt += 2;
+        }
+        let mut m = acc / E10;
+        if m / 10 % 10 >= 5 {
+            m += 100;
+            if m >= E10 {
+                m = E10 / 10;
+                c += 1;
+                wt += 2;
+            }
+        }
+        m -= m % 100;
+        while m != 0 && m < E10 / 10 {
+            if c == 0 {
+                of = true;
+                uf = true;
+                break;
+            }
+            c -= 1;
+            m *= 10;
+            wt += 2;
+        }
+        if c < 0 {
+            c += 100;
+            of = true;
+            uf = true;
+        } else if c > 99 {
+            c -= 100;
+            of = true;
+        }
+        if m == 0 {
+            (0, 0, of, uf, wt, false)
+        } else {
+            (m + c as i128, 0, of, uf, wt, neg)
+        }
+    }
+
+    /// FMP of the accumulator (upper `a` ×100 mantissa and characteristic, lower `lower`) by `b`.
+    pub fn fmp(a: (bool, i128, i32), lower: i128, b: (bool, i128, i32)) -> Out {
+        if a.1 == 0 || b.1 == 0 {
+            return (0, 0, false, false, 9, false);
+        }
+        let (mut acc, m) = (a.1 * 100 * E10 + lower, b.1 * 100);
+        let (mut additions, mut of) = (0u32, false);
+        'steps: for _ in 0..10 {
+            let d = acc / (E20 / 10);
+            acc = acc % (E20 / 10) * 10;
+            for _ in 0..d {
+                additions += 1;
+                acc += m;
+                if acc >= E20 {
+                    acc -= E20;
+                    of = true;
+                    break 'steps;
+                }
+            }
+        }
+        let c = a.2 + b.2 - 50;
+        round_and_normalise(acc, c, a.0 != b.0, 9 + 20 + 18 * additions, of)
+    }
+
+    /// FDV of the accumulator (upper `a`, lower `lower`) by `b` (mantissa ≠ 0).
+    pub fn fdv(a: (bool, i128, i32), lower: i128, b: (bool, i128, i32)) -> Out {
+        if a.1 == 0 {
+            return (0, 0, false, false, 25, false);
+        }
+        let (mut e, mut u, mut l, d) = (0i128, a.1, lower, b.1);
+        let (mut c, mut wt) = (a.2 - b.2 + 50, 25u32);
+        for digit in 1..=10 {
+            loop {
+                let (mut r, borrow) = if u >= d {
+                    (u - d, false)
+                } else {
+                    (u - d + E10, true)
+                };
+                if borrow {
+                    if e == 0 {
+                        break;
+                    }
+                    e -= 1;
+                }
+                l += 10;
+                if l >= E10 {
+                    l -= E10;
+                    r = (r + 1) % E10;
+                }
+                u = r;
+                wt += 18;
+            }
+            if digit == 10 {
+                break;
+            }
+            if digit == 9 && l / (E10 / 10) != 0 {
+                c += 1;
+                break;
+            }
+            e = u / (E10 / 10);
+            u = u % (E10 / 10) * 10 + l / (E10 / 10);
+            l = l % (E10 / 10) * 10;
+            wt += 2;
+        }
+        round_and_normalise(l * E10 + l, c, a.0 != b.0, wt, false)
+    }
+}
+
+/// Any mantissa, normalised or not (zero included), any characteristic.
+fn any_parts() -> impl Strategy<Value = Parts> {
+    (any::<bool>(), 0i128..100_000_000, 0i32..100)
+}
+
+/// A lower half: zero (the usual case), anything, or near 10^10 (so that FDV's tens carry out
+/// of it into the upper).
+fn any_lower() -> impl Strategy<Value = i128> {
+    prop_oneof![
+        Just(0i128),
+        0i128..literal::E10,
+        literal::E10 - 1_000..literal::E10,
+    ]
+}
+
+fn result(acc: &Accumulator, o: &float::FloatOutcome) -> literal::Out {
+    let (u, l) = (acc.upper(), acc.lower());
+    (
+        u.magnitude().unwrap() as i128,
+        l.magnitude().unwrap() as i128,
+        o.overflow,
+        o.underflow,
+        o.word_times,
+        acc.is_negative(),
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    #[test]
+    fn fmp_with_any_lower_half_is_the_literal_algorithm(
+        a in any_parts(),
+        b in any_parts(),
+        lower in any_lower(),
+    ) {
+        let w = word(a);
+        let mut acc = Accumulator::from_halves(w, Word::from_magnitude(false, lower as u64).unwrap(), w.is_negative());
+        let o = float::multiply(&mut acc, &word(b)).unwrap();
+        prop_assert_eq!(result(&acc, &o), literal::fmp(a, lower, b));
+    }
+
+    #[test]
+    fn fdv_with_any_lower_half_is_the_literal_algorithm(
+        a in any_parts(),
+        // a normalised divisor (an unnormalised one makes the literal loop long; it has its
+        // own tests in tests/float.rs)
+        b in (any::<bool>(), 10_000_000i128..100_000_000, 0i32..100),
+        lower in any_lower(),
+    ) {
+        let w = word(a);
+        let mut acc = Accumulator::from_halves(w, Word::from_magnitude(false, lower as u64).unwrap(), w.is_negative());
+        let o = float::divide(&mut acc, &word(b)).unwrap();
+        prop_assert_eq!(result(&acc, &o), literal::fdv(a, lower, b));
+    }
+}
