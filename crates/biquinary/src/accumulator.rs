@@ -22,7 +22,7 @@
 
 use crate::adder::{
     add10_assign, all_valid10, first_invalid10, is_zero10, nines10_assign, sub10_assign,
-    tens10_assign, Digits, ZEROS,
+    tens10_assign, units_step, Digits, ZEROS,
 };
 use crate::{Digit, InvalidDigit, Word};
 
@@ -206,16 +206,39 @@ impl Accumulator {
     /// changes and `minus_zero_shortcut` is set (S = 0).
     #[inline(always)]
     pub fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, InvalidDigit> {
-        check_operand(&operand)?;
+        self.add_signed(&operand, operand.is_negative(), into_upper)
+    }
+
+    /// [`Accumulator::add`] of `operand`'s digits with the sign `negative` (the machine's
+    /// negated or absolute operand, without making that word): the operand word is checked as
+    /// it is (negating or taking the absolute value cannot make a faulty sign valid).
+    #[inline(always)]
+    pub fn add_signed(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> Result<AddOutcome, InvalidDigit> {
+        check_operand(operand)?;
         self.check()?;
         let m = operand.digits();
-        if operand.is_negative() && self.negative && is_zero10(m) && self.is_zero() {
+        if negative && self.negative && is_zero10(m) && self.is_zero() {
             return Ok(AddOutcome {
                 minus_zero_shortcut: true,
                 ..AddOutcome::default()
             });
         }
-        let same_sign = operand.is_negative() == self.negative;
+        let same_sign = negative == self.negative;
+        let half = if into_upper {
+            &mut self.upper
+        } else {
+            &mut self.lower
+        };
+        if units_step(half, m, !same_sign) {
+            // A counter's step (SU 1, AL 1): only the units digit of the half changed.
+            self.plus_if_zero();
+            return Ok(AddOutcome::default());
+        }
         let outcome = match (same_sign, into_upper) {
             (true, true) => self.add_upper(m),
             (true, false) => self.add_lower(m),

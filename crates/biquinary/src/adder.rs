@@ -196,6 +196,26 @@ pub(crate) fn sub10(a: &Digits, b: &Digits, borrow_in: bool) -> (Digits, bool) {
     serial(&SUB, a, b, !borrow_in, true)
 }
 
+/// A counter's step in place: `a += b` (`subtract` false) or `a −= b` (true) when `b` is
+/// significant in its units position alone and no carry (or borrow) leaves that position, so
+/// that only `a`'s units digit changes; `false` (nothing done) otherwise, for the full adder.
+#[inline(always)]
+pub(crate) fn units_step(a: &mut Digits, b: &Digits, subtract: bool) -> bool {
+    let (lo, hi) = pack(b);
+    if hi != ZERO_PACKED.1 || (lo ^ ZERO_PACKED.0) >> 8 != 0 {
+        return false;
+    }
+    let table: &[u16; 1 << 14] = if subtract { &SUB } else { &ADD };
+    let e = table[pair(a[0], b[0])];
+    // A subtraction adds the nines' complement with a carry in; its carry out is "no borrow".
+    let carry = e & GENERATE != 0 || (subtract && e & PROPAGATE != 0);
+    if carry != subtract {
+        return false;
+    }
+    a[0] = Digit::from_code((e >> (7 * subtract as u16)) as u8 & 0x7F);
+    true
+}
+
 /// `a += b + carry_in` in place; returns the carry out. Written whole into `a` (the ten digits
 /// are assembled in registers and stored as two wide writes). Inlined: out of line it cost
 /// more instructions and no less CPU time (measured on the countdown loop).
@@ -407,6 +427,40 @@ mod tests {
             proptest::prop_assert_eq!(serial_full(&ADD, &a, &b, carry_in), ripple(&a, &b, carry_in));
             proptest::prop_assert_eq!(add10(&a, &b, carry_in), ripple(&a, &b, carry_in));
         }
+    }
+
+    #[test]
+    fn a_counters_step_is_the_full_addition_where_it_applies() {
+        for a0 in 0..10u8 {
+            for b0 in 0..10u8 {
+                for subtract in [false, true] {
+                    let a = digits_of(&[a0, 3, 9, 0, 0, 0, 0, 0, 0, 7]);
+                    let b = digits_of(&[b0, 0, 0, 0, 0, 0, 0, 0, 0, 0]);
+                    let mut stepped = a;
+                    let full = if subtract {
+                        sub10(&a, &b, false)
+                    } else {
+                        add10(&a, &b, false)
+                    };
+                    let applies = units_step(&mut stepped, &b, subtract);
+                    // it applies exactly when no carry (borrow) leaves the units position
+                    let carries = if subtract { a0 < b0 } else { a0 + b0 >= 10 };
+                    assert_eq!(applies, !carries, "{a0} {b0} {subtract}");
+                    if applies {
+                        assert_eq!(stepped, full.0);
+                    } else {
+                        assert_eq!(stepped, a);
+                    }
+                }
+            }
+        }
+        // a wider operand never takes the step
+        let mut a = digits_of(&[5; 10]);
+        assert!(!units_step(
+            &mut a,
+            &digits_of(&[1, 1, 0, 0, 0, 0, 0, 0, 0, 0]),
+            false
+        ));
     }
 
     #[test]

@@ -110,19 +110,38 @@ impl Accumulator {
         self.set_halves(upper, new_lower, false);
     }
 
-    /// Add `operand` (already negated / made absolute) × 10^10 or × 1 (MACHINE.md §2.1).
+    /// Add `operand`'s digits with the sign `negative` (the op's operand negated or made
+    /// absolute, without copying the word to do it; a faulty sign is checked as it is, since
+    /// negating and taking the absolute value leave it faulty) × 10^10 or × 1 (MACHINE.md §2.1).
     ///
     /// A split accumulator is brought to one sign the way SIMH's signed halves are: the operand
     /// goes into its half first, then the core adds the other half in (the complement it reports
     /// is SIMH's sign flip).
     #[inline(always)]
-    pub(crate) fn add(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, Fault> {
+    pub(crate) fn add_signed(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> Result<AddOutcome, Fault> {
         if self.split.is_none() {
             return self
                 .core
-                .add(operand, into_upper)
-                .map_err(|e| Fault::locate(e, &operand));
+                .add_signed(operand, negative, into_upper)
+                .map_err(|e| Fault::locate(e, operand));
         }
+        let signed = if operand.sign_is_valid() {
+            operand.with_sign(negative)
+        } else {
+            *operand
+        };
+        self.add_split(signed, into_upper)
+    }
+
+    /// [`Accumulator::add`] into a split accumulator (halves of different signs).
+    #[cold]
+    #[inline(never)]
+    fn add_split(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, Fault> {
         let (upper, lower) = (self.upper(), self.lower());
         let (first, other) = if into_upper {
             (upper, lower)
@@ -217,14 +236,14 @@ mod tests {
         assert_eq!((a.upper(), a.lower()), (w("5"), w("-1")));
         assert!(a.is_negative());
         // AU −7: upper −2, lower −1 agree; no complement
-        let r = a.add(w("-7"), true).unwrap();
+        let r = a.add_signed(&w("-7"), true, true).unwrap();
         assert!(!r.complemented && !r.overflow);
         assert_eq!((a.upper(), a.lower()), (w("-2"), w("-1")));
         // upper +1, lower −1 brought together by AU +0: 0 | +9999999999, complemented
         let mut a = Accumulator::default();
         a.deposit(w("1"), true);
         a.deposit(w("-1"), false);
-        let r = a.add(Word::ZERO, true).unwrap();
+        let r = a.add_signed(&Word::ZERO, false, true).unwrap();
         assert!(r.complemented);
         assert_eq!((a.upper(), a.lower()), (Word::ZERO, w("9999999999")));
     }

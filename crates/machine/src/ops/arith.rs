@@ -56,8 +56,9 @@ impl Machine {
     /// AUP, SUP, ALO, SLO, AML, SML.
     #[inline(always)]
     pub(super) fn add(&mut self, x: &Instr, upper: bool, negate: bool, absolute: bool) -> Exec {
-        let op = transform(self.dist, negate, absolute);
-        let r = match self.acc.add(op, upper) {
+        // The operand's sign as the op presents it (negated and/or made absolute).
+        let negative = (self.dist.is_negative() && !absolute) != negate;
+        let r = match self.acc.add_signed(&self.dist, negative, upper) {
             Ok(r) => r,
             Err(f) => return Err(self.fault_stop(x.da, f)),
         };
