@@ -182,11 +182,28 @@ impl Accumulator {
     /// validity-checked too, as for every operation.
     #[inline]
     pub fn reset_add(&mut self, operand: Word, into_upper: bool) -> Result<(), InvalidDigit> {
-        check_operand(&operand)?;
+        self.reset_add_signed(&operand, operand.is_negative(), into_upper)
+    }
+
+    /// [`Accumulator::reset_add`] of `operand`'s digits with the sign `negative` (the machine's
+    /// negated or absolute operand, without making that word): the operand word is checked as
+    /// it is (negating or taking the absolute value cannot make a faulty sign valid).
+    #[inline]
+    pub fn reset_add_signed(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> Result<(), InvalidDigit> {
+        check_operand(operand)?;
         self.check()?;
-        let d = *operand.digits();
-        (self.upper, self.lower) = if into_upper { (d, ZEROS) } else { (ZEROS, d) };
-        self.negative = operand.is_negative() && !is_zero10(&d);
+        let d = operand.digits();
+        if into_upper {
+            (self.upper, self.lower) = (*d, ZEROS);
+        } else {
+            (self.upper, self.lower) = (ZEROS, *d);
+        }
+        self.negative = negative && !is_zero10(d);
         Ok(())
     }
 

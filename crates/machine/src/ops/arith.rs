@@ -6,18 +6,7 @@ use crate::accumulator::Fault;
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
 use crate::Machine;
-use biquinary::{DivideError, Word};
-
-/// The operand as the op uses it: made absolute and/or negated.
-#[inline]
-fn transform(op: Word, negate: bool, absolute: bool) -> Word {
-    let op = if absolute { op.abs() } else { op };
-    if negate {
-        op.negated()
-    } else {
-        op
-    }
-}
+use biquinary::DivideError;
 
 impl Machine {
     /// The validity stop for a digit the core found invalid: the operand's address (the DA) or
@@ -45,10 +34,14 @@ impl Machine {
         negate: bool,
         absolute: bool,
     ) -> Exec {
-        let op = transform(self.dist, negate, absolute);
-        let r = self.acc.apply(|a| a.reset_add(op, upper));
+        // The operand's sign as the op presents it (negated and/or made absolute).
+        let negative = (self.dist.is_negative() && !absolute) != negate;
+        let operand = &self.dist;
+        let r = self
+            .acc
+            .apply(|a| a.reset_add_signed(operand, negative, upper));
         if let Err(e) = r {
-            return Err(self.fault_stop(x.da, Fault::locate(e, &op)));
+            return Err(self.fault_stop(x.da, Fault::locate(e, &self.dist)));
         }
         Ok(Done::next(x.s0))
     }
