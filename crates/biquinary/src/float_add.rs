@@ -30,6 +30,22 @@ pub(crate) fn mantissa(d: &Digits) -> Digits {
     m
 }
 
+/// The normalising shift of a mantissa ×100 as counts (not zero) with the characteristic `c`:
+/// a place left per leading zero, the characteristic down by one each, `per_place` word times
+/// each, until the characteristic would go below 0 (then overflow and underflow are set). A
+/// characteristic already below 0 (FMP, FDV) never meets that test: every zero goes.
+#[inline(always)]
+pub(crate) fn normalise(m: u64, c: i32, per_place: u32, out: &mut FloatOutcome) -> (u64, i32) {
+    let zeros = (m.leading_zeros() - 24) / 4;
+    let places = if c >= 0 { zeros.min(c as u32) } else { zeros };
+    if zeros > places {
+        out.overflow = true;
+        out.underflow = true;
+    }
+    out.word_times += per_place * places;
+    (m << (4 * places), c - places as i32)
+}
+
 /// The operand as the 653 presents it to the adder (sign handling before the exchange).
 fn presented(dist: &Word, kind: AddKind) -> Word {
     match kind {
@@ -147,15 +163,7 @@ pub(crate) fn add(
     // Step 8: normalise (not UFA): a place left per leading zero, the characteristic down by
     // one each, until it would go below 0 (underflow).
     if kind != AddKind::Unnormalized {
-        let zeros = (m.leading_zeros() - 24) / 4;
-        let places = zeros.min(c as u32);
-        if zeros > places {
-            out.overflow = true;
-            out.underflow = true;
-        }
-        c -= places as i32;
-        m <<= 4 * places;
-        out.word_times += 3 * places;
+        (m, c) = normalise(m, c, 3, &mut out);
     }
     *acc = Accumulator {
         upper: counts::to_codes(m | (c % 10) as u64 | ((c / 10) as u64) << 4),

@@ -18,7 +18,7 @@ use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, Digits, ZER
 use crate::counts;
 use crate::float::{FloatDivideError, FloatOutcome};
 use crate::float_add::{
-    characteristic, characteristic_of, mantissa, CHARACTERISTIC_COUNTS, UNIT_COUNT,
+    characteristic, characteristic_of, mantissa, normalise, CHARACTERISTIC_COUNTS, UNIT_COUNT,
 };
 use crate::muldiv::Multiples;
 use crate::{Accumulator, Digit, InvalidDigit, Word};
@@ -61,17 +61,7 @@ fn round_and_normalise(
     }
     m &= !CHARACTERISTIC_COUNTS;
     if m != 0 {
-        // a place left per leading zero, until the characteristic would go below 0
-        let zeros = (m.leading_zeros() - 24) / 4;
-        // (a characteristic already below 0 never meets the 0 test: every zero goes)
-        let places = if c >= 0 { zeros.min(c as u32) } else { zeros };
-        if zeros > places {
-            out.overflow = true;
-            out.underflow = true;
-        }
-        c -= places as i32;
-        m <<= 4 * places;
-        out.word_times += 2 * places;
+        (m, c) = normalise(m, c, 2, out);
     }
     if c < 0 {
         c += 100;
