@@ -307,7 +307,7 @@ pub(crate) fn pred_digit(d: Digit) -> (Digit, bool) {
 
 /// The ten codes as one u64 (positions 1–8) and one u16 (positions 9–10).
 #[inline(always)]
-fn pack(a: &Digits) -> (u64, u16) {
+pub(crate) fn pack(a: &Digits) -> (u64, u16) {
     let b = codes(a);
     (
         u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]),

@@ -20,7 +20,7 @@
 //! caller validity-checks them first, as everywhere in this crate (an invalid code would give a
 //! wrong count, never a panic). Nothing outside one operation sees a count.
 
-use crate::adder::Digits;
+use crate::adder::{pack, Digits};
 use crate::digit::{digits_from_lanes, CODES};
 
 /// The code of a count 0..=15 (counts are below 10; above, the code of the count mod 10).
@@ -74,10 +74,8 @@ fn unpack_bytes(x: u64) -> u64 {
 /// positions at once.
 #[inline(always)]
 pub(crate) fn from_codes(d: &Digits) -> u64 {
-    let b = d.map(|x| x.code());
-    let lo = u64::from_le_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]]);
-    let hi = u16::from_le_bytes([b[8], b[9]]) as u64;
-    pack_bytes(byte_counts(lo)) | pack_bytes(byte_counts(hi)) << 32
+    let (lo, hi) = pack(d);
+    pack_bytes(byte_counts(lo)) | pack_bytes(byte_counts(hi as u64)) << 32
 }
 
 /// The ten low counts as digit codes.
@@ -154,7 +152,6 @@ fn spread16(c: u64) -> (u128, u64) {
 #[inline(always)]
 pub(crate) fn product(u: u64, m: u64) -> u128 {
     let (m_lo, m_hi) = spread16(m);
-    // 32 columns of 16 bits (little-endian bytes) for 20 used: every row's slice is in bounds.
     // The columns, sixteen bits each: 0–7 in columns[0], 8–15 in [1], 16–23 in [2].
     let mut columns = [0u128; 3];
     // `value` (sixteen-bit lanes) added `lane` lanes up.
@@ -199,28 +196,56 @@ pub(crate) fn product(u: u64, m: u64) -> u128 {
     (hi as u128) << 64 | lo as u128
 }
 
-/// The divisor's multiples 0..=9 × `d` (eleven positions), each by one addition of two
-/// smaller ones, in four rounds rather than eight (2d; 3d, 4d; 5d to 8d; 9d).
-#[inline(always)]
-pub(crate) fn multiples(d: u64) -> [u64; 10] {
-    let sum = |a: u64, b: u64| add(a, b, false, 11).0;
-    let m2 = sum(d, d);
-    let (m3, m4) = (sum(m2, d), sum(m2, m2));
-    let (m5, m6, m7, m8) = (sum(m4, d), sum(m3, m3), sum(m4, m3), sum(m4, m4));
-    [0, d, m2, m3, m4, m5, m6, m7, m8, sum(m8, d)]
+/// A divisor of up to ten digits (counts) ready for the quotient steps: its multiples
+/// 0..=9 × d (eleven positions), each by one addition of two smaller ones, in four rounds
+/// rather than eight (2d; 3d, 4d; 5d to 8d; 9d).
+pub(crate) struct Divisor {
+    multiples: [u64; 10],
 }
 
-/// How many of the multiples 1..=9 × d are at most `a`: the quotient digit of `a` by d when
-/// `a` < 10 × d.
+impl Divisor {
+    #[inline(always)]
+    pub(crate) fn new(d: u64) -> Divisor {
+        let sum = |a: u64, b: u64| add(a, b, false, 11).0;
+        let m2 = sum(d, d);
+        let (m3, m4) = (sum(m2, d), sum(m2, m2));
+        let (m5, m6, m7, m8) = (sum(m4, d), sum(m3, m3), sum(m4, m3), sum(m4, m4));
+        Divisor {
+            multiples: [0, d, m2, m3, m4, m5, m6, m7, m8, sum(m8, d)],
+        }
+    }
+
+    /// How many of the multiples 1..=9 × d are at most `a`: the quotient digit of `a` by d
+    /// when `a` < 10 × d.
+    #[inline(always)]
+    fn quotient_digit(&self, a: u64) -> usize {
+        // A search in four halvings over the multiples padded to sixteen (the padding is never
+        // reached: a is below 10 × d); cheaper in time than nine comparisons summed.
+        let m = |k: usize| if k < 10 { self.multiples[k] } else { u64::MAX };
+        let mut q = 8 * (m(8) <= a) as usize;
+        q += 4 * (m(q + 4) <= a) as usize;
+        q += 2 * (m(q + 2) <= a) as usize;
+        q + (m(q + 1) <= a) as usize
+    }
+
+    /// One quotient step on the 11-digit partial remainder `a`: (the quotient digit q, the
+    /// remainder a − q × d), or `None` when ten or more subtractions would go (a ≥ 10 × d).
+    #[inline(always)]
+    pub(crate) fn step(&self, a: u64) -> Option<(u32, u64)> {
+        // 10 × d: the divisor one place up
+        if a >= self.multiples[1] << 4 {
+            return None;
+        }
+        let q = self.quotient_digit(a);
+        Some((q as u32, sub(a, self.multiples[q], 11).0))
+    }
+}
+
+/// The 20-digit `upper:lower` (ten counts each) shifted one place left, the digit leaving the
+/// upper kept as its 11th: the divide loops' shift.
 #[inline(always)]
-pub(crate) fn quotient_digit(multiples: &[u64; 10], a: u64) -> usize {
-    // A search in four halvings over the multiples padded to sixteen (the padding is never
-    // reached: a is below 10 × d); cheaper in time than nine comparisons summed.
-    let m = |k: usize| if k < 10 { multiples[k] } else { u64::MAX };
-    let mut q = 8 * (m(8) <= a) as usize;
-    q += 4 * (m(q + 4) <= a) as usize;
-    q += 2 * (m(q + 2) <= a) as usize;
-    q + (m(q + 1) <= a) as usize
+pub(crate) fn shift_left(upper: u64, lower: u64) -> (u64, u64) {
+    (upper << 4 | (lower >> 36) & 0xF, (lower << 4) & low(10))
 }
 
 #[cfg(test)]
@@ -241,14 +266,17 @@ mod tests {
     #[test]
     fn the_quotient_digit_counts_the_multiples_reached() {
         for d in [1u64, 7, 99, 5_000_000_000, 9_999_999_999, 1_234_567_891] {
-            let m = multiples(counts(d));
-            for (k, &mk) in m.iter().enumerate() {
+            let divisor = Divisor::new(counts(d));
+            for (k, &mk) in divisor.multiples.iter().enumerate() {
                 assert_eq!(number(mk), d * k as u64, "{k} × {d}");
             }
             for a in [0, 1, d - 1, d, d + 1, 5 * d - 1, 5 * d, 9 * d, 10 * d - 1] {
                 let a11 = from_wide(a);
-                assert_eq!(quotient_digit(&m, a11) as u64, a / d, "{a} / {d}");
+                assert_eq!(divisor.quotient_digit(a11) as u64, a / d, "{a} / {d}");
+                let (q, r) = divisor.step(a11).unwrap();
+                assert_eq!((q as u64, number(r)), (a / d, a % d), "{a} / {d}");
             }
+            assert_eq!(divisor.step(from_wide(10 * d)), None);
         }
     }
 

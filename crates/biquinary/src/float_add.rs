@@ -10,24 +10,16 @@
 //! the leading zeros of the sum are counted at once) and written back as codes once.
 
 use crate::accumulator::check_operand;
-use crate::adder::{Digits, ZEROS};
+use crate::adder::ZEROS;
 use crate::counts;
 use crate::float::{AddKind, FloatOutcome};
-use crate::{Accumulator, Digit, InvalidDigit, Word};
+use crate::{Accumulator, InvalidDigit, Word};
 
-/// The characteristic (digits 2–1) of already-checked digits.
-#[inline]
-pub(crate) fn characteristic(d: &Digits) -> i32 {
-    (d[1].value().unwrap_or(0) * 10 + d[0].value().unwrap_or(0)) as i32
-}
-
-/// The mantissa ×100: positions 2–1 zeroed.
-#[inline]
-pub(crate) fn mantissa(d: &Digits) -> Digits {
-    let mut m = *d;
-    m[0] = Digit::ZERO;
-    m[1] = Digit::ZERO;
-    m
+/// A mantissa ×100 as counts with the characteristic 0 ≤ c ≤ 99 in positions 2–1 (the
+/// inverse of [`characteristic_of`]).
+#[inline(always)]
+pub(crate) fn with_characteristic(m: u64, c: i32) -> u64 {
+    m | (c % 10) as u64 | ((c / 10) as u64) << 4
 }
 
 /// The normalising shift of a mantissa ×100 as counts (not zero) with the characteristic `c`:
@@ -166,7 +158,7 @@ pub(crate) fn add(
         (m, c) = normalise(m, c, 3, &mut out);
     }
     *acc = Accumulator {
-        upper: counts::to_codes(m | (c % 10) as u64 | ((c / 10) as u64) << 4),
+        upper: counts::to_codes(with_characteristic(m, c)),
         lower: ZEROS,
         negative,
         valid: true,

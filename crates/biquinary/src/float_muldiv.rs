@@ -1,6 +1,7 @@
 //! FMP 39 and FDV 34 on bi-quinary digits, in SIMH's order of steps and with its word-time
-//! counts (MACHINE.md §2.8). FMP uses the fixed-point multiply of [`crate::muldiv`] (one
-//! partial product per multiplier digit, the additions counted); FDV finds each quotient digit
+//! counts (MACHINE.md §2.8). FMP forms the product of the mantissas by rows of digit products
+//! ([`crate::counts::product`], the additions the 650 makes counted), or with a lower half
+//! left over by the fixed-point loop of [`crate::muldiv`]; FDV finds each quotient digit
 //! as the number of the divisor's multiples the partial remainder reaches and subtracts once,
 //! counting the subtractions the 650 makes, on digit counts ([`crate::counts`]) unless a step
 //! would go ten times or carry out of the lower half (an unnormalised divisor, a non-zero
@@ -18,7 +19,7 @@ use crate::adder::{add10, increment10, is_zero10, pred_digit, sub10, Digits, ZER
 use crate::counts;
 use crate::float::{FloatDivideError, FloatOutcome};
 use crate::float_add::{
-    characteristic, characteristic_of, mantissa, normalise, CHARACTERISTIC_COUNTS, UNIT_COUNT,
+    characteristic_of, normalise, with_characteristic, CHARACTERISTIC_COUNTS, UNIT_COUNT,
 };
 use crate::muldiv::Multiples;
 use crate::{Accumulator, Digit, InvalidDigit, Word};
@@ -75,7 +76,7 @@ fn round_and_normalise(
         Accumulator::ZERO
     } else {
         Accumulator {
-            upper: counts::to_codes(m | (c % 10) as u64 | ((c / 10) as u64) << 4),
+            upper: counts::to_codes(with_characteristic(m, c)),
             lower: ZEROS,
             negative,
             valid: true,
@@ -109,7 +110,7 @@ pub(crate) fn multiply(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcom
     let c = characteristic_of(ca) + characteristic_of(cb) - 50;
     let negative = a.is_negative() != dist.is_negative();
     let product = if is_zero10(&acc.lower) {
-        // the product by columns, the additions counted (the multiplier's digit sum)
+        // the product by rows, the additions counted (the multiplier's digit sum)
         out.word_times += 20 + 18 * counts::digit_sum(ma);
         counts::product(ma, mb)
     } else {
@@ -209,23 +210,30 @@ pub(crate) fn divide(acc: &mut Accumulator, dist: &Word) -> Result<FloatOutcome,
     check_operand(dist)?;
     acc.check()?;
     let a = acc.upper();
-    if is_zero10(&mantissa(dist.digits())) {
+    let (ca, cb) = (
+        counts::from_codes(a.digits()),
+        counts::from_codes(dist.digits()),
+    );
+    // The mantissas moved from positions 10–3 to 8–1.
+    let (upper, divisor) = (ca >> 8, cb >> 8);
+    if divisor == 0 {
         return Err(FloatDivideError::DivideByZero);
     }
     let mut out = FloatOutcome {
         word_times: 25,
         ..FloatOutcome::default()
     };
-    if is_zero10(&mantissa(a.digits())) {
+    if upper == 0 {
         *acc = Accumulator::ZERO;
         return Ok(out);
     }
-    let c = characteristic(a.digits()) - characteristic(dist.digits()) + 50;
+    let c = characteristic_of(ca) - characteristic_of(cb) + 50;
     let negative = a.is_negative() != dist.is_negative();
-    let (upper, divisor) = (right_aligned(a.digits()), right_aligned(dist.digits()));
-    let (quotient, times, raised) = match divide_by_counts(&upper, &acc.lower, &divisor) {
+    let lower = counts::from_codes(&acc.lower);
+    let (quotient, times, raised) = match divide_by_counts(upper, lower, divisor) {
         Some(r) => r,
         None => {
+            let (upper, divisor) = (counts::to_codes(upper), counts::to_codes(divisor));
             let (q, times, raised) = divide_step_by_step(acc, &upper, &divisor);
             (counts::from_codes(&q), times, raised)
         }
@@ -248,7 +256,7 @@ fn divide_step_by_step(
 ) -> (Digits, u32, bool) {
     acc.upper = *upper;
     let mut eleventh = Digit::ZERO;
-    let mut multiples = Multiples::all(divisor);
+    let mut multiples = Multiples::new(divisor);
     let mut times = 0;
     for digit in 1..=10 {
         times += 18 * subtract_as_often(acc, &mut eleventh, divisor, &mut multiples);
@@ -271,40 +279,28 @@ fn divide_step_by_step(
 /// the characteristic goes up by one); `None` (nothing done) when a step would take ten or more
 /// subtractions or its tens would carry out of the lower half, which the literal loop of
 /// [`subtract_as_often`] then makes one by one.
-fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(u64, u32, bool)> {
-    let d = counts::from_codes(d);
-    let (multiples, ten) = (counts::multiples(d), d << 4);
-    let (mut a, mut l) = (counts::from_codes(upper), counts::from_codes(lower));
+fn divide_by_counts(upper: u64, lower: u64, d: u64) -> Option<(u64, u32, bool)> {
+    let divisor = counts::Divisor::new(d);
+    let (mut a, mut l) = (upper, lower);
     let mut times = 0;
     for digit in 1..=10 {
-        if a >= ten {
-            return None;
-        }
-        let q = counts::quotient_digit(&multiples, a);
+        let (q, rest) = divisor.step(a)?;
         let (tens, carry) = counts::add(l, (q as u64) << 4, false, 10);
         if carry {
             return None;
         }
-        (a, l) = (counts::sub(a, multiples[q], 11).0, tens);
-        times += 18 * q as u32;
+        (a, l) = (rest, tens);
+        times += 18 * q;
         if digit == 10 {
             break;
         }
         if digit == 9 && l >> 36 != 0 {
             return Some((l, times, true));
         }
-        a = a << 4 | (l >> 36) & 0xF;
-        l = (l << 4) & counts::low(10);
+        (a, l) = counts::shift_left(a, l);
         times += 2;
     }
     Some((l, times, false))
-}
-
-/// The mantissa (positions 10–3) moved to positions 8–1.
-fn right_aligned(d: &Digits) -> Digits {
-    let mut r = ZEROS;
-    r[..8].copy_from_slice(&d[2..]);
-    r
 }
 
 #[cfg(test)]
@@ -325,7 +321,8 @@ mod tests {
             lower in proptest::prop_oneof![proptest::strategy::Just(0u64), 0u64..10_000_000_000],
         ) {
             let (upper, divisor, lower) = (digits(a), digits(d), digits(lower));
-            if let Some(got) = divide_by_counts(&upper, &lower, &divisor) {
+            let c = |d: &Digits| counts::from_codes(d);
+            if let Some(got) = divide_by_counts(c(&upper), c(&lower), c(&divisor)) {
                 let mut acc = Accumulator { lower, ..Accumulator::ZERO };
                 let (q, times, raised) = divide_step_by_step(&mut acc, &upper, &divisor);
                 proptest::prop_assert_eq!(got, (counts::from_codes(&q), times, raised));

@@ -21,8 +21,8 @@
 //! multiply, divide and the floating operations read their operands' codes once and work on
 //! digit counts inside (`counts`: a product by rows of digit products, a quotient digit by
 //! counting multiples), writing codes again at the end.
-//! An SU of a small operand costs about 190 machine instructions (≈ 15 ns on the shared
-//! development machine); see `benches/alu.rs`.
+//! An SU of a one-digit operand costs about 10 ns on the shared development machine, an FMP
+//! about 55 ns (`cargo bench -p biquinary --bench alu`).
 
 mod adder;
 mod counts;

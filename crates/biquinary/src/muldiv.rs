@@ -65,26 +65,6 @@ impl Multiples {
         }
     }
 
-    /// All nine multiples at once, each the one below plus base (a divide compares with
-    /// nearly all of them: forming them in one run costs less than forming each on demand).
-    pub(crate) fn all(base: &Digits) -> Multiples {
-        let mut m = Multiples::new(base);
-        m.low[1] = *base;
-        m.keys[1] = key11(Digit::ZERO, base);
-        for k in 2..10 {
-            let (low, carry) = add10_wide(&m.low[k - 1], base, false);
-            m.low[k] = low;
-            m.top[k] = if carry {
-                succ_digit(m.top[k - 1])
-            } else {
-                m.top[k - 1]
-            };
-            m.keys[k] = key11(m.top[k], &low);
-        }
-        m.made = 0b11_1111_1110;
-        m
-    }
-
     /// k × base (1 ≤ k ≤ 9): (ten low digits, 11th digit).
     #[inline]
     pub(crate) fn get(&mut self, k: u32) -> (&Digits, Digit) {
@@ -201,7 +181,7 @@ impl Accumulator {
         let mut outcome = MulOutcome::default();
         if is_zero10(&self.lower) {
             // Nothing can overflow or carry into a waiting multiplier digit: the product by
-            // columns, the additions the 650 makes counted (the multiplier's digit sum).
+            // rows, the additions the 650 makes counted (the multiplier's digit sum).
             let u = counts::from_codes(&self.upper);
             outcome.additions = counts::digit_sum(u);
             let p = counts::product(u, counts::from_codes(m));
@@ -258,12 +238,13 @@ impl Accumulator {
         check_operand(&divisor)?;
         self.check()?;
         let d = *divisor.digits();
+        let (upper, dc) = (counts::from_codes(&self.upper), counts::from_codes(&d));
         // |divisor| ≤ |upper| (which includes a zero divisor) is a quotient overflow.
-        if is_zero10(&d) || counts::from_codes(&self.upper) >= counts::from_codes(&d) {
+        if dc == 0 || upper >= dc {
             return Err(DivideError::Overflow);
         }
         let negative = self.negative != divisor.is_negative();
-        let outcome = self.divide_magnitudes(&d);
+        let outcome = self.divide_magnitudes(upper, &d, dc);
         if clear_upper {
             self.upper = ZEROS;
         }
@@ -273,9 +254,11 @@ impl Accumulator {
     }
 
     /// Ten shift-and-subtract steps on magnitudes; the upper must be below the divisor, so every
-    /// quotient digit is at most 9.
-    pub(crate) fn divide_magnitudes(&mut self, d: &[Digit; 10]) -> DivOutcome {
-        if let Some((upper, lower, subtractions)) = divide_by_counts(&self.upper, &self.lower, d) {
+    /// quotient digit is at most 9. `upper` and `divisor` are the counts of the upper half and
+    /// of `d`.
+    fn divide_magnitudes(&mut self, upper: u64, d: &Digits, divisor: u64) -> DivOutcome {
+        let lower = counts::from_codes(&self.lower);
+        if let Some((upper, lower, subtractions)) = divide_by_counts(upper, lower, divisor) {
             (self.upper, self.lower) = (upper, lower);
             return DivOutcome { subtractions };
         }
@@ -287,7 +270,7 @@ impl Accumulator {
     #[cold]
     fn divide_step_by_step(&mut self, d: &Digits) -> DivOutcome {
         let mut outcome = DivOutcome::default();
-        let mut multiples = Multiples::all(d);
+        let mut multiples = Multiples::new(d);
         for _ in 0..10 {
             let eleventh = self.shift_left_digits(1);
             let Some(q) = multiples.quotient_digit(eleventh, &self.upper) else {
@@ -332,23 +315,17 @@ impl Accumulator {
 /// divisor's multiples the 11-digit partial remainder reaches, its multiple subtracted once.
 /// (remainder, quotient, subtractions); `None` (nothing done) if a step would take ten or more
 /// subtractions, which the caller's literal loop then makes one by one.
-fn divide_by_counts(upper: &Digits, lower: &Digits, d: &Digits) -> Option<(Digits, Digits, u32)> {
-    let d = counts::from_codes(d);
-    let (multiples, ten) = (counts::multiples(d), d << 4);
-    let (mut a, mut l) = (counts::from_codes(upper), counts::from_codes(lower));
+fn divide_by_counts(upper: u64, lower: u64, d: u64) -> Option<(Digits, Digits, u32)> {
+    let divisor = counts::Divisor::new(d);
+    let (mut a, mut l) = (upper, lower);
     let mut subtractions = 0;
     for _ in 0..10 {
         // Shift left one place: the lower's top digit enters the upper, the upper's top digit
         // becomes the 11th.
-        a = a << 4 | (l >> 36) & 0xF;
-        l = (l << 4) & counts::low(10);
-        if a >= ten {
-            return None;
-        }
-        let q = counts::quotient_digit(&multiples, a);
-        a = counts::sub(a, multiples[q], 11).0;
-        l |= q as u64;
-        subtractions += q as u32;
+        (a, l) = counts::shift_left(a, l);
+        let (q, rest) = divisor.step(a)?;
+        (a, l) = (rest, l | q as u64);
+        subtractions += q;
     }
     Some((counts::to_codes(a), counts::to_codes(l), subtractions))
 }
@@ -387,7 +364,11 @@ mod tests {
         ) {
             let upper = upper % divisor;
             let (u, l, d) = (digits(upper), digits(lower), digits(divisor));
-            let got = divide_by_counts(&u, &l, &d);
+            let got = divide_by_counts(
+                counts::from_codes(&u),
+                counts::from_codes(&l),
+                counts::from_codes(&d),
+            );
             proptest::prop_assert!(got.is_some(), "the upper is below the divisor: every step goes at most nine times");
             let mut acc = Accumulator { upper: u, lower: l, ..Accumulator::ZERO };
             let outcome = acc.divide_step_by_step(&d);
@@ -407,11 +388,6 @@ mod tests {
             [1, 3, 5, 7, 9, 2, 4, 6, 8],
         ];
         for b in BASES {
-            let mut all = Multiples::all(&digits(b));
-            for k in 1..=9 {
-                let (low, top) = all.get(k);
-                assert_eq!(value(top, low), b * k as u64, "{b} × {k} (all)");
-            }
             for order in orders {
                 let mut m = Multiples::new(&digits(b));
                 for k in order {
