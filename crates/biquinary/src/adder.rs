@@ -71,12 +71,10 @@ fn serial(
     if n == 1 {
         // One significant position (a counter's step, SU 1): when its carry is neutral the
         // other nine digits are a's.
-        let e = table[pair(a[0], b[0])];
-        let carry = e & GENERATE != 0 || (carry_in && e & PROPAGATE != 0);
-        if carry == neutral {
+        if let Some(units) = units_only(table, a[0], b[0], carry_in, neutral) {
             let mut r = *a;
-            r[0] = Digit::from_code((e >> (7 * carry_in as u16)) as u8);
-            return (r, carry);
+            r[0] = units;
+            return (r, neutral);
         }
     }
     let mut entries = [0u16; 10];
@@ -206,14 +204,29 @@ pub(crate) fn units_step(a: &mut Digits, b: &Digits, subtract: bool) -> bool {
         return false;
     }
     let table: &[u16; 1 << 14] = if subtract { &SUB } else { &ADD };
-    let e = table[pair(a[0], b[0])];
     // A subtraction adds the nines' complement with a carry in; its carry out is "no borrow".
-    let carry = e & GENERATE != 0 || (subtract && e & PROPAGATE != 0);
-    if carry != subtract {
-        return false;
+    match units_only(table, a[0], b[0], subtract, subtract) {
+        Some(units) => {
+            a[0] = units;
+            true
+        }
+        None => false,
     }
-    a[0] = Digit::from_code((e >> (7 * subtract as u16)) as u8 & 0x7F);
-    true
+}
+
+/// The units position of `a + b + carry_in` through `table` when the carry out of it is
+/// `neutral` (then no other position changes), `None` otherwise.
+#[inline(always)]
+fn units_only(
+    table: &[u16; 1 << 14],
+    a: Digit,
+    b: Digit,
+    carry_in: bool,
+    neutral: bool,
+) -> Option<Digit> {
+    let e = table[pair(a, b)];
+    let carry = e & GENERATE != 0 || (carry_in && e & PROPAGATE != 0);
+    (carry == neutral).then(|| Digit::from_code((e >> (7 * carry_in as u16)) as u8 & 0x7F))
 }
 
 /// `a += b + carry_in` in place; returns the carry out. Written whole into `a` (the ten digits
