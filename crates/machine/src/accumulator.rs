@@ -138,7 +138,7 @@ impl Accumulator {
         self.add_split(signed, into_upper)
     }
 
-    /// [`Accumulator::add`] into a split accumulator (halves of different signs).
+    /// [`Accumulator::add_signed`] into a split accumulator (halves of different signs).
     #[cold]
     #[inline(never)]
     fn add_split(&mut self, operand: Word, into_upper: bool) -> Result<AddOutcome, Fault> {

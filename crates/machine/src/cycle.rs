@@ -186,18 +186,26 @@ impl Machine {
             (ready, p_ready)
         };
         if da_ias {
-            // The IAS: its interlock (for a read with timing on), and the device work due.
-            let free = self.ias_ready(t, c.reads && timing);
-            if free != t {
-                t = free;
-                p = self.timing.position(t);
-            }
+            (t, p) = self.ias_wait(t, p, c.reads && timing);
         } else if c.reads && f.da_drum && timing {
             t += wait(p, f.da_pos as u32) as u64;
             p = f.da_pos as u32;
         }
         f.da_ias = da_ias;
         Some((da, ia, t, p, f))
+    }
+
+    /// An IAS data address at iteration `t`, drum position `p`: its interlock waited for (for
+    /// a read with timing on, `interlock`) and the device work due done, as in the general
+    /// step; the iteration and position after (the position kept when nothing was waited for).
+    #[inline(always)]
+    fn ias_wait(&mut self, t: u64, p: u32, interlock: bool) -> (u64, u32) {
+        let free = self.ias_ready(t, interlock);
+        if free == t {
+            (t, p)
+        } else {
+            (free, self.timing.position(free))
+        }
     }
 
     /// The general step, out of line (the fast loop stays small).
@@ -236,13 +244,7 @@ impl Machine {
                         (ready, p_ready)
                     };
                     if f.da_ias {
-                        // The IAS: its interlock (for a read with timing on), and the device
-                        // work due.
-                        let free = self.ias_ready(t, c.reads && timing);
-                        if free != t {
-                            t = free;
-                            p = self.timing.position(t);
-                        }
+                        (t, p) = self.ias_wait(t, p, c.reads && timing);
                     }
                     self.pr = d;
                     (d.da, d.ia, t, p, f)

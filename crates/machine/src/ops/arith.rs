@@ -6,7 +6,14 @@ use crate::accumulator::Fault;
 use crate::control::{Done, Exec, Instr};
 use crate::stop::StopKind;
 use crate::Machine;
-use biquinary::DivideError;
+use biquinary::{DivideError, Word};
+
+/// The sign of `operand` as an add or reset-add op presents it: made absolute and/or negated
+/// (the word itself is passed on unchanged, so a faulty sign is still checked as it is).
+#[inline(always)]
+fn presented_sign(operand: &Word, negate: bool, absolute: bool) -> bool {
+    (operand.is_negative() && !absolute) != negate
+}
 
 impl Machine {
     /// The validity stop for a digit the core found invalid: the operand's address (the DA) or
@@ -34,8 +41,7 @@ impl Machine {
         negate: bool,
         absolute: bool,
     ) -> Exec {
-        // The operand's sign as the op presents it (negated and/or made absolute).
-        let negative = (self.dist.is_negative() && !absolute) != negate;
+        let negative = presented_sign(&self.dist, negate, absolute);
         let operand = &self.dist;
         let r = self
             .acc
@@ -49,8 +55,7 @@ impl Machine {
     /// AUP, SUP, ALO, SLO, AML, SML.
     #[inline(always)]
     pub(super) fn add(&mut self, x: &Instr, upper: bool, negate: bool, absolute: bool) -> Exec {
-        // The operand's sign as the op presents it (negated and/or made absolute).
-        let negative = (self.dist.is_negative() && !absolute) != negate;
+        let negative = presented_sign(&self.dist, negate, absolute);
         let r = match self.acc.add_signed(&self.dist, negative, upper) {
             Ok(r) => r,
             Err(f) => return Err(self.fault_stop(x.da, f)),
