@@ -150,6 +150,14 @@ impl Accumulator {
         self.half_word(&self.lower, &self.upper)
     }
 
+    /// True when all 20 digits are known to be valid codes (every operation keeps them so;
+    /// only an accumulator built from words not known valid is not), so that a half read out
+    /// of it passes the validity check.
+    #[inline(always)]
+    pub fn known_valid(&self) -> bool {
+        self.valid
+    }
+
     /// True for a minus sign (including −0).
     pub fn is_negative(&self) -> bool {
         self.negative
@@ -196,6 +204,21 @@ impl Accumulator {
         into_upper: bool,
     ) -> Result<(), InvalidDigit> {
         check_operand(operand)?;
+        self.reset_add_prechecked(operand, negative, into_upper)
+    }
+
+    /// [`Accumulator::reset_add_signed`] of an operand the caller has already validity-checked
+    /// (a storage word that passed the check and has not been written since): only the old
+    /// contents are checked. The caller answers for the check: given a word with an invalid
+    /// code, the result is some accumulator, not a validity error.
+    #[inline]
+    pub fn reset_add_prechecked(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> Result<(), InvalidDigit> {
+        debug_assert!(operand.is_valid(), "a pre-checked operand is valid");
         self.check()?;
         let d = operand.digits();
         if into_upper {
@@ -237,6 +260,21 @@ impl Accumulator {
         into_upper: bool,
     ) -> Result<AddOutcome, InvalidDigit> {
         check_operand(operand)?;
+        self.add_prechecked(operand, negative, into_upper)
+    }
+
+    /// [`Accumulator::add_signed`] of an operand the caller has already validity-checked (a
+    /// storage word that passed the check and has not been written since): only the
+    /// accumulator is checked. The caller answers for the check: given a word with an invalid
+    /// code, the result is some sum, not a validity error.
+    #[inline(always)]
+    pub fn add_prechecked(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> Result<AddOutcome, InvalidDigit> {
+        debug_assert!(operand.is_valid(), "a pre-checked operand is valid");
         self.check()?;
         let m = operand.digits();
         if negative && self.negative && is_zero10(m) && self.is_zero() {

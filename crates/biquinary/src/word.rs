@@ -184,10 +184,10 @@ impl Word {
         }
     }
 
-    /// True when every digit and the sign are valid codes.
+    /// True when every digit and the sign are valid codes (the ten codes examined at once).
     #[inline]
     pub fn is_valid(&self) -> bool {
-        self.sign_is_valid() && self.digits.iter().all(|d| d.is_valid())
+        self.sign_is_valid() && crate::adder::all_valid10(&self.digits)
     }
 
     /// True when the sign is a valid code (exactly one of its two lines on).

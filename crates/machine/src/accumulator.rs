@@ -117,18 +117,24 @@ impl Accumulator {
     /// A split accumulator is brought to one sign the way SIMH's signed halves are: the operand
     /// goes into its half first, then the core adds the other half in (the complement it reports
     /// is SIMH's sign flip).
+    ///
+    /// `prechecked`: the caller has validity-checked the operand (a storage word that passed
+    /// the check and has not been written since), and the core checks only the accumulator.
     #[inline(always)]
     pub(crate) fn add_signed(
         &mut self,
         operand: &Word,
         negative: bool,
         into_upper: bool,
+        prechecked: bool,
     ) -> Result<AddOutcome, Fault> {
         if self.split.is_none() {
-            return self
-                .core
-                .add_signed(operand, negative, into_upper)
-                .map_err(|e| Fault::locate(e, operand));
+            let r = if prechecked {
+                self.core.add_prechecked(operand, negative, into_upper)
+            } else {
+                self.core.add_signed(operand, negative, into_upper)
+            };
+            return r.map_err(|e| Fault::locate(e, operand));
         }
         let signed = if operand.sign_is_valid() {
             operand.with_sign(negative)
@@ -236,14 +242,14 @@ mod tests {
         assert_eq!((a.upper(), a.lower()), (w("5"), w("-1")));
         assert!(a.is_negative());
         // AU −7: upper −2, lower −1 agree; no complement
-        let r = a.add_signed(&w("-7"), true, true).unwrap();
+        let r = a.add_signed(&w("-7"), true, true, false).unwrap();
         assert!(!r.complemented && !r.overflow);
         assert_eq!((a.upper(), a.lower()), (w("-2"), w("-1")));
         // upper +1, lower −1 brought together by AU +0: 0 | +9999999999, complemented
         let mut a = Accumulator::default();
         a.deposit(w("1"), true);
         a.deposit(w("-1"), false);
-        let r = a.add_signed(&Word::ZERO, false, true).unwrap();
+        let r = a.add_signed(&Word::ZERO, false, true, false).unwrap();
         assert!(r.complemented);
         assert_eq!((a.upper(), a.lower()), (Word::ZERO, w("9999999999")));
     }

@@ -183,8 +183,15 @@ impl Machine {
     /// Store a word (valid or not) at a drum or IAS address (class-checked already).
     #[inline]
     pub(crate) fn store_word(&mut self, addr: u16, w: Word) {
+        self.store_word_checked(addr, w, false);
+    }
+
+    /// [`Machine::store_word`] of a word that is known to pass the operand validity check
+    /// when `valid` (a drum word is then not checked again when read: `drum::Drum`).
+    #[inline]
+    pub(crate) fn store_word_checked(&mut self, addr: u16, w: Word, valid: bool) {
         if (addr as usize) < self.drum.len() {
-            self.drum.set(addr, w);
+            self.drum.set_checked(addr, w, valid);
         } else {
             self.ias.set((addr - 9000) as usize, w);
         }

@@ -266,10 +266,19 @@ impl Machine {
                 self.prop = d.op;
                 self.ar = da;
                 let (saved_dist, saved_ring) = (self.dist, self.ias.ring);
+                let mut prechecked = false;
                 if c.reads {
                     // The operand, into the distributor (stored straight from where it is).
                     if f.da_drum {
                         self.dist = self.drum.get(da);
+                        // A drum word is checked once after each write (the check's result
+                        // is remembered in the word's record until the next write); a word
+                        // that fails is left to the check below or to the core's.
+                        prechecked = self.drum.operand_checked(da);
+                        if !prechecked && self.dist.is_valid() {
+                            self.drum.set_operand_checked(da);
+                            prechecked = true;
+                        }
                     } else if f.da_ias {
                         self.dist = self.ias.get((da - 9000) as usize);
                     } else {
@@ -283,7 +292,7 @@ impl Machine {
                             Err(kind) => return self.operand_stop(t, kind, d),
                         }
                     }
-                    if !c.core_checks && !self.dist.is_valid() {
+                    if !c.core_checks && !prechecked && !self.dist.is_valid() {
                         // Nothing executed: the distributor keeps what it held.
                         let kind = validity(da, &self.dist);
                         self.dist = saved_dist;
@@ -301,7 +310,7 @@ impl Machine {
                     t,
                     s0: f.s0[(p & 1) as usize] as u32,
                 };
-                let done = match self.execute_fast(c.op, &x) {
+                let done = match self.execute_fast(c.op, &x, prechecked) {
                     Ok(done) => done,
                     Err(kind) => {
                         // A copy, so that `x` itself can stay in registers.

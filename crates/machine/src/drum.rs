@@ -153,6 +153,9 @@ pub(crate) struct FastTiming {
     pub(crate) s0: [u8; 2],
 }
 
+// One record is 32 bytes (two per 64-byte cache line).
+const _: () = assert!(std::mem::size_of::<Cached>() == 32);
+
 impl Cached {
     pub(crate) const NONE: Cached = Cached {
         decoded: Decoded::NONE,
@@ -186,6 +189,12 @@ impl Cached {
 pub(crate) struct Drum {
     pub(crate) words: Vec<Word>,
     cache: Vec<Cached>,
+    /// Per word: it passed the operand validity check (digits and sign) when it was last read
+    /// as an operand and has not been written since, so the fast cycle does not check it
+    /// again. Set by [`Drum::set_operand_checked`] and by a write of a word known valid
+    /// ([`Drum::set_checked`]), cleared by every other write; like the cache, a
+    /// function of the words (not part of the state).
+    operand_checked: Vec<bool>,
 }
 
 impl PartialEq for Drum {
@@ -201,6 +210,7 @@ impl Drum {
         Drum {
             words: vec![Word::ZERO; n],
             cache: vec![Cached::NONE; n],
+            operand_checked: vec![false; n],
         }
     }
 
@@ -215,6 +225,7 @@ impl Drum {
         let n = size.words() as usize;
         self.words.resize(n, Word::ZERO);
         self.cache.resize(n, Cached::NONE);
+        self.operand_checked.resize(n, false);
     }
 
     /// The word at `addr` (must be on the drum), as stored (not checked).
@@ -226,8 +237,17 @@ impl Drum {
     /// Store a word (valid or not).
     #[inline]
     pub(crate) fn set(&mut self, addr: u16, w: Word) {
+        self.set_checked(addr, w, false);
+    }
+
+    /// Store a word, known to pass the operand validity check when `valid` (the caller answers
+    /// for it: a half of an accumulator whose digits are known valid).
+    #[inline]
+    pub(crate) fn set_checked(&mut self, addr: u16, w: Word, valid: bool) {
+        debug_assert!(!valid || w.is_valid(), "a word stored as checked is valid");
         self.words[addr as usize] = w;
         self.cache[addr as usize] = Cached::NONE;
+        self.operand_checked[addr as usize] = valid;
     }
 
     /// Forget every word's route (the configuration changed); the decoded fields stay.
@@ -258,6 +278,19 @@ impl Drum {
             decoded: c.decoded,
             ..with
         };
+    }
+
+    /// True when the word at `addr` (must be on the drum) passed the operand validity check
+    /// and has not been written since.
+    #[inline(always)]
+    pub(crate) fn operand_checked(&self, addr: u16) -> bool {
+        self.operand_checked[addr as usize]
+    }
+
+    /// Record that the word at `addr` (on the drum) passed the operand validity check.
+    #[inline(always)]
+    pub(crate) fn set_operand_checked(&mut self, addr: u16) {
+        self.operand_checked[addr as usize] = true;
     }
 
     /// Record the general route for the word at `addr`.

@@ -32,7 +32,7 @@ impl Machine {
         }
     }
 
-    /// RAU, RSU, RAL, RSL, RAM, RSM.
+    /// RAU, RSU, RAL, RSL, RAM, RSM (`prechecked` as for [`Machine::add`]).
     #[inline]
     pub(super) fn reset_add(
         &mut self,
@@ -40,23 +40,36 @@ impl Machine {
         upper: bool,
         negate: bool,
         absolute: bool,
+        prechecked: bool,
     ) -> Exec {
         let negative = presented_sign(&self.dist, negate, absolute);
         let operand = &self.dist;
-        let r = self
-            .acc
-            .apply(|a| a.reset_add_signed(operand, negative, upper));
+        let r = if prechecked {
+            self.acc
+                .apply(|a| a.reset_add_prechecked(operand, negative, upper))
+        } else {
+            self.acc
+                .apply(|a| a.reset_add_signed(operand, negative, upper))
+        };
         if let Err(e) = r {
             return Err(self.fault_stop(x.da, Fault::locate(e, &self.dist)));
         }
         Ok(Done::next(x.s0))
     }
 
-    /// AUP, SUP, ALO, SLO, AML, SML.
+    /// AUP, SUP, ALO, SLO, AML, SML (`prechecked`: the operand has been validity-checked
+    /// already, so the core checks only the accumulator).
     #[inline(always)]
-    pub(super) fn add(&mut self, x: &Instr, upper: bool, negate: bool, absolute: bool) -> Exec {
+    pub(super) fn add(
+        &mut self,
+        x: &Instr,
+        upper: bool,
+        negate: bool,
+        absolute: bool,
+        prechecked: bool,
+    ) -> Exec {
         let negative = presented_sign(&self.dist, negate, absolute);
-        let r = match self.acc.add_signed(&self.dist, negative, upper) {
+        let r = match self.acc.add_signed(&self.dist, negative, upper, prechecked) {
             Ok(r) => r,
             Err(f) => return Err(self.fault_stop(x.da, f)),
         };

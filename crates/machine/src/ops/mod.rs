@@ -104,12 +104,12 @@ impl Machine {
                 upper,
                 negate,
                 absolute,
-            } => self.reset_add(x, upper, negate, absolute),
+            } => self.reset_add(x, upper, negate, absolute, false),
             F::Add {
                 upper,
                 negate,
                 absolute,
-            } => self.add(x, upper, negate, absolute),
+            } => self.add(x, upper, negate, absolute, false),
             F::Multiply => self.multiply(x),
             F::Divide { reset_upper } => self.divide(x, reset_upper),
             F::StoreLower => self.store_lower(x),
@@ -148,23 +148,26 @@ impl Machine {
     /// The fast cycle's dispatcher, keyed by the word's [`FastOp`]: the short, common
     /// families inlined with their flags as constants (so that the instruction's fields stay in
     /// registers), the long ones called straight (with a copy of `x`, for the same reason),
-    /// every other one through [`Machine::execute`] out of line.
+    /// every other one through [`Machine::execute`] out of line. `prechecked`: the operand in
+    /// the distributor has been validity-checked already (a drum word that passed the check and
+    /// has not been written since); the add and reset-add families then have the core check
+    /// only the accumulator.
     #[inline(always)]
-    pub(crate) fn execute_fast(&mut self, op: FastOp, x: &Instr) -> Exec {
+    pub(crate) fn execute_fast(&mut self, op: FastOp, x: &Instr, prechecked: bool) -> Exec {
         match op {
             FastOp::Other => {
                 // A copy, so that `x` itself can stay in registers on the inlined arms.
                 let x = *x;
                 self.execute_out_of_line(&x)
             }
-            FastOp::AddUpper => self.add(x, true, false, false),
-            FastOp::SubtractUpper => self.add(x, true, true, false),
-            FastOp::AddLower => self.add(x, false, false, false),
-            FastOp::SubtractLower => self.add(x, false, true, false),
-            FastOp::ResetAddUpper => self.reset_add(x, true, false, false),
-            FastOp::ResetSubtractUpper => self.reset_add(x, true, true, false),
-            FastOp::ResetAddLower => self.reset_add(x, false, false, false),
-            FastOp::ResetSubtractLower => self.reset_add(x, false, true, false),
+            FastOp::AddUpper => self.add(x, true, false, false, prechecked),
+            FastOp::SubtractUpper => self.add(x, true, true, false, prechecked),
+            FastOp::AddLower => self.add(x, false, false, false, prechecked),
+            FastOp::SubtractLower => self.add(x, false, true, false, prechecked),
+            FastOp::ResetAddUpper => self.reset_add(x, true, false, false, prechecked),
+            FastOp::ResetSubtractUpper => self.reset_add(x, true, true, false, prechecked),
+            FastOp::ResetAddLower => self.reset_add(x, false, false, false, prechecked),
+            FastOp::ResetSubtractLower => self.reset_add(x, false, true, false, prechecked),
             FastOp::Multiply => self.multiply(&{ *x }),
             FastOp::Divide => self.divide(&{ *x }, false),
             FastOp::StoreLower => self.store_lower(x),

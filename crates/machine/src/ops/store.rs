@@ -1,5 +1,6 @@
 //! Stores (STL, STU, SDA, SIA, STD): the distributor takes the value and is written to the DA
-//! (MACHINE.md §2.5). The control unit charges the wait for the drum.
+//! (MACHINE.md §2.5). The control unit charges the wait for the drum. A half of an accumulator
+//! whose digits are known valid is stored as a word known to pass the operand check.
 
 use crate::control::{Done, Exec, Instr};
 use crate::Machine;
@@ -9,7 +10,7 @@ impl Machine {
     #[inline]
     pub(super) fn store_lower(&mut self, x: &Instr) -> Exec {
         self.dist = self.acc.lower();
-        self.store_word(x.da, self.dist);
+        self.store_word_checked(x.da, self.dist, self.acc.core().known_valid());
         Ok(Done::next(x.s0))
     }
 
@@ -17,7 +18,7 @@ impl Machine {
     #[inline]
     pub(super) fn store_upper(&mut self, x: &Instr) -> Exec {
         self.dist = self.acc.upper();
-        self.store_word(x.da, self.dist);
+        self.store_word_checked(x.da, self.dist, self.acc.core().known_valid());
         Ok(Done::next(x.s0))
     }
 
