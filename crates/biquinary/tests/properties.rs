@@ -65,6 +65,26 @@ fn assert_holds(a: &Accumulator, v: i128, minus_zero: bool) {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
+    /// The pre-checked entries (an operand its holder knows valid) do exactly what the checked
+    /// ones do with a valid operand, whatever sign the op presents.
+    #[test]
+    fn prechecked_add_and_reset_add_match_the_checked_ones(
+        (a0, _, _) in accumulator(),
+        w in word(),
+        negative in any::<bool>(),
+        upper in any::<bool>(),
+    ) {
+        let (mut a, mut b) = (a0, a0);
+        prop_assert_eq!(a.add_signed(&w, negative, upper), b.add_prechecked(&w, negative, upper));
+        prop_assert_eq!(a, b);
+        let (mut a, mut b) = (a0, a0);
+        prop_assert_eq!(
+            a.reset_add_signed(&w, negative, upper),
+            b.reset_add_prechecked(&w, negative, upper)
+        );
+        prop_assert_eq!(a, b);
+    }
+
     #[test]
     fn add_matches_i128((a0, v, neg) in accumulator(), w in word(), upper in any::<bool>()) {
         let mut a = a0;

@@ -207,3 +207,76 @@ fn pieces_of_changing_length_are_the_go_uncut() {
     assert_eq!(cards, whole.take_punched());
     assert_eq!(cut, whole);
 }
+
+/// How a run of `m` from 0000 stops.
+fn run_from_zero(m: &mut Machine) -> StopKind {
+    m.set_ar(0);
+    m.go(100).stop.kind
+}
+
+#[test]
+fn an_operand_that_passed_the_check_is_checked_again_after_a_write() {
+    // 0000 RAU 0100; 0001 AUP 0100; 0002 HLT
+    let mut m = machine(
+        Config::default(),
+        &[
+            (0, "6001000001"),
+            (1, "1001000002"),
+            (2, "0100000000"),
+            (100, "0000000005"),
+        ],
+        0,
+    );
+    assert!(!m.drum.operand_checked(100), "a deposit is not known valid");
+    assert_eq!(run_from_zero(&mut m), StopKind::Programmed);
+    assert_eq!(m.acc.upper(), w("0000000010"));
+    assert!(m.drum.operand_checked(100), "read and checked");
+    // A fault written into the word after it passed: found at the next read.
+    m.inject_fault(100, 3, 0).unwrap();
+    assert!(!m.drum.operand_checked(100));
+    let stop = run_from_zero(&mut m);
+    assert_eq!(
+        stop,
+        StopKind::Validity {
+            address: 100,
+            position: 3
+        }
+    );
+    // Nor is a word that failed remembered as checked.
+    assert!(!m.drum.operand_checked(100));
+    assert_eq!(run_from_zero(&mut m), stop);
+}
+
+#[test]
+fn a_stored_accumulator_half_is_known_valid_until_its_next_write() {
+    // 0000 RAU 0100; 0001 STU 0101; 0002 STL 0102; 0003 HLT
+    let program = [
+        (0, "6001000001"),
+        (1, "2101010002"),
+        (2, "2001020003"),
+        (3, "0100000000"),
+        (100, "0000000042-"),
+    ];
+    let mut m = machine(Config::default(), &program, 0);
+    assert_eq!(run_from_zero(&mut m), StopKind::Programmed);
+    assert!(m.drum.operand_checked(101) && m.drum.operand_checked(102));
+    assert_eq!(m.read(101), Some(w("0000000042-")));
+    // 0000 RAU 0101, after a fault in its sign.
+    m.write(0, w("6001010003"));
+    m.inject_fault(101, 0, 0b11).unwrap();
+    assert_eq!(
+        run_from_zero(&mut m),
+        StopKind::Validity {
+            address: 101,
+            position: 0
+        }
+    );
+    // An accumulator not known valid (built from a word with a bad digit) stores words that
+    // are checked when read.
+    let bad = w("0000000007").with_digit(2, biquinary::Digit::from_code(0b1111111));
+    m.acc.deposit(bad, true);
+    assert!(!m.acc.core().known_valid());
+    m.write(0, w("2101030003")); // 0000 STU 0103
+    run_from_zero(&mut m);
+    assert!(!m.drum.operand_checked(103));
+}
