@@ -195,6 +195,39 @@ impl Machine {
         Some((da, ia, t, p, f))
     }
 
+    /// A word whose route is not [`Route::Fast`]: a [`Route::FastDeveloped`] word's developed
+    /// addresses and execution (as [`Machine::developed`], PR set); `Err(true)` when the
+    /// route was worked out now (look again), `Err(false)` for the general step. Out of line,
+    /// so that the fast cycle's test is for [`Route::Fast`] alone (inline, the four routes
+    /// became a jump table).
+    #[inline(never)]
+    fn not_fast(
+        &mut self,
+        ar: u16,
+        route: Route,
+        ready: u64,
+        p_ready: u32,
+    ) -> Result<(u16, u16, u64, u32, FastTiming), bool> {
+        match route {
+            Route::FastDeveloped => match self.developed(ar, ready, p_ready) {
+                Some((da, ia, t, p, f)) => {
+                    self.pr = Decoded {
+                        da,
+                        ia,
+                        ..self.drum.cached(ar).decoded
+                    };
+                    Ok((da, ia, t, p, f))
+                }
+                None => Err(false),
+            },
+            Route::Unknown => {
+                self.work_out_route(ar);
+                Err(true)
+            }
+            _ => Err(false),
+        }
+    }
+
     /// An IAS data address at iteration `t`, drum position `p`: its interlock waited for (for
     /// a read with timing on, `interlock`) and the device work due done, as in the general
     /// step; the iteration and position after (the position kept when nothing was waited for).
@@ -248,19 +281,12 @@ impl Machine {
                     }
                     self.pr = d;
                     (d.da, d.ia, t, p, f)
-                } else if c.route == Route::FastDeveloped {
-                    match self.developed(ar, ready, p_ready) {
-                        Some((da, ia, t, p, f)) => {
-                            self.pr = Decoded { da, ia, ..d };
-                            (da, ia, t, p, f)
-                        }
-                        None => break,
-                    }
-                } else if c.route == Route::Unknown {
-                    self.work_out_route(ar);
-                    continue;
                 } else {
-                    break;
+                    match self.not_fast(ar, c.route, ready, p_ready) {
+                        Ok(go) => go,
+                        Err(true) => continue,
+                        Err(false) => break,
+                    }
                 };
                 self.ic = ar;
                 self.prop = d.op;
