@@ -195,8 +195,10 @@ pub(crate) fn sub10(a: &Digits, b: &Digits, borrow_in: bool) -> (Digits, bool) {
 }
 
 /// A counter's step in place: `a += b` (`subtract` false) or `a −= b` (true) when `b` is
-/// significant in its units position alone and no carry (or borrow) leaves that position, so
-/// that only `a`'s units digit changes; `false` (nothing done) otherwise, for the full adder.
+/// significant in its units position alone and no carry (or borrow) leaves the ten digits:
+/// commonly only `a`'s units digit changes; a carry (borrow) out of the units runs through the
+/// digits it passes ([`ripple_step`]). `false` (nothing done) when `b` is wider or the carry
+/// (borrow) would leave the top, for the full adder (overflow, recomplement).
 #[inline(always)]
 pub(crate) fn units_step(a: &mut Digits, b: &Digits, subtract: bool) -> bool {
     let (lo, hi) = pack(b);
@@ -210,8 +212,34 @@ pub(crate) fn units_step(a: &mut Digits, b: &Digits, subtract: bool) -> bool {
             a[0] = units;
             true
         }
-        None => false,
+        None => ripple_step(table, a, b[0], subtract),
     }
+}
+
+/// [`units_step`] when a carry (a borrow, `subtract`) leaves the units position: it passes
+/// through the 9s (0s) above it, which become 0s (9s), to the first other digit, which goes up
+/// (down) by one, as the serial adder's positions with a zero operand digit would have it;
+/// `false` (nothing done) when every digit above the units passes it on, so that it would leave
+/// the top. Out of line: one counter step in ten.
+#[inline(never)]
+fn ripple_step(table: &[u16; 1 << 14], a: &mut Digits, b0: Digit, subtract: bool) -> bool {
+    let (through, passed) = if subtract {
+        (Digit::ZERO, Digit::NINE)
+    } else {
+        (Digit::NINE, Digit::ZERO)
+    };
+    let Some(stop) = (1..10).find(|&i| a[i] != through) else {
+        return false;
+    };
+    // The units with the carry (borrow) that leaves them.
+    let e = table[pair(a[0], b0)];
+    a[0] = Digit::from_code((e >> (7 * subtract as u16)) as u8 & 0x7F);
+    a[1..stop].fill(passed);
+    // The position the carry (borrow) stops at: + 0 with a carry in (subtracting: + 9, the
+    // complement of 0, without the carry in that would mean "no borrow").
+    let e = table[pair(a[stop], Digit::ZERO)];
+    a[stop] = Digit::from_code((e >> (7 * !subtract as u16)) as u8 & 0x7F);
+    true
 }
 
 /// The units position of `a + b + carry_in` through `table` when the carry out of it is
@@ -442,6 +470,34 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(4000))]
+
+        /// A counter's step with the carry (borrow) running on: it applies exactly when the full
+        /// adder's carry (borrow) does not leave the top, and then gives the full adder's digits.
+        #[test]
+        fn a_counters_step_with_a_ripple_is_the_full_addition(
+            a in proptest::array::uniform10(0u8..10),
+            b0 in 0u8..10,
+            run in 0usize..=10,
+            subtract: bool,
+        ) {
+            // A run of the digits a carry (borrow) passes, above the units.
+            let mut a = a;
+            for d in a.iter_mut().skip(1).take(run) {
+                *d = if subtract { 0 } else { 9 };
+            }
+            let (a, b) = (digits_of(&a), digits_of(&[b0, 0, 0, 0, 0, 0, 0, 0, 0, 0]));
+            let (full, carry) = if subtract { sub10(&a, &b, false) } else { add10(&a, &b, false) };
+            // add10's carry is the overflow; sub10's is "no borrow" out of the top
+            let leaves_the_top = carry != subtract;
+            let mut stepped = a;
+            let applies = units_step(&mut stepped, &b, subtract);
+            proptest::prop_assert_eq!(applies, !leaves_the_top);
+            proptest::prop_assert_eq!(stepped, if applies { full } else { a });
+        }
+    }
+
     #[test]
     fn a_counters_step_is_the_full_addition_where_it_applies() {
         for a0 in 0..10u8 {
@@ -455,15 +511,12 @@ mod tests {
                     } else {
                         add10(&a, &b, false)
                     };
-                    let applies = units_step(&mut stepped, &b, subtract);
-                    // it applies exactly when no carry (borrow) leaves the units position
-                    let carries = if subtract { a0 < b0 } else { a0 + b0 >= 10 };
-                    assert_eq!(applies, !carries, "{a0} {b0} {subtract}");
-                    if applies {
-                        assert_eq!(stepped, full.0);
-                    } else {
-                        assert_eq!(stepped, a);
-                    }
+                    // the 3 above the units stops any carry (borrow): it always applies
+                    assert!(
+                        units_step(&mut stepped, &b, subtract),
+                        "{a0} {b0} {subtract}"
+                    );
+                    assert_eq!(stepped, full.0, "{a0} {b0} {subtract}");
                 }
             }
         }
