@@ -367,8 +367,9 @@ impl Machine {
                 } else {
                     (t + (s + 1) as u64, mod50(p + s + 1))
                 };
+                // (`timing.now`, one before `ready` between instructions, is set by every
+                // way out of the loop instead: the stops and the general step.)
                 self.timing.ready = next;
-                self.timing.now = next - 1;
                 if overflow_stops & self.overflow {
                     return self.overflow_stop(d);
                 }
@@ -393,7 +394,7 @@ impl Machine {
     #[cold]
     #[inline(never)]
     fn overflow_stop(&mut self, word: Decoded) -> Stop {
-        let now = self.timing.now;
+        let now = self.timing.ready - 1;
         self.stop_at(now, StopKind::Overflow, Some(word))
     }
 }
