@@ -276,6 +276,9 @@ impl Accumulator {
     ) -> Result<AddOutcome, InvalidDigit> {
         debug_assert!(operand.is_valid(), "a pre-checked operand is valid");
         self.check()?;
+        if self.step_checked(operand, negative, into_upper) {
+            return Ok(AddOutcome::default());
+        }
         let m = operand.digits();
         if negative && self.negative && is_zero10(m) && self.is_zero() {
             return Ok(AddOutcome {
@@ -284,16 +287,6 @@ impl Accumulator {
             });
         }
         let same_sign = negative == self.negative;
-        let half = if into_upper {
-            &mut self.upper
-        } else {
-            &mut self.lower
-        };
-        if units_step(half, m, !same_sign) {
-            // A counter's step (SU 1, AL 1): only the units digit of the half changed.
-            self.plus_if_zero();
-            return Ok(AddOutcome::default());
-        }
         let outcome = match (same_sign, into_upper) {
             (true, true) => self.add_upper(m),
             (true, false) => self.add_lower(m),
@@ -302,6 +295,45 @@ impl Accumulator {
         };
         self.plus_if_zero();
         Ok(outcome)
+    }
+
+    /// A counter's step (SU 1, AL 1: an operand significant in its units alone, whose carry or
+    /// borrow does not leave the half) of a pre-checked operand, as
+    /// [`Accumulator::add_prechecked`] would do it, when the accumulator is known valid: `true`
+    /// when done (its outcome is no overflow, no complement: the op's fixed time), `false`
+    /// when nothing was done (the caller then takes [`Accumulator::add_prechecked`], which also
+    /// does the checks this leaves to it).
+    #[inline(always)]
+    pub fn counter_step_prechecked(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> bool {
+        debug_assert!(operand.is_valid(), "a pre-checked operand is valid");
+        self.valid && self.step_checked(operand, negative, into_upper)
+    }
+
+    /// The counter's step of [`Accumulator::counter_step_prechecked`] on checked digits (the
+    /// −0 shortcut's case, a −0 operand on a −0 accumulator, is left to the full add).
+    #[inline(always)]
+    fn step_checked(&mut self, operand: &Word, negative: bool, into_upper: bool) -> bool {
+        let m = operand.digits();
+        if negative && self.negative && is_zero10(m) && self.is_zero() {
+            return false;
+        }
+        let same_sign = negative == self.negative;
+        let half = if into_upper {
+            &mut self.upper
+        } else {
+            &mut self.lower
+        };
+        if units_step(half, m, !same_sign) {
+            // Only the digits the carry reached changed; a zero result is +0.
+            self.plus_if_zero();
+            return true;
+        }
+        false
     }
 
     /// MPY: upper × operand → 20-digit product (plus the original lower × 10^10, MACHINE.md §2.2).

@@ -83,6 +83,22 @@ proptest! {
             b.reset_add_prechecked(&w, negative, upper)
         );
         prop_assert_eq!(a, b);
+        // A counter's step, where it applies, is the add (no overflow, no complement), and
+        // changes nothing where it does not.
+        let (mut a, mut b) = (a0, a0);
+        if a.counter_step_prechecked(&w, negative, upper) {
+            prop_assert_eq!(b.add_prechecked(&w, negative, upper), Ok(Default::default()));
+            prop_assert_eq!(a, b);
+            prop_assert_eq!(a.is_negative(), b.is_negative());
+        } else {
+            prop_assert_eq!(a, a0);
+            // declined only for a wider operand, the −0 shortcut's case, or a carry (borrow)
+            // that would leave the half
+            let half = if upper { a0.upper() } else { a0.lower() };
+            let (h, m) = (half.magnitude().unwrap(), w.magnitude().unwrap());
+            let leaves = if negative == a0.is_negative() { h + m >= 10_000_000_000 } else { h < m };
+            prop_assert!(m >= 10 || w.is_zero() || leaves, "declined: {:?} {:?}", a0, w);
+        }
     }
 
     #[test]

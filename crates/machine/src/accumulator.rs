@@ -144,6 +144,23 @@ impl Accumulator {
         self.add_split(signed, into_upper)
     }
 
+    /// A counter's step of a pre-checked operand (`biquinary::Accumulator::
+    /// counter_step_prechecked`) on an accumulator that is not split: `true` when done (no
+    /// overflow, no complement), `false` when nothing was done ([`Accumulator::add_signed`]
+    /// then does the whole add).
+    #[inline(always)]
+    pub(crate) fn counter_step(
+        &mut self,
+        operand: &Word,
+        negative: bool,
+        into_upper: bool,
+    ) -> bool {
+        self.split.is_none()
+            && self
+                .core
+                .counter_step_prechecked(operand, negative, into_upper)
+    }
+
     /// [`Accumulator::add_signed`] into a split accumulator (halves of different signs).
     #[cold]
     #[inline(never)]

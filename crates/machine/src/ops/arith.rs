@@ -69,6 +69,10 @@ impl Machine {
         prechecked: bool,
     ) -> Exec {
         let negative = presented_sign(&self.dist, negate, absolute);
+        if prechecked && self.acc.counter_step(&self.dist, negative, upper) {
+            // A counter's step: no overflow, no complement.
+            return Ok(Done::next(x.s0));
+        }
         let r = match self.acc.add_signed(&self.dist, negative, upper, prechecked) {
             Ok(r) => r,
             Err(f) => return Err(self.fault_stop(x.da, f)),
