@@ -13,7 +13,10 @@
 //! [`Route::Fast`] words (untagged) have their drum waits worked out once, and an IAS DA's
 //! interlock and device work checked at every execution; [`Route::FastDeveloped`] words (index
 //! tags) have their addresses developed and their waits worked out at every execution, as the
-//! general step does. Everything else — IAS and register fetches, the
+//! general step does. A drum operand is validity-checked once after each write: the drum
+//! remembers a word that passed ([`Drum`](crate::drum) `operand_checked`), and the cycle then
+//! tells the add and reset-add families that the operand is checked. Everything else — IAS
+//! and register fetches, the
 //! 533/652/IAS ops, a word that fails its validity check, an address error at the fetch or the
 //! DA — goes through the general step, as does every instruction of an observed run (traces,
 //! breakpoints and watchpoints see exactly what they saw before).

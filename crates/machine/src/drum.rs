@@ -12,9 +12,14 @@
 //! cycle needs of every execution of the word: the op's family, whether it reads or writes, the
 //! drum positions it waits for and its fixed execution times ([`Cached`], one 32-byte record).
 //!
-//! The cache is not part of the machine's state: it is a function of the words and the
-//! configuration, so equality ignores it (two machines with the same words are equal whatever
-//! they have fetched) and a clone copies it (a cloned loaded machine starts warm).
+//! Beside the cache the drum remembers, per word, that the word passed the operand validity
+//! check since its last write (`operand_checked`; docs/machine.md, "Operand-check memory"), so
+//! that a constant read on every pass of a loop is checked once.
+//!
+//! The cache and that memory are not part of the machine's state: they are a function of the
+//! words and the configuration, so equality ignores them (two machines with the same words are
+//! equal whatever they have fetched) and a clone copies them (a cloned loaded machine starts
+//! warm).
 
 use crate::ops::FastOp;
 use crate::DrumSize;
