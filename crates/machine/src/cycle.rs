@@ -7,9 +7,10 @@
 //! a write or a change of configuration) has a fast [`Route`]: a valid word whose op code this
 //! machine executes, without a device (no device interlock to wait for), whose data address is
 //! legal for the op and is on the drum, in the registers (8000–8007) or in the IAS. The record
-//! holds what the cycle asks of every execution: the op's family (the dispatcher's key), whether
-//! it reads or writes its DA and whether the arithmetic core checks its operand, the word's drum
-//! positions and the fixed part of its execution time at either parity of the drum position.
+//! holds what the cycle asks of every execution: the op's dispatch key ([`FastOp`]) and
+//! family, whether it reads or writes its DA and whether the arithmetic core checks its
+//! operand, the word's drum positions and the fixed part of its execution time at either
+//! parity of the drum position.
 //! [`Route::Fast`] words (untagged) have their drum waits worked out once, and an IAS DA's
 //! interlock and device work checked at every execution; [`Route::FastDeveloped`] words (index
 //! tags) have their addresses developed and their waits worked out at every execution, as the
@@ -300,9 +301,9 @@ impl Machine {
                     // The operand, into the distributor (stored straight from where it is).
                     if f.da_drum {
                         self.dist = self.drum.get(da);
-                        // A drum word is checked once after each write (the check's result
-                        // is remembered in the word's record until the next write); a word
-                        // that fails is left to the check below or to the core's.
+                        // A drum word is checked once after each write (the drum remembers
+                        // that it passed until the next write); a word that fails is left to
+                        // the check below or to the core's.
                         prechecked = self.drum.operand_checked(da);
                         if !prechecked && self.dist.is_valid() {
                             self.drum.set_operand_checked(da);
