@@ -17,7 +17,7 @@
 #
 # Our loops are timed in-process (the run only: thread CPU, `examples/workload.rs`); SIMH's as
 # the whole process minus the CPU of the empty script of the same round (SIMH spends about
-# 0.3-0.5 s calibrating its instruction rate at every start). The jobs (cards, SOAP) are whole
+# half a second calibrating its instruction rate at every start). The jobs (cards, SOAP) are whole
 # processes on both sides (`ibm650 run`, `i650 script.ini`), nothing subtracted.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -97,59 +97,56 @@ row() { # name instructions ours_s [simh_s median lo hi]
   fi
 }
 
+# `simh ARGS...`: the SIMH side of a `paired` call (nothing without SIMH)
+simh() { if [ -n "$SIMH" ]; then printf '%s\0' -- "$SIMH" "$@"; fi; }
+
 for name in $($workload list | cut -f1); do
-  if [ -n "$SIMH" ]; then
-    $workload simh "$name" >"$work/$name.ini"
-    read -r ours simh_s med lo hi < <(paired "$work/$name" inproc -- "$workload" run "$name" 1 \
-      -- "$SIMH" "$work/$name.ini" -- "$SIMH" "$work/empty.ini")
-    read -r _ _ n _ _ <"$work/$name.ours"
-    got=$(simh_time "$work/$name.simh")
-    if [ "$got" != "$n" ]; then echo "MISMATCH $name: SIMH Time $got, ours $n" >&2; exit 1; fi
-    row "$name" "$n" "$ours" "$simh_s" "$med" "$lo" "$hi"
-  else
-    read -r ours < <(paired "$work/$name" inproc -- "$workload" run "$name" 1)
-    read -r _ _ n _ _ <"$work/$name.ours"
-    row "$name" "$n" "$ours"
+  [ -z "$SIMH" ] || $workload simh "$name" >"$work/$name.ini"
+  mapfile -d '' side < <(simh "$work/$name.ini" -- "$SIMH" "$work/empty.ini")
+  read -r ours simh_s med lo hi < <(paired "$work/$name" inproc -- "$workload" run "$name" 1 \
+    "${side[@]}")
+  read -r _ _ n _ _ <"$work/$name.ours"
+  if [ -n "$SIMH" ] && [ "$(simh_time "$work/$name.simh")" != "$n" ]; then
+    echo "MISMATCH $name: SIMH Time $(simh_time "$work/$name.simh"), ours $n" >&2
+    exit 1
   fi
+  row "$name" "$n" "$ours" "${simh_s:-}" "${med:-}" "${lo:-}" "${hi:-}"
 done
 
 # the card job: whole processes, decks compared
 $workload card-job "$work/cards" "$CARDS"
 ibm650=$(realpath "$bin/ibm650")
 cd "$work/cards"
-if [ -n "$SIMH" ]; then
-  read -r ours simh_s med lo hi < <(paired "$work/cards" process -- "$ibm650" run job.toml --out out \
-    -- "$SIMH" simh.ini)
-  cmp -s out/punched.dck simh_punched.dck \
-    || { echo "MISMATCH cards: punched decks differ" >&2; exit 1; }
-else
-  read -r ours < <(paired "$work/cards" process -- "$ibm650" run job.toml --out out)
+mapfile -d '' side < <(simh simh.ini)
+read -r ours simh_s med lo hi < <(paired "$work/cards" process \
+  -- "$ibm650" run job.toml --out out "${side[@]}")
+if [ -n "$SIMH" ] && ! cmp -s out/punched.dck simh_punched.dck; then
+  echo "MISMATCH cards: punched decks differ" >&2
+  exit 1
 fi
 cd - >/dev/null
 n=$(grep -ao 'total: [0-9]* instructions' "$work/cards.ours" | tr -dc 0-9)
-if [ -n "$SIMH" ]; then row cards "$n" "$ours" "$simh_s" "$med" "$lo" "$hi"; else row cards "$n" "$ours"; fi
+row cards "$n" "$ours" "${simh_s:-}" "${med:-}" "${lo:-}" "${hi:-}"
 
 # SOAP II assembling itself (the kit's build_soap_from_source.ini)
 if [ -d "$KIT/sw" ]; then
   job=$PWD/tests/jobs/soap2_build_from_source.toml
+  mkdir -p "$work/sw"
   if [ -n "$SIMH" ]; then
-    cp -r "$KIT/sw" "$work/sw" && chmod -R u+w "$work/sw"
+    cp -r "$KIT/sw/." "$work/sw" && chmod -R u+w "$work/sw"
     printf 'set cpu fast\ndo build_soap_from_source.ini\nshow time\nexit\n' >"$work/sw/fast.ini"
-    cd "$work/sw"
-    read -r ours simh_s med lo hi < <(paired "$work/soap" process \
-      -- "$ibm650" run "$job" --out "$work/soap.out" -- "$SIMH" fast.ini)
-    cd - >/dev/null
-    cmp -s "$work/sw/deck_out.dck" "$work/soap.out/deck_out.dck" \
-      || { echo "MISMATCH soap-self: punched decks differ" >&2; exit 1; }
-  else
-    read -r ours < <(paired "$work/soap" process -- "$ibm650" run "$job" --out "$work/soap.out")
+  fi
+  cd "$work/sw"
+  mapfile -d '' side < <(simh fast.ini)
+  read -r ours simh_s med lo hi < <(paired "$work/soap" process \
+    -- "$ibm650" run "$job" --out "$work/soap.out" "${side[@]}")
+  cd - >/dev/null
+  if [ -n "$SIMH" ] && ! cmp -s "$work/sw/deck_out.dck" "$work/soap.out/deck_out.dck"; then
+    echo "MISMATCH soap-self: punched decks differ" >&2
+    exit 1
   fi
   n=$(grep -ao '[0-9]* instructions' "$work/soap.ours" | head -1 | tr -dc 0-9 || true)
-  if [ -n "$SIMH" ]; then
-    row soap-self "$n" "$ours" "$simh_s" "$med" "$lo" "$hi"
-  else
-    row soap-self "$n" "$ours"
-  fi
+  row soap-self "$n" "$ours" "${simh_s:-}" "${med:-}" "${lo:-}" "${hi:-}"
 else
   echo "(no kit at $KIT: SOAP II self-assembly skipped)"
 fi
